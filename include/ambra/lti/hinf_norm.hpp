@@ -1,0 +1,37 @@
+#pragma once
+
+#include "ambra/lti/state_space.hpp"
+
+namespace ambra::lti {
+
+/// Options of hinf_norm().
+struct HinfNormOptions {
+  double relative_tolerance = 1e-10;  ///< stop when (upper - lower) ≤ tol · lower
+  int max_iterations = 100;
+};
+
+/// Result of hinf_norm().
+struct HinfNorm {
+  enum class Status {
+    kOk,           ///< value within relative_tolerance of ‖G‖∞
+    kUnstable,     ///< A has a pole with Re λ ≥ 0: the norm is infinite / undefined
+    kNotConverged  ///< max_iterations reached; value is the best lower bound
+  };
+  Status status = Status::kOk;
+  double value = 0.0;                   ///< ‖G‖∞ = sup_ω σ_max(G(jω))
+  double peak_frequency_rad_s = 0.0;    ///< ω where the supremum is attained (∞ → a large value)
+  int iterations = 0;
+};
+
+/// H∞ norm of a stable continuous-time system by the quadratically convergent level-set method of
+/// Boyd–Balakrishnan (1990) and Bruinsma–Steinbuch (1990): for a level γ > σ_max(D) the
+/// Hamiltonian
+///   H(γ) = [A - B R⁻¹ Dᵀ C        -γ B R⁻¹ Bᵀ      ]
+///          [γ Cᵀ S⁻¹ C          -(A - B R⁻¹ Dᵀ C)ᵀ ],  R = DᵀD - γ²I, S = DDᵀ - γ²I,
+/// has an eigenvalue jω exactly when γ is a singular value of G(jω). Starting from the lower
+/// bound max(σ_max(D), σ_max(G(0)), σ_max(G(jω_p))) at the poles' frequencies, each step takes
+/// the midpoints of the imaginary-axis intervals and raises the lower bound to the largest σ_max
+/// there, until no imaginary eigenvalue remains at γ(1 + tol).
+HinfNorm hinf_norm(const StateSpace& sys, const HinfNormOptions& options = {});
+
+}  // namespace ambra::lti

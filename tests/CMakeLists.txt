@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program for the whole suite: tests/<layer>/<module>_test.cpp mirror src/.
+file(GLOB_RECURSE AMBRA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(FILTER AMBRA_TEST_SOURCES EXCLUDE REGEX "/install/")
+add_executable(ambra_tests ${AMBRA_TEST_SOURCES})
+target_include_directories(ambra_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ambra_tests PRIVATE ambra::ambra GTest::gtest GTest::gtest_main ambra_warnings)
+target_compile_definitions(
+  ambra_tests PRIVATE AMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                      AMBRA_CLI_PATH="$<TARGET_FILE:ambra_cli>")
+add_dependencies(ambra_tests ambra_cli)
+gtest_discover_tests(ambra_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# find_package(ambra) from an installed tree: install into a scratch prefix, then configure and
+# build a tiny consumer against it. Skipped under the sanitizer build (the consumer would need the
+# sanitizer runtime flags too).
+if(NOT AMBRA_SANITIZE)
+  add_test(NAME install_and_consume
+           COMMAND ${CMAKE_COMMAND} -DAMBRA_BINARY_DIR=${PROJECT_BINARY_DIR}
+                   -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+                   -DSCRATCH_DIR=${PROJECT_BINARY_DIR}/install-test
+                   -DGENERATOR=${CMAKE_GENERATOR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.cmake)
+  set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
+endif()
