@@ -15,22 +15,24 @@ std::vector<double> linear_grid(double omega_min, double omega_max, int n);
 struct PoleAwareGridOptions {
   int base_points = 400;           ///< log-spaced background points over [omega_min, omega_max]
   int points_per_resonance = 41;   ///< extra points clustered around each lightly damped pole
-  double damping_threshold = 0.3;  ///< poles with ζ below this get a cluster
+  double damping_threshold = 0.3;  ///< poles with |ζ| below this get a cluster
 };
 
 /// A log grid over [omega_min, omega_max] [rad/s] refined around every pole λ = -ζω_n ± jω_d with
-/// ζ < damping_threshold and ω_d inside the range: points ω = ω_d + ζω_n·tan(θ_k) for θ_k evenly
-/// spaced in (-π/2, π/2), i.e. evenly spaced in the phase of the resonance, so the half-power band
-/// of width 2ζω_n gets about half the cluster however small ζ is (tested down to ζ = 1e-4), and ω_d
-/// itself is a grid point. Sorted, duplicates removed.
+/// |ζ| < damping_threshold (lightly damped unstable poles too) and ω_d inside the range: points
+/// ω = ω_d + |ζ|ω_n·tan(θ_k) for θ_k evenly spaced in (-π/2, π/2), i.e. evenly spaced in the
+/// phase of the resonance, so the half-power band of width 2|ζ|ω_n gets about half the cluster
+/// however small ζ is (tested down to ζ = 1e-4), and ω_d itself is a grid point. Cluster points
+/// outside [omega_min, omega_max] are dropped. Sorted, duplicates removed. Throws
+/// std::invalid_argument for a bad range, base_points < 2, points_per_resonance < 0, a negative
+/// damping_threshold or a pole that is not finite.
 std::vector<double> pole_aware_grid(const std::vector<std::complex<double>>& poles,
                                     double omega_min, double omega_max,
                                     const PoleAwareGridOptions& options = {});
 
 /// A range [omega_min, omega_max] that covers the dynamics of the given poles and zeros: two
 /// decades below the smallest and above the largest nonzero magnitude (1e-2..1e2 rad/s if none).
-std::pair<double, double> default_frequency_range(
-    const std::vector<std::complex<double>>& poles,
-    const std::vector<std::complex<double>>& zeros);
+std::pair<double, double> default_frequency_range(const std::vector<std::complex<double>>& poles,
+                                                  const std::vector<std::complex<double>>& zeros);
 
 }  // namespace ambra::lti

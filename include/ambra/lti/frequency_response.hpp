@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Dense>
 #include <complex>
 #include <span>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "ambra/lti/state_space.hpp"
 #include "ambra/lti/transfer_function.hpp"

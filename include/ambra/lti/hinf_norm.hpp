@@ -18,8 +18,8 @@ struct HinfNorm {
     kNotConverged  ///< max_iterations reached; value is the best lower bound
   };
   Status status = Status::kOk;
-  double value = 0.0;                   ///< ‖G‖∞ = sup_ω σ_max(G(jω))
-  double peak_frequency_rad_s = 0.0;    ///< ω where the supremum is attained (∞ → a large value)
+  double value = 0.0;                 ///< ‖G‖∞ = sup_ω σ_max(G(jω))
+  double peak_frequency_rad_s = 0.0;  ///< ω where the supremum is attained (∞ → a large value)
   int iterations = 0;
 };
 

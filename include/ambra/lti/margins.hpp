@@ -27,9 +27,9 @@ struct PhaseMargin {
 
 /// SISO stability margins of a loop transfer function L, under negative feedback 1/(1 + L).
 struct StabilityMargins {
-  bool closed_loop_stable = false;      ///< all poles of 1/(1+L) in the open left half plane
-  std::vector<GainMargin> gain_margins;     ///< every phase crossover, ascending in frequency
-  std::vector<PhaseMargin> phase_margins;   ///< every gain crossover, ascending in frequency
+  bool closed_loop_stable = false;         ///< all poles of 1/(1+L) in the open left half plane
+  std::vector<GainMargin> gain_margins;    ///< every phase crossover, ascending in frequency
+  std::vector<PhaseMargin> phase_margins;  ///< every gain crossover, ascending in frequency
   double delay_margin_s = 0.0;  ///< smallest delay margin over the gain crossovers; +∞ if none
   double modulus_margin = 0.0;  ///< 1/‖S‖∞, S = 1/(1+L): least distance from L(jω) to -1
   double sensitivity_peak_frequency_rad_s = 0.0;

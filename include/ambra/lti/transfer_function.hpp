@@ -26,8 +26,8 @@ struct RationalFunction {
 class TransferFunction {
  public:
   /// SISO n(s)/d(s). Throws std::invalid_argument for a zero denominator.
-  TransferFunction(Polynomial numerator, Polynomial denominator,
-                   std::string input_name = "u1", std::string output_name = "y1");
+  TransferFunction(Polynomial numerator, Polynomial denominator, std::string input_name = "u1",
+                   std::string output_name = "y1");
   /// MIMO from channels[output][input]. Throws std::invalid_argument for ragged rows, a zero
   /// denominator or wrong-length name lists.
   TransferFunction(std::vector<std::vector<RationalFunction>> channels,
@@ -59,7 +59,8 @@ class TransferFunction {
 StateSpace to_state_space(const TransferFunction& g, double tolerance = 1e-10);
 
 /// Transfer function of a state-space system: for each channel,
-///   G_ij(s) = c_i (sI - A)^-1 b_j + d_ij = [det(sI - A + b_j c_i) - det(sI - A)] / det(sI - A) + d_ij
+///   G_ij(s) = c_i (sI - A)^-1 b_j + d_ij = [det(sI - A + b_j c_i) - det(sI - A)] / det(sI - A) +
+///   d_ij
 /// (the rank-one determinant identity), followed by cancellation of common pole/zero pairs closer
 /// than `cancellation_tolerance` (relative).
 TransferFunction to_transfer_function(const StateSpace& sys, double cancellation_tolerance = 1e-8);

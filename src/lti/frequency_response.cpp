@@ -1,0 +1,163 @@
+#include "ambra/lti/frequency_response.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ambra::lti {
+
+namespace {
+
+using Complex = std::complex<double>;
+using RowMajorComplex = Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+// Eigenvalues from a backward-stable QR iteration are exact for a matrix within about
+// n·ε·‖A‖ of A; 1e3·ε·‖A‖ is that scale with room for n up to ~1e3 states.
+constexpr double kPoleDistanceFactor = 1e3 * kEps;
+
+}  // namespace
+
+bool FrequencyResponse::all_ok() const {
+  return std::all_of(status.begin(), status.end(),
+                     [](ResponseStatus s) { return s == ResponseStatus::kOk; });
+}
+
+HessenbergRealization::HessenbergRealization(const StateSpace& sys) : d_(sys.d()) {
+  const Eigen::Index n = sys.num_states();
+  if (n == 0) {
+    h_ = Eigen::MatrixXd(0, 0);
+    b_ = sys.b();
+    c_ = sys.c();
+    return;
+  }
+  const Eigen::HessenbergDecomposition<Eigen::MatrixXd> hess(sys.a());
+  const Eigen::MatrixXd q = hess.matrixQ();
+  h_ = hess.matrixH();
+  b_ = q.transpose() * sys.b();
+  c_ = sys.c() * q;
+  const Eigen::EigenSolver<Eigen::MatrixXd> eig(h_, /*computeEigenvectors=*/false);
+  for (Eigen::Index i = 0; i < n; ++i) eigenvalues_.push_back(eig.eigenvalues()(i));
+  pole_distance_tolerance_ =
+      kPoleDistanceFactor * std::max(1.0, sys.a().cwiseAbs().colwise().sum().maxCoeff());
+}
+
+Eigen::MatrixXcd HessenbergRealization::evaluate(Complex s, ResponseStatus* status) const {
+  const Eigen::Index n = h_.rows();
+  *status = ResponseStatus::kOk;
+  for (const Complex& lambda : eigenvalues_) {
+    if (std::abs(s - lambda) <= pole_distance_tolerance_) {
+      *status = ResponseStatus::kAtPole;
+      return {};
+    }
+  }
+  if (n == 0) return d_.cast<Complex>();
+
+  // Factor sI - H in place: Gaussian elimination on an upper Hessenberg matrix needs only the
+  // subdiagonal eliminated, each step touching rows k and k+1, so O(n²) in all.
+  RowMajorComplex u = (-h_).cast<Complex>();
+  u.diagonal().array() += s;
+  RowMajorComplex x = b_.cast<Complex>();
+  for (Eigen::Index k = 0; k + 1 < n; ++k) {
+    if (std::abs(u(k + 1, k)) > std::abs(u(k, k))) {
+      u.row(k).segment(k, n - k).swap(u.row(k + 1).segment(k, n - k));
+      x.row(k).swap(x.row(k + 1));
+    }
+    if (u(k, k) == Complex(0.0)) continue;  // column already eliminated: nothing to do
+    const Complex l = u(k + 1, k) / u(k, k);
+    u.row(k + 1).segment(k + 1, n - k - 1) -= l * u.row(k).segment(k + 1, n - k - 1);
+    u(k + 1, k) = 0.0;
+    x.row(k + 1) -= l * x.row(k);
+  }
+  for (Eigen::Index i = n - 1; i >= 0; --i) {
+    if (u(i, i) == Complex(0.0)) {
+      *status = ResponseStatus::kAtPole;
+      return {};
+    }
+    if (i + 1 < n) {
+      x.row(i) -= u.row(i).segment(i + 1, n - i - 1) * x.middleRows(i + 1, n - i - 1);
+    }
+    x.row(i) /= u(i, i);
+  }
+  Eigen::MatrixXcd g = c_.cast<Complex>() * x;
+  g += d_.cast<Complex>();
+  if (!g.allFinite()) {
+    *status = ResponseStatus::kAtPole;
+    return {};
+  }
+  return g;
+}
+
+FrequencyResponse frequency_response(const StateSpace& sys, std::span<const double> omega_rad_s) {
+  const HessenbergRealization realization(sys);
+  FrequencyResponse r;
+  r.omega_rad_s.assign(omega_rad_s.begin(), omega_rad_s.end());
+  r.values.reserve(omega_rad_s.size());
+  r.status.reserve(omega_rad_s.size());
+  for (double w : omega_rad_s) {
+    ResponseStatus st;
+    r.values.push_back(realization.evaluate(Complex(0.0, w), &st));
+    r.status.push_back(st);
+  }
+  return r;
+}
+
+FrequencyResponse frequency_response_dense(const StateSpace& sys,
+                                           std::span<const double> omega_rad_s) {
+  const Eigen::Index n = sys.num_states();
+  const Eigen::MatrixXcd a = sys.a().cast<Complex>();
+  const Eigen::MatrixXcd b = sys.b().cast<Complex>();
+  const Eigen::MatrixXcd c = sys.c().cast<Complex>();
+  const Eigen::MatrixXcd d = sys.d().cast<Complex>();
+  FrequencyResponse r;
+  r.omega_rad_s.assign(omega_rad_s.begin(), omega_rad_s.end());
+  for (double w : omega_rad_s) {
+    const Eigen::MatrixXcd m = Complex(0.0, w) * Eigen::MatrixXcd::Identity(n, n) - a;
+    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(m);
+    Eigen::MatrixXcd g = c * lu.solve(b) + d;
+    // The LU's reciprocal condition estimate tells whether jω is numerically an eigenvalue.
+    const bool at_pole = n > 0 && lu.rcond() <= kPoleDistanceFactor;
+    if (at_pole || !g.allFinite()) {
+      r.values.emplace_back();
+      r.status.push_back(ResponseStatus::kAtPole);
+    } else {
+      r.values.push_back(std::move(g));
+      r.status.push_back(ResponseStatus::kOk);
+    }
+  }
+  return r;
+}
+
+FrequencyResponse frequency_response(const TransferFunction& g,
+                                     std::span<const double> omega_rad_s) {
+  FrequencyResponse r;
+  r.omega_rad_s.assign(omega_rad_s.begin(), omega_rad_s.end());
+  for (double w : omega_rad_s) {
+    const Complex s(0.0, w);
+    Eigen::MatrixXcd value(g.num_outputs(), g.num_inputs());
+    bool at_pole = false;
+    for (int i = 0; i < g.num_outputs() && !at_pole; ++i) {
+      for (int j = 0; j < g.num_inputs(); ++j) {
+        const RationalFunction& ch = g.channel(i, j);
+        const Complex den = ch.denominator.evaluate(s);
+        // Horner's rounding error is bounded by ~2·deg·ε·Σ|d_k||s|^k (Higham eq. 5.3):
+        // below 1e3·ε of that scale the denominator is zero to working precision.
+        if (std::abs(den) <= kPoleDistanceFactor * ch.denominator.evaluation_scale(s)) {
+          at_pole = true;
+          break;
+        }
+        value(i, j) = ch.numerator.evaluate(s) / den;
+      }
+    }
+    if (at_pole) {
+      r.values.emplace_back();
+      r.status.push_back(ResponseStatus::kAtPole);
+    } else {
+      r.values.push_back(std::move(value));
+      r.status.push_back(ResponseStatus::kOk);
+    }
+  }
+  return r;
+}
+
+}  // namespace ambra::lti
