@@ -18,6 +18,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2 REQUIRED)
+# Boost.Math for adaptive quadrature (header-only, used inside src/ only).
+find_package(Boost 1.74 REQUIRED)
 
 # Warnings as errors on our own targets only; third-party headers are included as SYSTEM.
 add_library(ambra_warnings INTERFACE)

@@ -10,6 +10,7 @@ packages=(
   libtomlplusplus-dev    # machine files (TOML)
   nlohmann-json3-dev     # JSON output
   libcli11-dev           # command line
+  libboost-dev           # Boost.Math quadrature (Bode and Poisson integrals)
   libgtest-dev           # tests (GoogleTest)
   libbenchmark-dev       # benchmarks (Google Benchmark)
 )

@@ -5,6 +5,7 @@ add_library(ambra::ambra ALIAS ambra)
 target_include_directories(ambra PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ambra PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                            PRIVATE tomlplusplus::tomlplusplus $<BUILD_INTERFACE:ambra_warnings>)
+                            PRIVATE tomlplusplus::tomlplusplus $<BUILD_INTERFACE:Boost::headers>
+                                    $<BUILD_INTERFACE:ambra_warnings>)
 target_compile_features(ambra PUBLIC cxx_std_20)
 set_target_properties(ambra PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -6,7 +6,8 @@ file(GLOB_RECURSE AMBRA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 list(FILTER AMBRA_TEST_SOURCES EXCLUDE REGEX "/install/")
 add_executable(ambra_tests ${AMBRA_TEST_SOURCES})
 target_include_directories(ambra_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ambra_tests PRIVATE ambra::ambra GTest::gtest GTest::gtest_main ambra_warnings)
+target_link_libraries(ambra_tests PRIVATE ambra::ambra GTest::gtest GTest::gtest_main Boost::headers
+                                          ambra_warnings)
 target_compile_definitions(
   ambra_tests PRIVATE AMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                       AMBRA_CLI_PATH="$<TARGET_FILE:ambra_cli>")
