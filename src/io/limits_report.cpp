@@ -1,0 +1,174 @@
+#include "ambra/io/limits_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+
+#include "ambra/io/svg_plot.hpp"
+
+namespace ambra::io {
+
+namespace {
+
+using analysis::LimitsResult;
+
+std::string fixed(double v, int digits = 4) {
+  if (!std::isfinite(v)) return "inf";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits + 1, v);
+  return buffer;
+}
+
+std::string row(const std::string& label, const std::string& value, const std::string& unit = "") {
+  std::string line = "  " + label;
+  if (line.size() < 34) line.resize(34, ' ');
+  line += value;
+  if (!unit.empty()) line += " " + unit;
+  return line + "\n";
+}
+
+std::string bound_row(const std::string& label, const analysis::BoundMeaning& m) {
+  std::string line = "  " + label;
+  if (line.size() < 28) line.resize(28, ' ');
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, "%10s   %10s    %c\n", fixed(m.bound).c_str(),
+                fixed(m.margin).c_str(), m.best_zone);
+  return line + buffer;
+}
+
+std::string parameters_line(const models::LevitationBearingParameters& b) {
+  std::ostringstream s;
+  s << "R = " << fixed(b.resistance_ohm) << " ohm, I0 = " << fixed(b.bias_current_a)
+    << " A, G0 = " << fixed(b.nominal_gap_m * 1e3) << " mm, m = " << fixed(b.mass_kg)
+    << " kg, N2Ag = " << fixed(b.turns * b.turns * b.gap_area_m2)
+    << " m^2, gamma = " << fixed(b.derating);
+  return s.str();
+}
+
+const std::vector<ReferenceLine> kIsoZones{{3.0, "ISO 14839-3 A/B"}, {4.0, "B/C"}, {5.0, "C/D"}};
+
+}  // namespace
+
+std::string format_limits_summary(const LimitsResult& r) {
+  std::ostringstream s;
+  s << "Achievable robustness limits: " << r.name << " (paper 003)\n\n";
+  s << "Plant (linearized at the bias point)\n";
+  s << row("L", fixed(r.plant.inductance_h * 1e3), "mH");
+  s << row("k_I", fixed(r.plant.current_gain), "m/(A s^2)");
+  s << row("k_x", fixed(r.plant.position_gain), "1/s^2");
+  s << row("R/L", fixed(r.plant.electrical_pole_rad_s), "rad/s");
+  s << row("unstable pole p0", fixed(r.plant.p0_rad_s) + " rad/s  (" +
+                                   fixed(r.plant.p0_rad_s / (2.0 * std::numbers::pi)) + " Hz)");
+  s << row("self-sensing zero z0", fixed(r.plant.z0_rad_s) + " rad/s  (" +
+                                       fixed(r.plant.z0_rad_s / (2.0 * std::numbers::pi)) + " Hz)");
+  s << row("Bode integral pi*p0", fixed(r.unconstrained.bode_integral), "rad/s");
+  s << "\nLower bounds for any stabilizing LTI controller (Table 3)\n";
+  s << "  bound                        lower      1/bound    best ISO zone\n";
+  s << bound_row("||S|| position-sensed", r.unconstrained.sensitivity_pm);
+  s << bound_row("||T|| position-sensed", r.unconstrained.complementary_pm);
+  s << bound_row("||S|| self-sensing", r.unconstrained.sensitivity_cm);
+  s << bound_row("||T|| self-sensing", r.unconstrained.complementary_cm);
+  s << "  (1/||S||: closest approach of the Nyquist curve to -1; 1/||T||: the smallest output\n"
+       "   multiplicative perturbation that can destabilize, Remark 2)\n";
+  if (r.theorems) {
+    const auto& t = *r.theorems;
+    s << "\nWith roll-off |T(jw)| <= rho (wc/w)^k beyond wc = "
+      << fixed(t.constraint.bandwidth_rad_s) << " rad/s, rho = " << fixed(t.constraint.level)
+      << ", k = " << t.constraint.relative_degree << " (Theorems 3-6)\n";
+    s << "  bound                        lower      1/bound    best ISO zone\n";
+    if (t.sensitivity_pm) {
+      s << bound_row("||S|| PM (Theorem 3)", *t.sensitivity_pm);
+    } else {
+      s << "  ||S|| PM (Theorem 3)        needs k >= 2\n";
+    }
+    s << bound_row("||T|| PM (Theorem 4)", t.complementary_pm);
+    s << bound_row("||S|| CM (Theorem 5)", t.sensitivity_cm);
+    s << bound_row("||T|| CM (Theorem 6)", t.complementary_cm);
+  }
+  s << "\nDerating gamma = 0.6 raises B_CM by " << fixed(100.0 * r.derating_0_6_increase, 3)
+    << " %\n";
+  s << "\nTolerance box (" << r.box.vertices_checked << " vertices, " << r.box.interior_samples
+    << " interior points; extremes at vertices: " << (r.box.vertices_are_extreme ? "yes" : "NO")
+    << ")\n";
+  s << row("best B_CM", fixed(r.box.best.b_cm)) << "    at " << parameters_line(r.box.best.bearing)
+    << "\n";
+  s << row("worst B_CM", fixed(r.box.worst.b_cm)) << "    at "
+    << parameters_line(r.box.worst.bearing) << "\n";
+  s << "\n" << r.verdict << "\n";
+  return s.str();
+}
+
+std::vector<ReportFile> render_limits_figures(const LimitsResult& r) {
+  std::vector<ReportFile> files;
+  const struct {
+    const char* bound;
+    const char* file;
+    const char* title;
+  } figures[] = {{"S_PM", "figure3_S_PM.svg", "Fig. 3: bound on ||S|| position-sensed (Theorem 3)"},
+                 {"T_PM", "figure4_T_PM.svg", "Fig. 4: bound on ||T|| position-sensed (Theorem 4)"},
+                 {"S_CM", "figure5_S_CM.svg", "Fig. 5: bound on ||S|| self-sensing (Theorem 5)"},
+                 {"T_CM", "figure6_T_CM.svg", "Fig. 6: bound on ||T|| self-sensing (Theorem 6)"}};
+  std::ostringstream surfaces_csv;
+  surfaces_csv << "bound,rho,k,wc_rad_s,value\n";
+  for (const auto& f : figures) {
+    std::vector<PlotSeries> series;
+    for (const auto& c : r.surfaces) {
+      if (c.bound != f.bound) continue;
+      series.push_back({"rho=" + fixed(c.level, 2) + " k=" + std::to_string(c.relative_degree),
+                        c.bandwidth_rad_s, c.value, false});
+      for (std::size_t i = 0; i < c.value.size(); ++i) {
+        surfaces_csv << c.bound << ',' << c.level << ',' << c.relative_degree << ','
+                     << c.bandwidth_rad_s[i] << ',' << fixed(c.value[i], 10) << '\n';
+      }
+    }
+    if (series.empty()) continue;
+    PlotOptions o;
+    o.title = std::string(f.title) + " - " + r.name;
+    o.x_label = "bandwidth wc [rad/s]";
+    o.y_label = "lower bound [-]";
+    o.log_x = true;
+    o.log_y = true;
+    o.reference_lines = kIsoZones;
+    files.push_back({f.file, render_line_plot(series, o)});
+  }
+  files.push_back({"surfaces.csv", surfaces_csv.str()});
+
+  std::ostringstream sweeps_csv;
+  sweeps_csv << "parameter,unit,value,relative_to_nominal,B_CM\n";
+  std::vector<PlotSeries> parameter_series;
+  for (const auto& sweep : r.sweeps) {
+    const double nominal = analysis::parameter_value(r.bearing, sweep.parameter);
+    PlotSeries s{analysis::parameter_name(sweep.parameter), {}, sweep.b_cm, false};
+    for (std::size_t i = 0; i < sweep.values.size(); ++i) {
+      s.x.push_back(sweep.values[i] / nominal);
+      sweeps_csv << analysis::parameter_name(sweep.parameter) << ','
+                 << analysis::parameter_unit(sweep.parameter) << ',' << sweep.values[i] << ','
+                 << sweep.values[i] / nominal << ',' << fixed(sweep.b_cm[i], 10) << '\n';
+    }
+    parameter_series.push_back(std::move(s));
+  }
+  for (std::size_t i = 0; i < r.derating_sweep.values.size(); ++i) {
+    sweeps_csv << "gamma,-," << r.derating_sweep.values[i] << ',' << r.derating_sweep.values[i]
+               << ',' << fixed(r.derating_sweep.b_cm[i], 10) << '\n';
+  }
+  PlotOptions o7;
+  o7.title = "Fig. 7: B_CM for one parameter varied at a time - " + r.name;
+  o7.x_label = "parameter / nominal value [-]";
+  o7.y_label = "B_CM [-]";
+  o7.log_y = true;
+  o7.reference_lines = kIsoZones;
+  files.push_back({"figure7_parameters.svg", render_line_plot(parameter_series, o7)});
+  PlotOptions o8;
+  o8.title = "Fig. 8: B_CM against the derating factor - " + r.name;
+  o8.x_label = "derating factor gamma [-]";
+  o8.y_label = "B_CM [-]";
+  o8.reference_lines = kIsoZones;
+  files.push_back(
+      {"figure8_gamma.svg",
+       render_line_plot({{"B_CM", r.derating_sweep.values, r.derating_sweep.b_cm, true}}, o8)});
+  files.push_back({"sweeps.csv", sweeps_csv.str()});
+  return files;
+}
+
+}  // namespace ambra::io
