@@ -53,33 +53,40 @@ Eigen::MatrixXcd HessenbergRealization::evaluate(Complex s, ResponseStatus* stat
   }
   if (n == 0) return d_.cast<Complex>();
 
-  // Factor sI - H in place: Gaussian elimination on an upper Hessenberg matrix needs only the
-  // subdiagonal eliminated, each step touching rows k and k+1, so O(n²) in all.
+  // Factor sI - H = P·L·U in place by Gaussian elimination: on an upper Hessenberg matrix only
+  // the subdiagonal needs eliminating, each step touching rows k and k+1, so O(n²) in all. The
+  // same row operations turn B̃ into Z = L⁻¹P·B̃ (O(n·m)). Then G = (C̃·U⁻¹)·Z + D, where
+  // Y = C̃·U⁻¹ is formed row by row of U: after y(:, i) is known, row i of U is subtracted from
+  // the remaining columns of every output, a contiguous axpy in this row-major layout, which
+  // Eigen vectorizes (a column-oriented back substitution would stride through U).
   RowMajorComplex u = (-h_).cast<Complex>();
   u.diagonal().array() += s;
-  RowMajorComplex x = b_.cast<Complex>();
+  RowMajorComplex z = b_.cast<Complex>();
   for (Eigen::Index k = 0; k + 1 < n; ++k) {
     if (std::abs(u(k + 1, k)) > std::abs(u(k, k))) {
       u.row(k).segment(k, n - k).swap(u.row(k + 1).segment(k, n - k));
-      x.row(k).swap(x.row(k + 1));
+      z.row(k).swap(z.row(k + 1));
     }
     if (u(k, k) == Complex(0.0)) continue;  // column already eliminated: nothing to do
     const Complex l = u(k + 1, k) / u(k, k);
     u.row(k + 1).segment(k + 1, n - k - 1) -= l * u.row(k).segment(k + 1, n - k - 1);
     u(k + 1, k) = 0.0;
-    x.row(k + 1) -= l * x.row(k);
+    z.row(k + 1) -= l * z.row(k);
   }
-  for (Eigen::Index i = n - 1; i >= 0; --i) {
+  RowMajorComplex y = c_.cast<Complex>();
+  for (Eigen::Index i = 0; i < n; ++i) {
     if (u(i, i) == Complex(0.0)) {
       *status = ResponseStatus::kAtPole;
       return {};
     }
-    if (i + 1 < n) {
-      x.row(i) -= u.row(i).segment(i + 1, n - i - 1) * x.middleRows(i + 1, n - i - 1);
+    y.col(i) /= u(i, i);
+    const Eigen::Index rest = n - i - 1;
+    if (rest == 0) continue;
+    for (Eigen::Index q = 0; q < y.rows(); ++q) {
+      y.row(q).segment(i + 1, rest) -= y(q, i) * u.row(i).segment(i + 1, rest);
     }
-    x.row(i) /= u(i, i);
   }
-  Eigen::MatrixXcd g = c_.cast<Complex>() * x;
+  Eigen::MatrixXcd g = y * z;
   g += d_.cast<Complex>();
   if (!g.allFinite()) {
     *status = ResponseStatus::kAtPole;

@@ -61,9 +61,10 @@ TEST(FrequencyResponse, SecondOrderMatchesClosedForm) {
   for (std::size_t k = 0; k < w.size(); ++k) {
     const Complex s(0.0, w[k]);
     const Complex expected = wn * wn / (s * s + 2.0 * zeta * wn * s + wn * wn);
-    // The peak amplifies relative rounding by 1/(2ζ) = 50: 1e-12 still leaves a 10x margin.
-    EXPECT_LT(std::abs(hess.values[k](0, 0) - expected) / std::abs(expected), 1e-12);
-    EXPECT_LT(std::abs(direct.values[k](0, 0) - expected) / std::abs(expected), 1e-12);
+    // Backward-stable solves give relative errors up to ε·κ(jωI - A); with ‖A‖ ≈ 1e6 and the
+    // eigenvalues 10 rad/s from the axis, κ ≲ 1e5, so ε·κ ≈ 2e-11: 1e-10 leaves a 5x margin.
+    EXPECT_LT(std::abs(hess.values[k](0, 0) - expected) / std::abs(expected), 1e-10);
+    EXPECT_LT(std::abs(direct.values[k](0, 0) - expected) / std::abs(expected), 1e-10);
   }
   // At resonance the phase is exactly -90° and the gain 1/(2ζ).
   EXPECT_NEAR(std::abs(hess.values[2](0, 0)), 1.0 / (2.0 * zeta), 1e-9);

@@ -28,8 +28,9 @@ struct FrequencyResponse {
 /// A state-space system in upper Hessenberg coordinates, H = Qᵀ A Q, B̃ = Qᵀ B, C̃ = C Q
 /// (Laub, IEEE TAC 26(2), 1981; the method of SLICOT TB05AD). Built once in O(n³); then
 ///   G(s) = C̃ (sI - H)^-1 B̃ + D
-/// costs O(n²·m) per point: the Hessenberg matrix sI - H is factored by Gaussian elimination with
-/// adjacent-row partial pivoting (n-1 eliminations), then m back substitutions.
+/// costs O(n²·p) per point: the Hessenberg matrix sI - H = P·L·U is factored by Gaussian
+/// elimination with adjacent-row partial pivoting (n-1 eliminations, O(n²)), B̃ is carried along
+/// (O(n·m)), and C̃·U⁻¹ is formed by p row-oriented substitutions (O(n²·p)).
 class HessenbergRealization {
  public:
   explicit HessenbergRealization(const StateSpace& sys);
