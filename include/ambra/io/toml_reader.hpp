@@ -1,5 +1,7 @@
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <Eigen/Dense>
 #include <cstdint>
 #include <filesystem>
@@ -11,7 +13,6 @@
 #include <span>
 #include <string>
 #include <string_view>
-#include <toml++/toml.h>
 #include <utility>
 #include <vector>
 
@@ -116,9 +117,9 @@ class TableReader {
   double require_nonnegative(std::string_view key, std::string_view unit) const;
 
   /// A TOML integer (a float such as 3.0 is refused) within [lower, upper].
-  std::int64_t require_integer(
-      std::string_view key, std::int64_t lower = std::numeric_limits<std::int64_t>::min(),
-      std::int64_t upper = std::numeric_limits<std::int64_t>::max()) const;
+  std::int64_t require_integer(std::string_view key,
+                               std::int64_t lower = std::numeric_limits<std::int64_t>::min(),
+                               std::int64_t upper = std::numeric_limits<std::int64_t>::max()) const;
   std::int64_t integer_or(std::string_view key, std::int64_t fallback,
                           std::int64_t lower = std::numeric_limits<std::int64_t>::min(),
                           std::int64_t upper = std::numeric_limits<std::int64_t>::max()) const;

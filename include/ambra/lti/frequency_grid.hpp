@@ -32,6 +32,8 @@ std::vector<double> pole_aware_grid(const std::vector<std::complex<double>>& pol
 
 /// A range [omega_min, omega_max] that covers the dynamics of the given poles and zeros: two
 /// decades below the smallest and above the largest nonzero magnitude (1e-2..1e2 rad/s if none).
+/// Magnitudes up to 1e3·ε times the largest are rounding residue of roots at the origin and count
+/// as zero. Throws std::invalid_argument for a value that is not finite.
 std::pair<double, double> default_frequency_range(const std::vector<std::complex<double>>& poles,
                                                   const std::vector<std::complex<double>>& zeros);
 

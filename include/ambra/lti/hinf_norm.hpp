@@ -13,13 +13,17 @@ struct HinfNormOptions {
 /// Result of hinf_norm().
 struct HinfNorm {
   enum class Status {
-    kOk,           ///< value within relative_tolerance of ‖G‖∞
-    kUnstable,     ///< A has a pole with Re λ ≥ 0: the norm is infinite / undefined
+    kOk,        ///< value within relative_tolerance of ‖G‖∞
+    kUnstable,  ///< A has a pole with Re λ ≥ 0 (to within 1e3·ε·‖A‖₁ of the balanced A,
+                ///< i.e. on the axis to working precision): the norm is infinite /
+                ///< undefined, value is +∞
     kNotConverged  ///< max_iterations reached; value is the best lower bound
   };
   Status status = Status::kOk;
   double value = 0.0;                 ///< ‖G‖∞ = sup_ω σ_max(G(jω))
-  double peak_frequency_rad_s = 0.0;  ///< ω where the supremum is attained (∞ → a large value)
+  double peak_frequency_rad_s = 0.0;  ///< ω where the supremum is attained; a supremum
+                                      ///< approached as ω → ∞ (σ_max(D)) gives
+                                      ///< std::numeric_limits<double>::max()
   int iterations = 0;
 };
 
@@ -31,7 +35,13 @@ struct HinfNorm {
 /// has an eigenvalue jω exactly when γ is a singular value of G(jω). Starting from the lower
 /// bound max(σ_max(D), σ_max(G(0)), σ_max(G(jω_p))) at the poles' frequencies, each step takes
 /// the midpoints of the imaginary-axis intervals and raises the lower bound to the largest σ_max
-/// there, until no imaginary eigenvalue remains at γ(1 + tol).
+/// there, until no imaginary eigenvalue remains at γ(1 + tol). Because rounding can push a pair
+/// of nearly coalesced crossings off the axis, the midpoints between the imaginary parts of all
+/// eigenvalues are tried too; the iteration stops when no tried frequency exceeds γ(1 + tol).
+/// The system is balanced (diagonal state scaling) first; σ_max is evaluated by
+/// HessenbergRealization, so the value is as accurate as that evaluation (about ε·κ, κ the
+/// condition number of jωI - A at the peak). Throws std::invalid_argument for
+/// relative_tolerance ≤ 0 or max_iterations < 1.
 HinfNorm hinf_norm(const StateSpace& sys, const HinfNormOptions& options = {});
 
 }  // namespace ambra::lti

@@ -27,7 +27,9 @@ struct PhaseMargin {
 
 /// SISO stability margins of a loop transfer function L, under negative feedback 1/(1 + L).
 struct StabilityMargins {
-  bool closed_loop_stable = false;         ///< all poles of 1/(1+L) in the open left half plane
+  /// All roots of d + n (L = n/d) in the open left half plane: the closed-loop poles including
+  /// any factor that n and d share, so a cancelled unstable pole counts as unstable.
+  bool closed_loop_stable = false;
   std::vector<GainMargin> gain_margins;    ///< every phase crossover, ascending in frequency
   std::vector<PhaseMargin> phase_margins;  ///< every gain crossover, ascending in frequency
   double delay_margin_s = 0.0;  ///< smallest delay margin over the gain crossovers; +∞ if none
@@ -43,9 +45,13 @@ struct StabilityMargins {
 
 /// Margins of a SISO loop L given as a transfer function. Crossovers are exact: the gain
 /// crossovers are the positive real roots of |n(jω)|² - |d(jω)|² (a polynomial in ω), the phase
-/// crossovers those of Im[n(jω)·conj d(jω)] with Re L(jω) < 0, each polished by Newton steps on
-/// the polynomial. Modulus and disk margins come from hinf_norm() of the closed loop; they are 0
-/// when the closed loop is unstable. Throws std::invalid_argument when L is not SISO or not proper.
+/// crossovers those of Im[n(jω)·conj d(jω)] with Re L(jω) < 0 (and ω = 0 when L(0) is finite
+/// and negative), each polished by Newton steps on log|L(jω)| or ∠L(jω) (the same roots, better
+/// scaled than the polynomial). Modulus and disk margins come from hinf_norm() of the closed
+/// loop; they are 0 when the closed loop is unstable (the disk fields then follow from α = 0:
+/// gains 1, phase 0). Crossovers at ω = ∞ are not reported, nor the continua of a loop with
+/// |L| ≡ 1 or L real on the whole axis (their polynomial vanishes identically). Throws
+/// std::invalid_argument when L is not SISO or not proper.
 StabilityMargins stability_margins(const TransferFunction& loop);
 /// Margins of a SISO loop given in state space (converted with to_transfer_function()).
 StabilityMargins stability_margins(const StateSpace& loop);

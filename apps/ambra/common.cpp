@@ -1,0 +1,53 @@
+// Output helpers shared by the subcommands.
+#include <unistd.h>
+
+#include <fstream>
+#include <iostream>
+#include <system_error>
+
+#include "commands.hpp"
+
+namespace ambra::cli {
+
+void report_error(const std::string& message) {
+  std::string line = message;
+  for (char& c : line) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  std::cerr << "ambra: error: " << line << '\n';
+}
+
+std::filesystem::path prepare_output_folder(const std::string& dir) {
+  const std::filesystem::path path(dir);
+  std::error_code error;
+  std::filesystem::create_directories(path, error);
+  if (error)
+    throw UsageError("cannot create output folder " + path.string() + ": " + error.message());
+  return path;
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+  // The temporary sits next to the target so that the rename stays within one file system,
+  // where POSIX makes it atomic; the pid keeps two concurrent runs apart.
+  const std::filesystem::path temporary =
+      path.parent_path() / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw UsageError("cannot write " + path.string());
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw UsageError("cannot write " + path.string() + ": " + error.message());
+  }
+}
+
+}  // namespace ambra::cli

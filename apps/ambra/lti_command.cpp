@@ -1,0 +1,74 @@
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "ambra/analysis/lti_analysis.hpp"
+#include "ambra/io/input_error.hpp"
+#include "ambra/io/lti_file.hpp"
+#include "ambra/io/overrides.hpp"
+#include "commands.hpp"
+
+namespace ambra::cli {
+
+namespace {
+
+struct LtiArguments {
+  std::string file;
+  std::vector<std::string> assignments;
+  bool json = false;
+  std::string out_dir;
+};
+
+int run_lti(const LtiArguments& args) {
+  try {
+    const std::vector<io::Override> overrides = io::parse_overrides(args.assignments);
+    const io::LtiModel model = io::read_lti_file(args.file, overrides);
+    const analysis::LtiAnalysis result = analysis::analyze_lti(model);
+    nlohmann::json json = analysis::to_json(result);
+    json["ambra_version"] = AMBRA_VERSION;
+    const std::string json_text = json.dump(2) + "\n";
+    const std::string summary = analysis::format_summary(result);
+    // Files first: if they cannot be written, nothing is printed as if all went well.
+    if (!args.out_dir.empty()) {
+      const std::filesystem::path dir = prepare_output_folder(args.out_dir);
+      write_file_atomically(dir / "summary.txt", summary);
+      write_file_atomically(dir / "lti.json", json_text);
+    }
+    std::cout << (args.json ? json_text : summary) << std::flush;
+    return kExitOk;
+  } catch (const io::InputError& error) {
+    report_error(error.what());
+  } catch (const UsageError& error) {
+    report_error(error.what());
+  }
+  return kExitBadInput;
+}
+
+}  // namespace
+
+std::function<int()> add_lti_command(CLI::App& app) {
+  auto args = std::make_shared<LtiArguments>();
+  CLI::App* command = app.add_subcommand(
+      "lti",
+      "Analyze a linear time-invariant system file: poles (natural frequency, damping), "
+      "transmission zeros, stability, DC gain, H-infinity norm, and for SISO systems the "
+      "stability margins of the system taken as loop transfer function L (closed loop "
+      "1/(1+L)).");
+  command->add_option("FILE", args->file, "System file (TOML)")->required();
+  command
+      ->add_option("--set", args->assignments,
+                   "Override a value of the file before it is checked: path.to.key=value, "
+                   "e.g. --set state_space.a[1][0]=-4 (repeatable)")
+      ->allow_extra_args(false)
+      ->type_name("PATH=VALUE");
+  command->add_flag("--json", args->json,
+                    "Print one JSON document with every number instead of the summary");
+  command
+      ->add_option("--out", args->out_dir,
+                   "Also write summary.txt and lti.json into DIR (created if missing)")
+      ->type_name("DIR");
+  return [args] { return run_lti(*args); };
+}
+
+}  // namespace ambra::cli

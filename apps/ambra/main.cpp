@@ -1,0 +1,72 @@
+// ambra: command-line front end. Parses arguments, calls the library, prints and writes; all
+// numerics live in the library.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <utility>
+
+#include "commands.hpp"
+
+namespace {
+
+/// One line, whatever the message holds, so that scripts can rely on `ambra: error: ...`.
+std::string one_line(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return text;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"ambra: robustness analysis of active magnetic bearings.", "ambra"};
+  app.set_version_flag("--version", std::string("ambra ") + AMBRA_VERSION,
+                       "Print the version and exit");
+  app.require_subcommand(1);
+  app.footer(
+      "Exit status: 0 on success, 2 for bad arguments or a bad input file (one line\n"
+      "`ambra: error: ...` on stderr), 1 for an internal error.\n"
+      "Machine-file format: docs/machine-files.md.");
+  const auto run_lti = ambra::cli::add_lti_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    // --help and --version arrive as "errors" with exit code 0: let CLI11 print them.
+    if (error.get_exit_code() == 0) return app.exit(error);
+    // CLI11 reports a misspelt command as a missing one; name it instead.
+    if (argc > 1 && argv[1][0] != '-') {
+      const auto commands =
+          std::as_const(app).get_subcommands([](const CLI::App*) { return true; });
+      std::string known;
+      bool is_known = false;
+      for (const CLI::App* command : commands) {
+        known += (known.empty() ? "" : ", ") + command->get_name();
+        is_known = is_known || command->get_name() == argv[1];
+      }
+      if (!is_known) {
+        ambra::cli::report_error("unknown command '" + std::string(argv[1]) +
+                                 "' (commands: " + known + "; see ambra --help)");
+        return ambra::cli::kExitBadInput;
+      }
+    }
+    ambra::cli::report_error(std::string(error.what()) + " (see ambra --help)");
+    return ambra::cli::kExitBadInput;
+  }
+  if (app.got_subcommand("lti")) return run_lti();
+  ambra::cli::report_error("no command given (see ambra --help)");
+  return ambra::cli::kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& error) {
+    std::cerr << "ambra: internal error: " << one_line(error.what()) << '\n';
+  } catch (...) {
+    std::cerr << "ambra: internal error: unknown exception\n";
+  }
+  return ambra::cli::kExitInternalError;
+}

@@ -1,0 +1,283 @@
+// Poles, transmission zeros, stability and DC gain.
+//
+// Transmission zeros: every system, square or not, goes through the reduction of Emami-Naeini
+// and Van Dooren (Automatica 18(4), 1982), as SLICOT AB08ND does, before the QZ step. Applying
+// QZ directly to the square Rosenbrock pencil ([A B; C D], [I 0; 0 0]) is not robust: an
+// infinite zero of order k is a k×k Jordan block at infinity of that pencil, which rounding
+// splits into |β/α| up to ~eps^(1/k) (1/(s+1)³ in randomly rotated coordinates gives up to
+// 3e-8), so a relative degree of 2 or 3 (the usual AMB position loop) leaves spurious "finite"
+// zeros of size ‖A‖·eps^(-1/k) that no tolerance separates from true large zeros; and a square
+// system of deficient normal rank has a singular pencil whose QZ eigenvalues mean nothing. The
+// reduction removes the infinite and the singular structure with orthogonal transformations and
+// rank decisions, leaving a regular pencil whose eigenvalues are exactly the finite zeros; the
+// square pencil of the header is the special case it reduces to when D is invertible.
+
+#include "ambra/lti/poles_zeros.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ambra::lti {
+namespace {
+
+using Complex = std::complex<double>;
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// See realization.cpp: power-of-two balancing sweeps and the 5 % rule of LAPACK dgebal.
+constexpr int kMaxBalancingSweeps = 20;
+constexpr double kBalancingGain = 0.95;
+
+// dc_gain reports a pole at the origin when σ_min(A) of the minimal realization is within this
+// many eps of σ_max(A): the factor HessenbergRealization uses for "s is at a pole", so that
+// dc_gain and the frequency response at ω = 0 agree on what is singular.
+constexpr double kPoleAtOriginFactor = 1e3;
+
+void check_relative_tolerance(double tolerance, const char* function) {
+  if (!(tolerance >= 0.0 && tolerance < 1.0)) {
+    throw std::invalid_argument(std::string(function) + ": tolerance must lie in [0, 1), got " +
+                                std::to_string(tolerance));
+  }
+}
+
+void sort_roots(std::vector<Complex>& roots) {
+  std::sort(roots.begin(), roots.end(), [](const Complex& x, const Complex& y) {
+    return x.real() < y.real() || (x.real() == y.real() && x.imag() < y.imag());
+  });
+}
+
+double power_of_two_ratio(double from, double to) {
+  const long exponent = std::lround(std::log2(to) - std::log2(from));
+  return std::ldexp(1.0, static_cast<int>(std::clamp(exponent, -1000L, 1000L)));
+}
+
+// The system with A balanced and the inputs and outputs scaled, by powers of two (exact): zeros
+// are invariant under state similarity and under nonsingular input and output scaling, while
+// the rank decisions of the reduction need entries of comparable size. As in realization.cpp, B
+// and C stay out of the state balancing so that they cannot undo the balance of A.
+struct System {
+  Eigen::MatrixXd a, b, c, d;
+};
+
+void scale_signals(System& s) {
+  const double a_norm = s.a.norm();
+  const double target = a_norm > 0.0 ? a_norm : 1.0;
+  for (Eigen::Index j = 0; j < s.b.cols(); ++j) {
+    const double norm = std::hypot(s.b.col(j).norm(), s.d.col(j).norm());
+    if (norm > 0.0) {
+      const double f = power_of_two_ratio(norm, target);
+      s.b.col(j) *= f;
+      s.d.col(j) *= f;
+    }
+  }
+  for (Eigen::Index i = 0; i < s.c.rows(); ++i) {
+    const double norm = std::hypot(s.c.row(i).norm(), s.d.row(i).norm());
+    if (norm > 0.0) {
+      const double f = power_of_two_ratio(norm, target);
+      s.c.row(i) *= f;
+      s.d.row(i) *= f;
+    }
+  }
+}
+
+// Diagonal similarity A -> T^-1 A T (B -> T^-1 B, C -> C T) equalizing, state by state, the
+// off-diagonal row and column norms of A.
+void balance_states(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
+  const Eigen::Index n = a.rows();
+  for (int sweep = 0; sweep < kMaxBalancingSweeps; ++sweep) {
+    bool changed = false;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      // Off-diagonal norms summed directly: subtracting a(j, j)² from the full norms would
+      // lose an off-diagonal part far below the diagonal, the very case balancing is for.
+      const double column = std::hypot(a.col(j).head(j).norm(), a.col(j).tail(n - j - 1).norm());
+      const double row = std::hypot(a.row(j).head(j).norm(), a.row(j).tail(n - j - 1).norm());
+      if (!(column > 0.0) || !(row > 0.0)) continue;
+      const long exponent = std::lround(0.5 * (std::log2(row) - std::log2(column)));
+      const double f = std::ldexp(1.0, static_cast<int>(exponent));
+      if (f == 1.0 || column * f + row / f >= kBalancingGain * (column + row)) continue;
+      a.col(j) *= f;
+      c.col(j) *= f;
+      a.row(j) /= f;
+      b.row(j) /= f;
+      changed = true;
+    }
+    if (!changed) break;
+  }
+}
+
+Eigen::Index numerical_rank(const Eigen::VectorXd& singular_values, double threshold) {
+  Eigen::Index rank = 0;
+  while (rank < singular_values.size() && singular_values(rank) > threshold) ++rank;
+  return rank;
+}
+
+// One pass of the reduction: returns a system whose D has full row rank and whose system matrix
+// has, at every s, the rank of the given one less a constant, hence the same finite zeros.
+//
+// With W orthogonal compressing the rows of D, W [C D] = [C1 0; C2 D̄] and D̄ of full row rank.
+// If C1 = 0 its rows are identically zero rows of the system matrix and are dropped. Otherwise
+// a state transformation V (the right singular vectors of C1) gives C1 V = [0 C̃] with C̃ of full
+// column rank τ; the τ rows of C̃ then pin the last τ states, and eliminating them leaves
+//   A' = A11, B' = B1, C' = [A21; C21], D' = [B2; D̄]
+// (blocks of Vᵀ A V, Vᵀ B, C2 V split after n - τ states), with n - τ states.
+System reduce(System s, double threshold) {
+  while (s.c.rows() > 0) {
+    const Eigen::Index n = s.a.rows();
+    const Eigen::Index m = s.b.cols();
+    const Eigen::Index p = s.c.rows();
+    Eigen::MatrixXd u = Eigen::MatrixXd::Identity(p, p);
+    Eigen::Index sigma = 0;
+    if (m > 0) {
+      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(s.d, Eigen::ComputeFullU);
+      sigma = numerical_rank(svd.singularValues(), threshold);
+      u = svd.matrixU();
+    }
+    if (sigma == p) break;
+    const Eigen::MatrixXd c1 = u.rightCols(p - sigma).transpose() * s.c;
+    const Eigen::MatrixXd c2 = u.leftCols(sigma).transpose() * s.c;
+    const Eigen::MatrixXd d_bar = u.leftCols(sigma).transpose() * s.d;
+    Eigen::Index tau = 0;
+    Eigen::MatrixXd v;
+    if (n > 0) {
+      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(c1, Eigen::ComputeFullV);
+      tau = numerical_rank(svd.singularValues(), threshold);
+      v.resize(n, n);
+      v << svd.matrixV().rightCols(n - tau), svd.matrixV().leftCols(tau);
+    }
+    if (tau == 0) {
+      s.c = c2;
+      s.d = d_bar;
+      break;
+    }
+    const Eigen::Index k = n - tau;
+    const Eigen::MatrixXd a_t = v.transpose() * s.a * v;
+    const Eigen::MatrixXd b_t = v.transpose() * s.b;
+    const Eigen::MatrixXd c2_t = c2 * v;
+    System next;
+    next.a = a_t.topLeftCorner(k, k);
+    next.b = b_t.topRows(k);
+    next.c.resize(tau + sigma, k);
+    next.c << a_t.bottomLeftCorner(tau, k), c2_t.leftCols(k);
+    next.d.resize(tau + sigma, m);
+    next.d << b_t.bottomRows(tau), d_bar;
+    s = std::move(next);
+  }
+  return s;
+}
+
+System dual(const System& s) {
+  return System{s.a.transpose(), s.c.transpose(), s.b.transpose(), s.d.transpose()};
+}
+
+}  // namespace
+
+std::vector<Complex> poles(const StateSpace& sys) {
+  if (sys.num_states() == 0) return {};
+  // Eigen's eigensolver does not balance; balancing first keeps the eigenvalues of physically
+  // scaled models (entries over many decades) accurate, as MATLAB's eig does by default.
+  Eigen::MatrixXd a = sys.a(), b = sys.b(), c = sys.c();
+  balance_states(a, b, c);
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(a, /*computeEigenvectors=*/false);
+  if (solver.info() != Eigen::Success) {
+    throw std::runtime_error("poles: the eigenvalue iteration did not converge");
+  }
+  const Eigen::VectorXcd ev = solver.eigenvalues();
+  std::vector<Complex> result(ev.data(), ev.data() + ev.size());
+  sort_roots(result);
+  return result;
+}
+
+std::vector<Complex> poles(const TransferFunction& g) { return poles(to_state_space(g)); }
+
+std::vector<Complex> transmission_zeros(const StateSpace& sys, double tolerance) {
+  check_relative_tolerance(tolerance, "transmission_zeros");
+  if (sys.num_states() == 0) return {};
+  System s{sys.a(), sys.b(), sys.c(), sys.d()};
+  balance_states(s.a, s.b, s.c);
+  scale_signals(s);
+  Eigen::MatrixXd system_matrix(s.a.rows() + s.c.rows(), s.a.cols() + s.b.cols());
+  system_matrix << s.a, s.b, s.c, s.d;
+  const double threshold = tolerance * system_matrix.norm();
+
+  // The first pass leaves D of full row rank; the second, on the dual, makes it also of full
+  // column rank (stacking rows onto an invertible block keeps its rank), hence square and
+  // invertible.
+  const System f = dual(reduce(dual(reduce(s, threshold)), threshold));
+  const Eigen::Index n = f.a.rows();
+  if (n == 0) return {};
+  const Eigen::Index p = f.d.rows();
+
+  // Columns of N span the null space of [C D]; since D is invertible, [I 0] N is invertible and
+  // [A - sI  B] N has the finite zeros as generalized eigenvalues.
+  Eigen::MatrixXd null_space = Eigen::MatrixXd::Identity(n, n);
+  if (p > 0) {
+    Eigen::MatrixXd cd(p, n + p);
+    cd << f.c, f.d;
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(cd.transpose());
+    const Eigen::MatrixXd q = qr.householderQ();
+    null_space = q.rightCols(n);
+  }
+  Eigen::MatrixXd ab(n, n + p);
+  ab << f.a, f.b;
+  const Eigen::MatrixXd a_z = ab * null_space;
+  const Eigen::MatrixXd e_z = null_space.topRows(n);
+
+  Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> qz;
+  qz.setMaxIterations(static_cast<Eigen::Index>(std::max<Eigen::Index>(400, 40 * n)));
+  qz.compute(a_z, e_z, /*computeEigenvectors=*/false);
+  if (qz.info() != Eigen::Success) {
+    throw std::runtime_error("transmission_zeros: the QZ iteration did not converge");
+  }
+  const Eigen::VectorXcd alphas = qz.alphas();
+  const Eigen::VectorXd betas = qz.betas();
+  const double a_norm = a_z.norm();
+  const double e_norm = e_z.norm();
+  std::vector<Complex> zeros;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    // E_z is invertible after the reduction, so an infinite eigenvalue can only come from a
+    // rank decision at the edge of the tolerance; such a pair, |α/β| beyond ‖A_z‖/‖E_z‖ by
+    // the factor 1/tolerance, is no zero the data determine.
+    if (std::abs(betas(k)) * a_norm < tolerance * std::abs(alphas(k)) * e_norm || betas(k) == 0.0) {
+      continue;
+    }
+    zeros.push_back(alphas(k) / betas(k));
+  }
+  sort_roots(zeros);
+  return zeros;
+}
+
+bool is_stable(const StateSpace& sys, double margin) {
+  if (!std::isfinite(margin)) {
+    throw std::invalid_argument("is_stable: margin must be finite, got " + std::to_string(margin));
+  }
+  for (const Complex& p : poles(sys)) {
+    if (!(p.real() < -margin)) return false;
+  }
+  return true;
+}
+
+DcGain dc_gain(const StateSpace& sys) {
+  // Modes that are uncontrollable or unobservable do not appear in G(0), not even at s = 0.
+  const StateSpace minimal = minimal_realization(sys);
+  DcGain result;
+  if (minimal.num_states() == 0) {
+    result.value = minimal.d();
+    return result;
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(minimal.a(),
+                                              Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd& sv = svd.singularValues();
+  if (sv(sv.size() - 1) <= kPoleAtOriginFactor * kEps * sv(0)) {
+    result.status = DcGain::Status::kPoleAtOrigin;
+    return result;
+  }
+  result.value = minimal.d() - minimal.c() * svd.solve(minimal.b());
+  return result;
+}
+
+}  // namespace ambra::lti

@@ -1,0 +1,322 @@
+// Runs the ambra program as a user would and checks exit codes, output and numbers against hand
+// computations.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using Complex = std::complex<double>;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string shell_quote(const std::string& text) {
+  std::string quoted = "'";
+  for (const char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+fs::path scratch_dir() {
+  const fs::path dir = fs::temp_directory_path() / ("ambra_cli_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+CliRun run_cli(const std::vector<std::string>& args) {
+  static int counter = 0;
+  const fs::path dir = scratch_dir();
+  const std::string id = std::to_string(counter++);
+  const fs::path out = dir / ("stdout" + id);
+  const fs::path err = dir / ("stderr" + id);
+  // Built by appending only: `" " + std::string` trips GCC 12's false -Wrestrict at -O3.
+  std::string command = shell_quote(AMBRA_CLI_PATH);
+  for (const auto& arg : args) {
+    command += ' ';
+    command += shell_quote(arg);
+  }
+  command += " > ";
+  command += shell_quote(out.string());
+  command += " 2> ";
+  command += shell_quote(err.string());
+  const int status = std::system(command.c_str());
+  CliRun run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = read_text(out);
+  run.err = read_text(err);
+  return run;
+}
+
+std::string data(const std::string& name) {
+  return std::string(AMBRA_SOURCE_DIR) + "/tests/data/" + name;
+}
+std::string example(const std::string& name) {
+  return std::string(AMBRA_SOURCE_DIR) + "/examples/lti/" + name;
+}
+
+nlohmann::json run_json(std::vector<std::string> args) {
+  args.push_back("--json");
+  const CliRun run = run_cli(args);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  // parse() refuses trailing text, so this also checks that stdout holds exactly one document.
+  return nlohmann::json::parse(run.out);
+}
+
+Complex pole(const nlohmann::json& j) {
+  return {j["real_rad_s"].get<double>(), j["imag_rad_s"].get<double>()};
+}
+
+void expect_one_error_line(const CliRun& run) {
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.out, "");
+  EXPECT_TRUE(run.err.starts_with("ambra: error: ")) << run.err;
+  ASSERT_FALSE(run.err.empty());
+  EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << run.err;
+}
+
+/// "ambra X.Y.Z\n" with X, Y, Z decimal numbers. (By hand: std::regex trips GCC 12's
+/// -Wmaybe-uninitialized under the sanitizer build.)
+bool is_version_line(const std::string& text) {
+  const std::string prefix = "ambra ";
+  if (!text.starts_with(prefix) || !text.ends_with("\n")) return false;
+  const std::string version = text.substr(prefix.size(), text.size() - prefix.size() - 1);
+  int dots = 0;
+  bool digit_before = false;
+  for (const char c : version) {
+    if (c == '.') {
+      if (!digit_before) return false;
+      ++dots;
+      digit_before = false;
+    } else if (c >= '0' && c <= '9') {
+      digit_before = true;
+    } else {
+      return false;
+    }
+  }
+  return dots == 2 && digit_before;
+}
+
+TEST(Cli, VersionPrintsNameAndVersion) {
+  const CliRun run = run_cli({"--version"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_TRUE(is_version_line(run.out)) << run.out;
+  // The JSON names the same version.
+  const auto j = run_json({"lti", data("tf_first_order.toml")});
+  EXPECT_EQ("ambra " + j["ambra_version"].get<std::string>() + "\n", run.out);
+}
+
+TEST(Cli, HelpListsCommandsAndOptions) {
+  CliRun run = run_cli({"--help"});
+  EXPECT_EQ(run.exit_code, 0);
+  for (const char* part : {"Usage", "lti", "--version", "Exit status"}) {
+    EXPECT_NE(run.out.find(part), std::string::npos) << part;
+  }
+  run = run_cli({"lti", "--help"});
+  EXPECT_EQ(run.exit_code, 0);
+  for (const char* part : {"FILE", "--set", "--json", "--out"}) {
+    EXPECT_NE(run.out.find(part), std::string::npos) << part;
+  }
+}
+
+TEST(Cli, BadArgumentsExitTwo) {
+  expect_one_error_line(run_cli({}));
+  expect_one_error_line(run_cli({"lti"}));
+  expect_one_error_line(run_cli({"lti", data("ss_oscillator.toml"), "--no-such-option"}));
+  expect_one_error_line(run_cli({"lti", data("ss_oscillator.toml"), "--set", "no-equals-sign"}));
+  expect_one_error_line(run_cli({"lti", "/nonexistent/ambra/system.toml"}));
+  const CliRun unknown = run_cli({"frobnicate"});
+  expect_one_error_line(unknown);
+  EXPECT_NE(unknown.err.find("unknown command 'frobnicate'"), std::string::npos) << unknown.err;
+}
+
+TEST(Cli, SetMayComeBeforeTheFile) {
+  // Each --set takes exactly one value, so it cannot swallow the positional FILE.
+  const auto j = run_json({"lti", "--set", "state_space.a[1][0]=-9", data("ss_oscillator.toml")});
+  EXPECT_NEAR(j["dc_gain"]["value"][0][0].get<double>(), 4.0 / 9.0, 1e-13);
+}
+
+TEST(Cli, JsonHasTheOscillatorsClosedForms) {
+  // G(s) = 4/(s² + 0.4 s + 4): poles -0.2 ± j√3.96, DC gain 1, peak 1/(2ζ√(1-ζ²)) with ζ = 0.1.
+  const auto j = run_json({"lti", data("ss_oscillator.toml")});
+  EXPECT_EQ(j["system"]["name"], "oscillator");
+  EXPECT_EQ(j["order"], 2);
+  EXPECT_EQ(j["stable"], true);
+  ASSERT_EQ(j["poles"].size(), 2U);
+  // Eigenvalues of a 2×2 to rounding (see LtiAnalysis tests): 1e-12.
+  EXPECT_NEAR(std::abs(pole(j["poles"][1]) - Complex(-0.2, std::sqrt(3.96))), 0.0, 1e-12);
+  EXPECT_NEAR(j["poles"][1]["natural_frequency_rad_s"].get<double>(), 2.0, 1e-12);
+  EXPECT_NEAR(j["poles"][1]["natural_frequency_hz"].get<double>(), 1.0 / std::numbers::pi, 1e-12);
+  EXPECT_NEAR(j["poles"][1]["damping"].get<double>(), 0.1, 1e-12);
+  EXPECT_NEAR(j["dc_gain"]["value"][0][0].get<double>(), 1.0, 1e-13);
+  // Level-set tolerance 1e-10 relative (default HinfNormOptions).
+  EXPECT_NEAR(j["hinf_norm"]["value"].get<double>(), 1.0 / (0.2 * std::sqrt(0.99)), 1e-8);
+  EXPECT_EQ(j["inputs"], nlohmann::json::array({"force"}));
+}
+
+TEST(Cli, SetOverridesChangeTheAnswerAsPredicted) {
+  // a21 = -9: s² + 0.4 s + 9, so poles -0.2 ± j√8.96 and G(0) = 4/9.
+  auto j = run_json({"lti", data("ss_oscillator.toml"), "--set", "state_space.a[1][0]=-9"});
+  EXPECT_NEAR(std::abs(pole(j["poles"][1]) - Complex(-0.2, std::sqrt(8.96))), 0.0, 1e-12);
+  EXPECT_NEAR(j["dc_gain"]["value"][0][0].get<double>(), 4.0 / 9.0, 1e-13);
+  EXPECT_EQ(j["system"]["overrides"], nlohmann::json::array({"state_space.a[1][0]=-9"}));
+  // 2/(s + 3) → 3.5/(s + 5): pole -5, G(0) = 0.7. The integer array [2] accepts floats.
+  j = run_json({"lti", data("tf_first_order.toml"), "--set", "transfer_function.denominator=[1, 5]",
+                "--set", "transfer_function.numerator=[3.5]"});
+  ASSERT_EQ(j["poles"].size(), 1U);
+  EXPECT_NEAR(j["poles"][0]["real_rad_s"].get<double>(), -5.0, 1e-12);
+  EXPECT_NEAR(j["dc_gain"]["value"][0][0].get<double>(), 0.7, 1e-13);
+}
+
+TEST(Cli, SetOnAMimoChannelMovesTheTransmissionZeros) {
+  // With G12 = (2s + 1)/(s + 3), det G ∝ (s + 3) - (2s + 1)(s + 1) = -2(s² + s - 1): zeros
+  // (-1 ± √5)/2. Generalized eigenvalues of a 5×5 pencil: 1e-8 covers the QZ rounding.
+  const auto j = run_json({"lti", example("rosenbrock_2x2.toml"), "--set",
+                           "transfer_function.channel[1].numerator=[2.0, 1.0]"});
+  ASSERT_EQ(j["transmission_zeros"].size(), 2U);
+  EXPECT_NEAR(j["transmission_zeros"][0]["real_rad_s"].get<double>(), (-1 - std::sqrt(5.0)) / 2,
+              1e-8);
+  EXPECT_NEAR(j["transmission_zeros"][1]["real_rad_s"].get<double>(), (-1 + std::sqrt(5.0)) / 2,
+              1e-8);
+}
+
+TEST(Cli, RosenbrockExample) {
+  const auto j = run_json({"lti", example("rosenbrock_2x2.toml")});
+  EXPECT_EQ(j["order"], 3);
+  ASSERT_EQ(j["transmission_zeros"].size(), 1U);
+  EXPECT_NEAR(j["transmission_zeros"][0]["real_rad_s"].get<double>(), 1.0, 1e-8);
+  EXPECT_NEAR(j["dc_gain"]["value"][0][1].get<double>(), 2.0 / 3.0, 1e-12);
+  EXPECT_EQ(j["loop"]["status"], "not_siso");
+}
+
+// Parameters of the MBC500 examples (see the comments in examples/lti/mbc500_pd_loop.toml).
+constexpr double kKx = 87456.0;            // 1/s²
+constexpr double kCoupling = 1250.0;       // I0/G0 [A/m]
+constexpr double kRoverL = 2.2 / 3.68e-3;  // 1/s
+constexpr double kBoverL = kKx / kCoupling / 3.68e-3;
+constexpr double kGain = 4200.0, kLead = 4e-3, kLag = 2e-4;
+
+TEST(Cli, MbcPlantExampleHasThePapersUnstablePole) {
+  const auto j = run_json({"lti", example("mbc500_position_plant.toml")});
+  EXPECT_EQ(j["stable"], false);
+  EXPECT_EQ(j["hinf_norm"]["status"], "unstable");
+  EXPECT_EQ(j["hinf_norm"]["value"], "inf");
+  const auto& poles = j["poles"];
+  ASSERT_EQ(poles.size(), 3U);
+  const double p0 = poles[2]["real_rad_s"].get<double>();
+  // Paper 003: p0 = 248.55 rad/s, printed to 5 significant figures (±0.005).
+  EXPECT_NEAR(p0, 248.55, 0.01);
+  // p0 is a root of s³ + (R/L) s² - (R/L) kx; the file's 12-digit coefficients allow 1e-9.
+  const double residual = p0 * p0 * p0 + kRoverL * p0 * p0 - kRoverL * kKx;
+  EXPECT_LT(std::abs(residual), 1e-9 * kRoverL * kKx);
+  // G(0) = -(kI/L)/((R/L) kx) = -1/(R·I0/G0) = -1/2750 m/V.
+  EXPECT_NEAR(j["dc_gain"]["value"][0][0].get<double>(), -1.0 / 2750.0, 1e-9 / 2750.0);
+}
+
+TEST(Cli, MbcLoopExampleIsClosedLoopStable) {
+  const auto j = run_json({"lti", example("mbc500_pd_loop.toml")});
+  EXPECT_EQ(j["stable"], false);  // the loop contains the unstable plant
+  ASSERT_EQ(j["loop"]["status"], "ok");
+  EXPECT_EQ(j["loop"]["closed_loop_stable"], true);
+  // L(0) = P(0) C(0) = -K/(R·I0/G0).
+  EXPECT_NEAR(j["dc_gain"]["value"][0][0].get<double>(), -kGain / (2.2 * kCoupling), 1e-9);
+  // Closed loop: (s³ + (R/L)s² - (R/L)kx)(τs + 1) + (kI/L) K (Td s + 1) = 0, coefficients below
+  // in descending powers. Each reported pole must be a root to within 1e-8 of the evaluation
+  // scale Σ|q_k||λ|^k (the file's 12-digit entries perturb the coefficients by ~1e-12).
+  const double a0 = -kRoverL * kKx;
+  const std::vector<double> q = {kLag, 1 + kRoverL * kLag, kRoverL,
+                                 a0 * kLag + kBoverL * kGain * kLead, a0 + kBoverL * kGain};
+  const auto& poles = j["loop"]["closed_loop_poles"];
+  ASSERT_EQ(poles.size(), 4U);
+  for (const auto& p : poles) {
+    const Complex s = pole(p);
+    EXPECT_LT(s.real(), 0.0);
+    Complex value = 0.0;
+    double scale = 0.0;
+    for (const double c : q) {
+      value = value * s + c;
+      scale = scale * std::abs(s) + std::abs(c);
+    }
+    EXPECT_LT(std::abs(value), 1e-8 * scale) << s;
+  }
+  // Two gain margins: the DC crossing at 1/|L(0)| (the loop needs at least that much gain)
+  // and an upper one at high frequency.
+  ASSERT_EQ(j["loop"]["gain_margins"].size(), 2U);
+  EXPECT_NEAR(j["loop"]["gain_margins"][0]["gain"].get<double>(), 2.2 * kCoupling / kGain, 1e-9);
+}
+
+TEST(Cli, BadFileGivesOneLocatedLine) {
+  const std::string file = data("bad_dimension_mismatch.toml");
+  const CliRun run = run_cli({"lti", file});
+  expect_one_error_line(run);
+  EXPECT_EQ(run.err, "ambra: error: " + file +
+                         ":7: state_space.b = [[0], [4], [1]]: must have 2 rows (as many as a "
+                         "has), but has 3\n");
+}
+
+TEST(Cli, BadOverrideGivesOneLocatedLine) {
+  const CliRun run =
+      run_cli({"lti", data("ss_oscillator.toml"), "--set", "state_space.aa=[[1.0]]"});
+  expect_one_error_line(run);
+  EXPECT_NE(run.err.find("ss_oscillator.toml:7: state_space.aa = [[1.0]] (--set): no such key"),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("did you mean 'state_space.a'?"), std::string::npos) << run.err;
+}
+
+TEST(Cli, SummaryIsReadable) {
+  const CliRun run = run_cli({"lti", data("ss_oscillator.toml")});
+  EXPECT_EQ(run.exit_code, 0);
+  for (const char* part : {"oscillator", "real [rad/s]", "fn [Hz]", "damping [-]", "-0.2",
+                           "1.98997", "Loop margins", "phase [deg]"}) {
+    EXPECT_NE(run.out.find(part), std::string::npos) << part << "\n" << run.out;
+  }
+}
+
+TEST(Cli, OutWritesSummaryAndJson) {
+  const fs::path dir = scratch_dir() / "results" / "nested";
+  fs::remove_all(dir);
+  const CliRun run = run_cli({"lti", data("ss_oscillator.toml"), "--out", dir.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(read_text(dir / "summary.txt"), run.out);
+  const auto from_file = nlohmann::json::parse(read_text(dir / "lti.json"));
+  EXPECT_EQ(from_file, run_json({"lti", data("ss_oscillator.toml")}));
+  // Nothing but the two results: no temporary files left behind.
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"lti.json", "summary.txt"}));
+}
+
+TEST(Cli, UnwritableOutIsABadInput) {
+  const fs::path blocker = scratch_dir() / "a_file";
+  std::ofstream(blocker) << "not a folder";
+  const CliRun run =
+      run_cli({"lti", data("ss_oscillator.toml"), "--out", (blocker / "sub").string()});
+  expect_one_error_line(run);
+}
+
+}  // namespace
