@@ -26,7 +26,7 @@ add_library(ambra_warnings INTERFACE)
 target_compile_options(ambra_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                 -Wno-sign-conversion -Werror)
 if(AMBRA_SANITIZE)
-  target_compile_options(ambra_warnings INTERFACE -fsanitize=address,undefined
+  target_compile_options(ambra_warnings INTERFACE -O1 -fsanitize=address,undefined
                                                   -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(ambra_warnings INTERFACE -fsanitize=address,undefined)
 endif()

@@ -34,4 +34,7 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 /// exit status.
 std::function<int()> add_lti_command(CLI::App& app);
 
+/// Adds the `limits` subcommand (paper 003's achievable-robustness limits of a 1-DOF bearing).
+std::function<int()> add_limits_command(CLI::App& app);
+
 }  // namespace ambra::cli

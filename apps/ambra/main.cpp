@@ -28,6 +28,7 @@ int run(int argc, char** argv) {
       "`ambra: error: ...` on stderr), 1 for an internal error.\n"
       "Machine-file format: docs/machine-files.md.");
   const auto run_lti = ambra::cli::add_lti_command(app);
+  const auto run_limits = ambra::cli::add_limits_command(app);
 
   try {
     app.parse(argc, argv);
@@ -54,6 +55,7 @@ int run(int argc, char** argv) {
     return ambra::cli::kExitBadInput;
   }
   if (app.got_subcommand("lti")) return run_lti();
+  if (app.got_subcommand("limits")) return run_limits();
   ambra::cli::report_error("no command given (see ambra --help)");
   return ambra::cli::kExitBadInput;
 }

@@ -269,14 +269,18 @@ DcGain dc_gain(const StateSpace& sys) {
     result.value = minimal.d();
     return result;
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(minimal.a(),
-                                              Eigen::ComputeThinU | Eigen::ComputeThinV);
+  // The singular value test needs A balanced: states in very different units make A look
+  // ill-conditioned (σ_min/σ_max ~ 1e-18 for a 2×2 with off-diagonals 1e9 and 1e-9) without any
+  // pole near the origin.
+  Eigen::MatrixXd a = minimal.a(), b = minimal.b(), c = minimal.c();
+  balance_states(a, b, c);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd& sv = svd.singularValues();
   if (sv(sv.size() - 1) <= kPoleAtOriginFactor * kEps * sv(0)) {
     result.status = DcGain::Status::kPoleAtOrigin;
     return result;
   }
-  result.value = minimal.d() - minimal.c() * svd.solve(minimal.b());
+  result.value = minimal.d() - c * svd.solve(b);
   return result;
 }
 

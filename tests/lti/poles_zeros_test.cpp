@@ -241,6 +241,24 @@ TEST(PolesZeros, ZerosDoNotDependOnTheUnitsOfStatesInputsAndOutputs) {
   expect_roots(transmission_zeros(StateSpace(a, b, c, MatrixXd::Zero(1, 1))), {{1, 0}, {-3, 0}});
 }
 
+TEST(PolesZeros, StatesInVeryDifferentUnits) {
+  // A = [-1 1; -2 -3], B = [0; 1], C = [1 1]: adj(sI - A) B = [1; s + 1], so
+  // G = (s + 2)/(s² + 4s + 5): poles -2 ± j, zero -2, G(0) = 2/5. Here in the coordinates T x,
+  // T = diag(1e6, 1e-3), where A has off-diagonal entries 1e9 and -2e-9 and looks singular to
+  // working precision (σ_min/σ_max ~ 5e-18) unless it is balanced.
+  MatrixXd a(2, 2), b(2, 1), c(1, 2);
+  a << -1, 1e9, -2e-9, -3;
+  b << 0, 1e-3;
+  c << 1e-6, 1e3;
+  const StateSpace sys(a, b, c, MatrixXd::Zero(1, 1));
+  expect_roots(poles(sys), {{-2, 1}, {-2, -1}});
+  expect_roots(transmission_zeros(sys), {{-2, 0}});
+  const DcGain g0 = dc_gain(sys);
+  ASSERT_EQ(g0.status, DcGain::Status::kOk);
+  // A 2×2 solve of the balanced matrix (condition ~5): a few eps.
+  EXPECT_NEAR(g0.value(0, 0), 0.4, 1e-14);
+}
+
 TEST(PolesZeros, RejectsBadTolerances) {
   const StateSpace sys = gilbert_example();
   EXPECT_THROW(transmission_zeros(sys, -1e-10), std::invalid_argument);

@@ -1,0 +1,103 @@
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ambra/analysis/limits.hpp"
+#include "ambra/io/input_error.hpp"
+#include "ambra/io/levitation_bearing_file.hpp"
+#include "ambra/io/limits_report.hpp"
+#include "ambra/io/overrides.hpp"
+#include "commands.hpp"
+
+namespace ambra::cli {
+
+namespace {
+
+struct LimitsArguments {
+  std::string file;
+  std::vector<std::string> assignments;
+  std::optional<double> bandwidth_rad_s;
+  std::optional<double> level;
+  std::optional<int> relative_degree;
+  bool json = false;
+  std::string out_dir;
+};
+
+int run_limits(const LimitsArguments& args) {
+  try {
+    const std::vector<io::Override> overrides = io::parse_overrides(args.assignments);
+    io::LevitationBearingFile machine = io::read_levitation_bearing_file(args.file, overrides);
+    if (args.bandwidth_rad_s || args.level || args.relative_degree) {
+      if (!args.bandwidth_rad_s)
+        throw UsageError("--rho and --k need --wc (the bandwidth in rad/s)");
+      if (args.relative_degree && *args.relative_degree < 2) {
+        throw UsageError("--k " + std::to_string(*args.relative_degree) +
+                         ": Theorem 3 needs a relative degree k >= 2 (its roll-off integral "
+                         "diverges otherwise); every position-sensed loop has k >= 3");
+      }
+      machine.limits.constraint = analysis::HighFrequencyConstraint{
+          *args.bandwidth_rad_s, args.level.value_or(1.0), args.relative_degree.value_or(2)};
+    }
+    analysis::LimitsResult result;
+    try {
+      result = analysis::analyze_limits(machine.name, machine.bearing, machine.limits);
+    } catch (const std::invalid_argument& error) {
+      // Only the command-line constraint can still be invalid here: the file was validated.
+      throw UsageError(std::string("--wc/--rho/--k: ") + error.what());
+    }
+    nlohmann::json json = analysis::to_json(result);
+    json["ambra_version"] = AMBRA_VERSION;
+    json["source"] = machine.source;
+    const std::string json_text = json.dump(2) + "\n";
+    const std::string summary = io::format_limits_summary(result);
+    if (!args.out_dir.empty()) {
+      const std::filesystem::path dir = prepare_output_folder(args.out_dir);
+      write_file_atomically(dir / "summary.txt", summary);
+      write_file_atomically(dir / "limits.json", json_text);
+      for (const io::ReportFile& f : io::render_limits_figures(result)) {
+        write_file_atomically(dir / f.name, f.content);
+      }
+    }
+    std::cout << (args.json ? json_text : summary) << std::flush;
+    return kExitOk;
+  } catch (const io::InputError& error) {
+    report_error(error.what());
+  } catch (const UsageError& error) {
+    report_error(error.what());
+  }
+  return kExitBadInput;
+}
+
+}  // namespace
+
+std::function<int()> add_limits_command(CLI::App& app) {
+  auto args = std::make_shared<LimitsArguments>();
+  CLI::App* command = app.add_subcommand(
+      "limits",
+      "Controller-independent robustness limits of a 1-DOF levitation bearing, position-sensed "
+      "and self-sensing (paper 003): p0, z0, lower bounds on ||S|| and ||T||, Theorems 3-6, "
+      "parameter sweeps and the best and worst case over a tolerance box.");
+  command->add_option("FILE", args->file, "Bearing file (TOML), e.g. examples/mbc500.toml")
+      ->required();
+  command
+      ->add_option("--set", args->assignments,
+                   "Override a value of the file: path=value, e.g. --set bearing.R=3.3 "
+                   "(repeatable)")
+      ->type_name("PATH=VALUE");
+  command
+      ->add_option("--wc", args->bandwidth_rad_s,
+                   "Closed-loop bandwidth wc of Constraint 1 [rad/s]: adds Theorems 3-6")
+      ->type_name("RAD_S");
+  command->add_option("--rho", args->level, "Roll-off level rho in (0, 1] (default 1)");
+  command->add_option("--k", args->relative_degree, "Relative degree k of L (default 2)");
+  command->add_flag("--json", args->json, "Print one JSON document instead of the summary");
+  command
+      ->add_option("--out", args->out_dir,
+                   "Also write summary.txt, limits.json, the figures (SVG) and CSV data into DIR")
+      ->type_name("DIR");
+  return [args] { return run_limits(*args); };
+}
+
+}  // namespace ambra::cli
