@@ -5,6 +5,8 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace ambra::cli {
 
@@ -29,6 +31,23 @@ std::filesystem::path prepare_output_folder(const std::string& dir);
 /// Writes `text` to `path` through a temporary file in the same folder and a rename, so that a
 /// reader never sees a half-written file. Throws UsageError.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+
+/// Runs a subcommand's body: an io::InputError or UsageError becomes one `ambra: error: ...`
+/// line on stderr and exit status kExitBadInput; anything else propagates (exit 1 in main).
+int run_reporting_input_errors(const std::function<int()>& body);
+
+/// What a subcommand produced: the human summary, the JSON document and further report files.
+struct CommandOutput {
+  std::string summary;
+  std::string json_text;
+  std::vector<std::pair<std::string, std::string>> files;  ///< name in --out DIR, content
+};
+
+/// Writes summary.txt, `json_name` and the files into `out_dir` (when not empty), then prints the
+/// JSON (`json` true) or the summary. Files go first, so that when they cannot be written nothing
+/// is printed as if all went well. Returns kExitOk; throws UsageError.
+int deliver(const CommandOutput& output, const std::string& out_dir, const std::string& json_name,
+            bool json);
 
 /// Adds the `lti` subcommand to `app`; the returned function runs it after parsing and gives the
 /// exit status.

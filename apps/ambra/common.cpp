@@ -5,6 +5,7 @@
 #include <iostream>
 #include <system_error>
 
+#include "ambra/io/input_error.hpp"
 #include "commands.hpp"
 
 namespace ambra::cli {
@@ -48,6 +49,29 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
     std::filesystem::remove(temporary, ignored);
     throw UsageError("cannot write " + path.string() + ": " + error.message());
   }
+}
+
+int run_reporting_input_errors(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const io::InputError& error) {
+    report_error(error.what());
+  } catch (const UsageError& error) {
+    report_error(error.what());
+  }
+  return kExitBadInput;
+}
+
+int deliver(const CommandOutput& output, const std::string& out_dir, const std::string& json_name,
+            bool json) {
+  if (!out_dir.empty()) {
+    const std::filesystem::path dir = prepare_output_folder(out_dir);
+    write_file_atomically(dir / "summary.txt", output.summary);
+    write_file_atomically(dir / json_name, output.json_text);
+    for (const auto& [name, content] : output.files) write_file_atomically(dir / name, content);
+  }
+  std::cout << (json ? output.json_text : output.summary) << std::flush;
+  return kExitOk;
 }
 
 }  // namespace ambra::cli

@@ -26,7 +26,7 @@ struct LimitsArguments {
 };
 
 int run_limits(const LimitsArguments& args) {
-  try {
+  return run_reporting_input_errors([&] {
     const std::vector<io::Override> overrides = io::parse_overrides(args.assignments);
     io::LevitationBearingFile machine = io::read_levitation_bearing_file(args.file, overrides);
     if (args.bandwidth_rad_s || args.level || args.relative_degree) {
@@ -50,24 +50,12 @@ int run_limits(const LimitsArguments& args) {
     nlohmann::json json = analysis::to_json(result);
     json["ambra_version"] = AMBRA_VERSION;
     json["source"] = machine.source;
-    const std::string json_text = json.dump(2) + "\n";
-    const std::string summary = io::format_limits_summary(result);
-    if (!args.out_dir.empty()) {
-      const std::filesystem::path dir = prepare_output_folder(args.out_dir);
-      write_file_atomically(dir / "summary.txt", summary);
-      write_file_atomically(dir / "limits.json", json_text);
-      for (const io::ReportFile& f : io::render_limits_figures(result)) {
-        write_file_atomically(dir / f.name, f.content);
-      }
+    CommandOutput output{io::format_limits_summary(result), json.dump(2) + "\n", {}};
+    for (io::ReportFile& f : io::render_limits_figures(result)) {
+      output.files.emplace_back(std::move(f.name), std::move(f.content));
     }
-    std::cout << (args.json ? json_text : summary) << std::flush;
-    return kExitOk;
-  } catch (const io::InputError& error) {
-    report_error(error.what());
-  } catch (const UsageError& error) {
-    report_error(error.what());
-  }
-  return kExitBadInput;
+    return deliver(output, args.out_dir, "limits.json", args.json);
+  });
 }
 
 }  // namespace

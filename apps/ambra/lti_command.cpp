@@ -21,28 +21,15 @@ struct LtiArguments {
 };
 
 int run_lti(const LtiArguments& args) {
-  try {
+  return run_reporting_input_errors([&] {
     const std::vector<io::Override> overrides = io::parse_overrides(args.assignments);
     const io::LtiModel model = io::read_lti_file(args.file, overrides);
     const analysis::LtiAnalysis result = analysis::analyze_lti(model);
     nlohmann::json json = analysis::to_json(result);
     json["ambra_version"] = AMBRA_VERSION;
-    const std::string json_text = json.dump(2) + "\n";
-    const std::string summary = analysis::format_summary(result);
-    // Files first: if they cannot be written, nothing is printed as if all went well.
-    if (!args.out_dir.empty()) {
-      const std::filesystem::path dir = prepare_output_folder(args.out_dir);
-      write_file_atomically(dir / "summary.txt", summary);
-      write_file_atomically(dir / "lti.json", json_text);
-    }
-    std::cout << (args.json ? json_text : summary) << std::flush;
-    return kExitOk;
-  } catch (const io::InputError& error) {
-    report_error(error.what());
-  } catch (const UsageError& error) {
-    report_error(error.what());
-  }
-  return kExitBadInput;
+    return deliver({analysis::format_summary(result), json.dump(2) + "\n", {}}, args.out_dir,
+                   "lti.json", args.json);
+  });
 }
 
 }  // namespace

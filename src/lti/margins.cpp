@@ -217,12 +217,14 @@ double wrap_degrees(double deg) {
 void set_disk_margin(double alpha, StabilityMargins* m) {
   m->disk_margin = alpha;
   if (std::isinf(alpha)) {
-    m->disk_gain_lower = -1.0;
+    m->disk_gain_lower = 0.0;
     m->disk_gain_upper = kInf;
     m->disk_phase_deg = 180.0;
     return;
   }
-  m->disk_gain_lower = (2.0 - alpha) / (2.0 + alpha);
+  // For α ≥ 2 the disk reaches gain 0: every gain reduction is tolerated, reported as 0 (the
+  // formula's negative value would read as a sign reversal, which the disk does not cover).
+  m->disk_gain_lower = std::max(0.0, (2.0 - alpha) / (2.0 + alpha));
   m->disk_gain_upper = alpha >= 2.0 ? kInf : (2.0 + alpha) / (2.0 - alpha);
   m->disk_phase_deg = 2.0 * std::atan(alpha / 2.0) * 180.0 / std::numbers::pi;
 }

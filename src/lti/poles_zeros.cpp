@@ -23,15 +23,13 @@
 #include <string>
 #include <vector>
 
+#include "lti/balancing.hpp"
+
 namespace ambra::lti {
 namespace {
 
 using Complex = std::complex<double>;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-// See realization.cpp: power-of-two balancing sweeps and the 5 % rule of LAPACK dgebal.
-constexpr int kMaxBalancingSweeps = 20;
-constexpr double kBalancingGain = 0.95;
 
 // dc_gain reports a pole at the origin when σ_min(A) of the minimal realization is within this
 // many eps of σ_max(A): the factor HessenbergRealization uses for "s is at a pole", so that
@@ -82,31 +80,6 @@ void scale_signals(System& s) {
       s.c.row(i) *= f;
       s.d.row(i) *= f;
     }
-  }
-}
-
-// Diagonal similarity A -> T^-1 A T (B -> T^-1 B, C -> C T) equalizing, state by state, the
-// off-diagonal row and column norms of A.
-void balance_states(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
-  const Eigen::Index n = a.rows();
-  for (int sweep = 0; sweep < kMaxBalancingSweeps; ++sweep) {
-    bool changed = false;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      // Off-diagonal norms summed directly: subtracting a(j, j)² from the full norms would
-      // lose an off-diagonal part far below the diagonal, the very case balancing is for.
-      const double column = std::hypot(a.col(j).head(j).norm(), a.col(j).tail(n - j - 1).norm());
-      const double row = std::hypot(a.row(j).head(j).norm(), a.row(j).tail(n - j - 1).norm());
-      if (!(column > 0.0) || !(row > 0.0)) continue;
-      const long exponent = std::lround(0.5 * (std::log2(row) - std::log2(column)));
-      const double f = std::ldexp(1.0, static_cast<int>(exponent));
-      if (f == 1.0 || column * f + row / f >= kBalancingGain * (column + row)) continue;
-      a.col(j) *= f;
-      c.col(j) *= f;
-      a.row(j) /= f;
-      b.row(j) /= f;
-      changed = true;
-    }
-    if (!changed) break;
   }
 }
 
@@ -181,7 +154,7 @@ std::vector<Complex> poles(const StateSpace& sys) {
   // Eigen's eigensolver does not balance; balancing first keeps the eigenvalues of physically
   // scaled models (entries over many decades) accurate, as MATLAB's eig does by default.
   Eigen::MatrixXd a = sys.a(), b = sys.b(), c = sys.c();
-  balance_states(a, b, c);
+  internal::balance_states(a, b, c);
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(a, /*computeEigenvectors=*/false);
   if (solver.info() != Eigen::Success) {
     throw std::runtime_error("poles: the eigenvalue iteration did not converge");
@@ -198,7 +171,7 @@ std::vector<Complex> transmission_zeros(const StateSpace& sys, double tolerance)
   check_relative_tolerance(tolerance, "transmission_zeros");
   if (sys.num_states() == 0) return {};
   System s{sys.a(), sys.b(), sys.c(), sys.d()};
-  balance_states(s.a, s.b, s.c);
+  internal::balance_states(s.a, s.b, s.c);
   scale_signals(s);
   Eigen::MatrixXd system_matrix(s.a.rows() + s.c.rows(), s.a.cols() + s.b.cols());
   system_matrix << s.a, s.b, s.c, s.d;
@@ -273,7 +246,7 @@ DcGain dc_gain(const StateSpace& sys) {
   // ill-conditioned (σ_min/σ_max ~ 1e-18 for a 2×2 with off-diagonals 1e9 and 1e-9) without any
   // pole near the origin.
   Eigen::MatrixXd a = minimal.a(), b = minimal.b(), c = minimal.c();
-  balance_states(a, b, c);
+  internal::balance_states(a, b, c);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd& sv = svd.singularValues();
   if (sv(sv.size() - 1) <= kPoleAtOriginFactor * kEps * sv(0)) {

@@ -23,19 +23,13 @@
 #include "ambra/lti/polynomial.hpp"
 #include "ambra/lti/state_space.hpp"
 #include "ambra/lti/transfer_function.hpp"
+#include "lti/balancing.hpp"
 
 namespace ambra::lti {
 namespace {
 
 using Complex = std::complex<double>;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-// Balancing stops after this many sweeps even if a scaling still changes: dgebal converges in
-// a handful for the systems met here, and the cap only bounds the cost of a pathological cycle.
-constexpr int kMaxBalancingSweeps = 20;
-// A state is rescaled only when that shrinks its row plus column norm by 5 % (dgebal's rule),
-// which keeps the sweeps from oscillating between two equally good scalings.
-constexpr double kBalancingGain = 0.95;
 
 // Two denominator roots of one column are taken as the same pole when they agree to this
 // relative accuracy. Simple roots of different polynomials agree to ~1e-13 (eps times a modest
@@ -96,35 +90,9 @@ void scale_signals(const Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd
   }
 }
 
-// Diagonal similarity A -> T^-1 A T, B -> T^-1 B, C -> C T equalizing, state by state, the
-// off-diagonal column and row norms of A.
-void balance_states(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
-  const Eigen::Index n = a.rows();
-  for (int sweep = 0; sweep < kMaxBalancingSweeps; ++sweep) {
-    bool changed = false;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      // Off-diagonal norms summed directly: subtracting a(j, j)² from the full norms would
-      // lose an off-diagonal part far below the diagonal, the very case balancing is for.
-      const double column = std::hypot(a.col(j).head(j).norm(), a.col(j).tail(n - j - 1).norm());
-      const double row = std::hypot(a.row(j).head(j).norm(), a.row(j).tail(n - j - 1).norm());
-      if (!(column > 0.0) || !(row > 0.0)) continue;
-      // The power of two nearest to sqrt(row/column) equalizes the two after scaling.
-      const long exponent = std::lround(0.5 * (std::log2(row) - std::log2(column)));
-      const double f = std::ldexp(1.0, static_cast<int>(exponent));
-      if (f == 1.0 || column * f + row / f >= kBalancingGain * (column + row)) continue;
-      a.col(j) *= f;
-      c.col(j) *= f;
-      a.row(j) /= f;
-      b.row(j) /= f;
-      changed = true;
-    }
-    if (!changed) break;
-  }
-}
-
 SignalScaling balance(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
   SignalScaling scaling{Eigen::VectorXd::Ones(b.cols()), Eigen::VectorXd::Ones(c.rows())};
-  balance_states(a, b, c);
+  internal::balance_states(a, b, c);
   scale_signals(a, b, c, scaling);
   return scaling;
 }
@@ -481,7 +449,7 @@ StateSpace to_state_space(const TransferFunction& g, double tolerance) {
   // Companion matrices span many decades (the coefficients grow like |root|^k); the realization
   // is returned balanced even when the staircase removes nothing, since every later use of it
   // (eigenvalues, frequency responses) would otherwise inherit that spread.
-  balance_states(a, b, c);
+  internal::balance_states(a, b, c);
   const StateSpace companion(std::move(a), std::move(b), std::move(c), std::move(d),
                              g.input_names(), g.output_names());
   return minimal_realization(companion, tolerance);
@@ -500,7 +468,7 @@ RationalFunction channel_transfer_function(const StateSpace& channel,
   if (n == 0) return static_gain;
   // Eigen's eigensolver does not balance; a diagonal similarity leaves the channel unchanged.
   Eigen::MatrixXd a = channel.a(), b_matrix = channel.b(), c_matrix = channel.c();
-  balance_states(a, b_matrix, c_matrix);
+  internal::balance_states(a, b_matrix, c_matrix);
   const Eigen::VectorXd b = b_matrix.col(0);
   const Eigen::RowVectorXd c = c_matrix.row(0);
   const double b_norm = b.norm();

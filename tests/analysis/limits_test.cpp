@@ -5,21 +5,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "support/mbc500.hpp"
+
 namespace ambra::analysis {
 namespace {
 
 using models::LevitationBearingParameters;
 
-LevitationBearingParameters mbc500() {
-  LevitationBearingParameters p;
-  p.turns = 220;
-  p.gap_area_m2 = 4.84e-5;
-  p.mass_kg = 0.1315;
-  p.nominal_gap_m = 4.0e-4;
-  p.resistance_ohm = 2.2;
-  p.bias_current_a = 0.5;
-  return p;
-}
+using testing::mbc500;
 
 // B_CM from the dimensionless form of docs/limits.md, independent of the state-space model:
 // with σ = p0/z0 and ε = z0/(R/L), s³ + (R/L)s² - (R/L)z0² = 0 becomes εσ³ + σ² - 1 = 0, and

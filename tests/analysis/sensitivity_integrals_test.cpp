@@ -10,6 +10,7 @@
 #include "ambra/lti/interconnect.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/models/levitation_bearing.hpp"
+#include "support/mbc500.hpp"
 #include "support/observer_controller.hpp"
 
 namespace ambra::analysis {
@@ -17,16 +18,7 @@ namespace {
 
 using Complex = std::complex<double>;
 
-models::LevitationBearingParameters mbc500() {
-  models::LevitationBearingParameters p;
-  p.turns = 220;
-  p.gap_area_m2 = 4.84e-5;
-  p.mass_kg = 0.1315;
-  p.nominal_gap_m = 4.0e-4;
-  p.resistance_ohm = 2.2;
-  p.bias_current_a = 0.5;
-  return p;
-}
+using testing::mbc500;
 
 struct Loop {
   lti::StateSpace l;

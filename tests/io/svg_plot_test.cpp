@@ -3,10 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
+#include <string>
 
 namespace ambra::io {
 namespace {
+
+int occurrences(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1)) ++n;
+  return n;
+}
 
 TEST(IoSvgPlot, DrawsEverySeriesWithLegendAndDecadeTicks) {
   PlotOptions o;
@@ -20,13 +26,8 @@ TEST(IoSvgPlot, DrawsEverySeriesWithLegendAndDecadeTicks) {
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
   EXPECT_NE(svg.find("B &lt;&amp;&gt; test"), std::string::npos);  // escaped title
   // One path per series and one circle per point of the marked series.
-  const std::regex path("<path d=");
-  EXPECT_EQ(
-      std::distance(std::sregex_iterator(svg.begin(), svg.end(), path), std::sregex_iterator()), 2);
-  const std::regex circle("<circle ");
-  EXPECT_EQ(
-      std::distance(std::sregex_iterator(svg.begin(), svg.end(), circle), std::sregex_iterator()),
-      2);
+  EXPECT_EQ(occurrences(svg, "<path d="), 2);
+  EXPECT_EQ(occurrences(svg, "<circle "), 2);
   // Log axis from 1 to 100: the 1-2-5 ticks 1, 2, 5, 10, 20, 50, 100 are labelled.
   for (const char* tick : {">1<", ">2<", ">5<", ">10<", ">20<", ">50<", ">100<"}) {
     EXPECT_NE(svg.find(tick), std::string::npos) << tick;

@@ -121,7 +121,7 @@ double disk_peak(const TestLoop& l, double w_lo, double w_hi) {
 void expect_disk_consistent(const StabilityMargins& m) {
   // Definitions of the header given α.
   const double a = m.disk_margin;
-  EXPECT_NEAR(m.disk_gain_lower, (2.0 - a) / (2.0 + a), 1e-15);
+  EXPECT_NEAR(m.disk_gain_lower, std::max(0.0, (2.0 - a) / (2.0 + a)), 1e-15);
   if (a < 2.0) {
     EXPECT_NEAR(m.disk_gain_upper, (2.0 + a) / (2.0 - a), 1e-12 * m.disk_gain_upper);
   }

@@ -7,23 +7,14 @@
 
 #include "ambra/lti/poles_zeros.hpp"
 #include "support/direct_response.hpp"
+#include "support/mbc500.hpp"
 
 namespace ambra::models {
 namespace {
 
 using Complex = std::complex<double>;
 
-// Table 2 of paper 003.
-LevitationBearingParameters mbc500() {
-  LevitationBearingParameters p;
-  p.turns = 220;
-  p.gap_area_m2 = 4.84e-5;
-  p.mass_kg = 0.1315;
-  p.nominal_gap_m = 4.0e-4;
-  p.resistance_ohm = 2.2;
-  p.bias_current_a = 0.5;
-  return p;
-}
+using testing::mbc500;
 
 // The real root of s³ + a s² - a k by bisection on [0, √k] (f(0) < 0 < f(√k)): an
 // independent route to p0 that uses no eigenvalue solver.

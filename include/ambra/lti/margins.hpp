@@ -38,7 +38,7 @@ struct StabilityMargins {
   /// Balanced (σ = 0) disk margin α = 1/‖S - 1/2‖∞ (Seiler, Packard, Gahinet, IEEE CSM 2020):
   /// the loop tolerates simultaneous gain in [(2-α)/(2+α), (2+α)/(2-α)] and phase ±2·atan(α/2).
   double disk_margin = 0.0;
-  double disk_gain_lower = 0.0;  ///< (2-α)/(2+α) [-]
+  double disk_gain_lower = 0.0;  ///< max(0, (2-α)/(2+α)) [-]
   double disk_gain_upper = 0.0;  ///< (2+α)/(2-α) [-], +∞ when α ≥ 2
   double disk_phase_deg = 0.0;   ///< 2·atan(α/2) [deg]
 };

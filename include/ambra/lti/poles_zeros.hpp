@@ -13,12 +13,15 @@ std::vector<std::complex<double>> poles(const StateSpace& sys);
 /// Poles of a transfer function: those of its minimal realization.
 std::vector<std::complex<double>> poles(const TransferFunction& g);
 
-/// Finite transmission zeros [rad/s]: the finite values of s where the Rosenbrock system matrix
+/// Finite invariant zeros [rad/s]: the finite values of s where the Rosenbrock system matrix
 ///   P(s) = [A - sI  B; C  D]
-/// loses rank below its normal rank. Square systems: finite generalized eigenvalues of the pencil
-/// ([A B; C D], [I 0; 0 0]) by QZ. Non-square systems: the pencil is first reduced to a square
-/// regular one with the same finite zeros (Emami-Naeini and Van Dooren, Automatica 18, 1982),
-/// as SLICOT AB08ND does. Sorted as poles().
+/// loses rank below its normal rank. Every system, square or not, is first reduced by orthogonal
+/// compressions (Emami-Naeini and Van Dooren, Automatica 18, 1982; as SLICOT AB08ND) to a
+/// regular pencil with the same finite zeros, whose generalized eigenvalues QZ then gives: the
+/// direct QZ of P(s) would report spurious large "finite" zeros from rounded infinite ones and
+/// fails on singular pencils such as g·[1 1; 1 1]. For a non-minimal system the zeros include
+/// the uncontrollable and unobservable modes (decoupling zeros), as the rank definition implies.
+/// Rank decisions at `tolerance`·‖[A B; C D]‖ after balancing. Sorted as poles().
 std::vector<std::complex<double>> transmission_zeros(const StateSpace& sys,
                                                      double tolerance = 1e-10);
 

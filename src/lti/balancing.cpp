@@ -1,0 +1,30 @@
+#include "lti/balancing.hpp"
+
+#include <cmath>
+
+namespace ambra::lti::internal {
+
+void balance_states(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
+  const Eigen::Index n = a.rows();
+  for (int sweep = 0; sweep < 20; ++sweep) {
+    bool changed = false;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      // Off-diagonal norms summed directly: subtracting a(j, j)² from the full norms would
+      // lose an off-diagonal part far below the diagonal, the very case balancing is for.
+      const double column = std::hypot(a.col(j).head(j).norm(), a.col(j).tail(n - j - 1).norm());
+      const double row = std::hypot(a.row(j).head(j).norm(), a.row(j).tail(n - j - 1).norm());
+      if (!(column > 0.0) || !(row > 0.0)) continue;
+      const long exponent = std::lround(0.5 * (std::log2(row) - std::log2(column)));
+      const double f = std::ldexp(1.0, static_cast<int>(exponent));
+      if (f == 1.0 || column * f + row / f >= 0.95 * (column + row)) continue;
+      a.col(j) *= f;
+      c.col(j) *= f;
+      a.row(j) /= f;
+      b.row(j) /= f;
+      changed = true;
+    }
+    if (!changed) break;
+  }
+}
+
+}  // namespace ambra::lti::internal
