@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  g++ cmake ninja-build pkg-config
+  g++ cmake ninja-build
   libeigen3-dev          # linear algebra (Eigen 3.4)
   libtomlplusplus-dev    # machine files (TOML)
   nlohmann-json3-dev     # JSON output
