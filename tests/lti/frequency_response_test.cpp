@@ -7,6 +7,7 @@
 #include <random>
 
 #include "support/direct_response.hpp"
+#include "support/random_matrix.hpp"
 
 namespace ambra::lti {
 namespace {
@@ -18,13 +19,7 @@ using Eigen::MatrixXd;
 // -shift: (jωI - A) then has condition number below ~10 at every ω (well conditioned).
 StateSpace random_stable(int n, int m, int p, unsigned seed, double shift = 2.0) {
   std::mt19937 gen(seed);
-  std::normal_distribution<double> normal;
-  const auto random = [&](int r, int c) {
-    MatrixXd x(r, c);
-    for (int i = 0; i < r; ++i)
-      for (int j = 0; j < c; ++j) x(i, j) = normal(gen);
-    return x;
-  };
+  const auto random = [&](int r, int c) { return testing::random_gaussian_matrix(gen, r, c); };
   MatrixXd a = random(n, n) / std::sqrt(static_cast<double>(n));
   a.diagonal().array() -= shift;
   return StateSpace(a, random(n, m), random(p, n), random(p, m));

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "support/direct_response.hpp"
+#include "support/random_matrix.hpp"
 
 namespace ambra::lti {
 namespace {
@@ -263,13 +264,7 @@ TEST(HinfNorm, BadlyScaledStatesGiveTheSameNorm) {
 TEST(HinfNorm, AgreesWithRefinedDenseGridOnRandomMimoSystem) {
   // 10 random well-damped states plus a ζ = 0.02 resonance, 3 inputs, 2 outputs, random D.
   std::mt19937 gen(12345);
-  std::normal_distribution<double> normal;
-  const auto random = [&](int r, int c) {
-    MatrixXd x(r, c);
-    for (int i = 0; i < r; ++i)
-      for (int j = 0; j < c; ++j) x(i, j) = normal(gen);
-    return x;
-  };
+  const auto random = [&](int r, int c) { return testing::random_gaussian_matrix(gen, r, c); };
   const int n = 12;
   MatrixXd a = MatrixXd::Zero(n, n);
   a.topLeftCorner(10, 10) = random(10, 10) / std::sqrt(10.0);
