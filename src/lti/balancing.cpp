@@ -27,4 +27,24 @@ void balance_states(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c) 
   }
 }
 
+void balance_states_with_io(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
+  const Eigen::Index n = a.rows();
+  for (int sweep = 0; sweep < 50; ++sweep) {
+    bool changed = false;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double col = a.col(i).cwiseAbs().sum() - std::abs(a(i, i)) + c.col(i).cwiseAbs().sum();
+      const double row = a.row(i).cwiseAbs().sum() - std::abs(a(i, i)) + b.row(i).cwiseAbs().sum();
+      if (col == 0.0 || row == 0.0) continue;
+      const double f = std::exp2(std::round(0.5 * std::log2(row / col)));
+      if (!(col * f + row / f < 0.95 * (col + row))) continue;
+      a.col(i) *= f;
+      c.col(i) *= f;
+      a.row(i) /= f;
+      b.row(i) /= f;
+      changed = true;
+    }
+    if (!changed) break;
+  }
+}
+
 }  // namespace ambra::lti::internal

@@ -1,5 +1,7 @@
 #include "ambra/lti/frequency_response.hpp"
 
+#include "lti/balancing.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -31,15 +33,22 @@ HessenbergRealization::HessenbergRealization(const StateSpace& sys) : d_(sys.d()
     c_ = sys.c();
     return;
   }
-  const Eigen::HessenbergDecomposition<Eigen::MatrixXd> hess(sys.a());
+  // Interconnected machine loops mix states of very different scale (modal coordinates, coil
+  // currents, controller states with 1e9 gains in companion form); an exact power-of-two
+  // balancing of [A B; C 0] first keeps the Hessenberg solve accurate to rounding.
+  Eigen::MatrixXd a = sys.a();
+  Eigen::MatrixXd b = sys.b();
+  Eigen::MatrixXd c = sys.c();
+  internal::balance_states_with_io(a, b, c);
+  const Eigen::HessenbergDecomposition<Eigen::MatrixXd> hess(a);
   const Eigen::MatrixXd q = hess.matrixQ();
   h_ = hess.matrixH();
-  b_ = q.transpose() * sys.b();
-  c_ = sys.c() * q;
+  b_ = q.transpose() * b;
+  c_ = c * q;
   const Eigen::EigenSolver<Eigen::MatrixXd> eig(h_, /*computeEigenvectors=*/false);
   for (Eigen::Index i = 0; i < n; ++i) eigenvalues_.push_back(eig.eigenvalues()(i));
   pole_distance_tolerance_ =
-      kPoleDistanceFactor * std::max(1.0, sys.a().cwiseAbs().colwise().sum().maxCoeff());
+      kPoleDistanceFactor * std::max(1.0, a.cwiseAbs().colwise().sum().maxCoeff());
 }
 
 Eigen::MatrixXcd HessenbergRealization::evaluate(Complex s, ResponseStatus* status) const {

@@ -1,5 +1,7 @@
 #include "ambra/lti/hinf_norm.hpp"
 
+#include "lti/balancing.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -63,29 +65,6 @@ double balance_factor(double c, double r) {
   if (c == 0.0 || r == 0.0) return 1.0;
   const double f = std::exp2(std::round(0.5 * std::log2(r / c)));
   return (c * f + r / f < kBalanceImprovement * (c + r)) ? f : 1.0;
-}
-
-// Diagonal similarity x = T x̃ (powers of two, so exact) that balances [A B; C 0] over the states:
-// the transfer function is unchanged, while the eigenvalues of A and of the Hamiltonian built
-// from it become far less sensitive to rounding for badly scaled models (states in metres next to
-// currents in amperes).
-void balance_system(MatrixXd& a, MatrixXd& b, MatrixXd& c) {
-  const Eigen::Index n = a.rows();
-  for (int sweep = 0; sweep < kBalanceSweeps; ++sweep) {
-    bool changed = false;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double col = a.col(i).cwiseAbs().sum() - std::abs(a(i, i)) + c.col(i).cwiseAbs().sum();
-      const double row = a.row(i).cwiseAbs().sum() - std::abs(a(i, i)) + b.row(i).cwiseAbs().sum();
-      const double f = balance_factor(col, row);
-      if (f == 1.0) continue;
-      a.col(i) *= f;
-      c.col(i) *= f;
-      a.row(i) /= f;
-      b.row(i) /= f;
-      changed = true;
-    }
-    if (!changed) break;
-  }
 }
 
 void balance_matrix(MatrixXd& h) {
@@ -207,7 +186,7 @@ HinfNorm hinf_norm(const StateSpace& sys, const HinfNormOptions& options) {
   MatrixXd b = sys.b();
   MatrixXd c = sys.c();
   const MatrixXd& d = sys.d();
-  balance_system(a, b, c);
+  internal::balance_states_with_io(a, b, c);
 
   const Eigen::EigenSolver<MatrixXd> eig_a(a, /*computeEigenvectors=*/false);
   if (eig_a.info() != Eigen::Success) {

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "ambra/io/overrides.hpp"
+#include "ambra/models/amb_machine.hpp"
+
+namespace ambra::io {
+
+/// A rotor–bearing–controller machine file (format in docs/machine-files.md, example
+/// examples/lantto-compressor.toml): [machine] (name, description, speed_rpm, max_speed_rpm),
+/// [rotor] (M, D, K, G with optional G_scale, Bb, Cs, circulatory_damping), [[bearings]]
+/// (name, kc [N/A], kp [N/m], L_dyn [H], kI [V/A]), [sensors] (gains), [controller] (coupling,
+/// [[controller.blocks]] with type = pid | lowpass2 | leadlag | notch | tf | ss).
+/// Speeds are read in rpm (1/min) and stored in rad/s.
+struct AmbMachineFile {
+  std::string source;
+  std::string description;
+  models::AmbMachine machine;
+};
+
+/// Reads, applies `--set` overrides, validates. Throws InputError naming the file, line, field
+/// and what was expected.
+AmbMachineFile read_amb_machine_file(const std::filesystem::path& path,
+                                     std::span<const Override> overrides = {});
+AmbMachineFile parse_amb_machine_text(std::string_view toml_text, std::string source_name,
+                                      std::span<const Override> overrides = {});
+
+/// True when the document looks like a rotor–bearing–controller machine (has a [rotor] table),
+/// so that commands can tell machine kinds apart.
+bool is_amb_machine_file(const std::filesystem::path& path);
+
+}  // namespace ambra::io

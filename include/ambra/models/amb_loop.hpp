@@ -1,0 +1,70 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <complex>
+#include <vector>
+
+#include "ambra/lti/frequency_response.hpp"
+#include "ambra/lti/state_space.hpp"
+#include "ambra/lti/transfer_function.hpp"
+#include "ambra/models/amb_machine.hpp"
+
+namespace ambra::models {
+
+/// Where the loop is broken for the open-loop transfer matrix L0 (negative feedback
+/// convention, I + L0 is the return difference):
+/// - kBearingInput: L0 = G_C K_S G_R G_B, n_u×n_u with n_u = 2 n_b, from the current reference
+///   back to itself — where paper 000 puts the current-stiffness uncertainty K_B.
+/// - kSensorOutput: L0 = K_S G_R G_B G_C, n_y×n_y with n_y = 2 n_s.
+enum class LoopBreakPoint { kBearingInput, kSensorOutput };
+
+/// The machine's loop at one spin speed, prepared for fast evaluation block by block
+/// (paper 000 eqs. A1–A4):
+///   G_B(s) = diag(k_C k_I/(L_dyn s + k_I))             bearing force per current reference
+///   G_R(s) = C (Z(s))⁻¹ B,  Z(s) = the 2n×2n matrix of A2  sensor position per bearing force
+///   K_S = diag(sensor gains)
+///   G_C(s) = blockdiag(coupling·diag(c_j(s)), coupling·diag(c_j(s)))   (A4, sign excluded)
+/// Each evaluation solves one 2n×2n complex system; nothing is cached between frequencies, so
+/// one object may be shared by threads.
+class MachineLoop {
+ public:
+  MachineLoop(const AmbMachine& machine, double speed_rad_s);
+
+  double speed_rad_s() const { return speed_rad_s_; }
+  const AmbMachine& machine() const { return machine_; }
+
+  /// Plant P(s) = K_S G_R(s) G_B(s), n_y×n_u [m/A]. status (optional) is kAtPole when s is a
+  /// pole of a block (Z(s) singular or a current-loop pole); the matrix is then empty.
+  Eigen::MatrixXcd plant(std::complex<double> s, lti::ResponseStatus* status = nullptr) const;
+  /// Controller G_C(s), n_u×n_y [A/m], without the feedback sign.
+  Eigen::MatrixXcd controller(std::complex<double> s,
+                              lti::ResponseStatus* status = nullptr) const;
+  /// Open loop L0(s) at the chosen break point.
+  Eigen::MatrixXcd open_loop(std::complex<double> s, LoopBreakPoint at,
+                             lti::ResponseStatus* status = nullptr) const;
+
+ private:
+  AmbMachine machine_;
+  double speed_rad_s_;
+  Eigen::MatrixXd effective_stiffness_;  // K − B_b diag(k_p) B_bᵀ
+  std::vector<std::vector<lti::RationalFunction>> channel_factors_;  // c_j(s) as factors
+};
+
+/// State space of the plant P = K_S G_R G_B at speed Ω: states [q_x, q_y, q̇_x, q̇_y, i_x, i_y]
+/// (4n + 2n_b), inputs the 2n_b current references [A], outputs the 2n_s sensor signals [m].
+lti::StateSpace plant_state_space(const AmbMachine& machine, double speed_rad_s);
+
+/// State space of the controller G_C (without the feedback sign): inputs the 2n_s sensor
+/// signals, outputs the 2n_b current references.
+lti::StateSpace controller_state_space(const AmbMachine& machine);
+
+/// State space of L0 at the break point (series connection of plant and controller).
+lti::StateSpace open_loop_state_space(const AmbMachine& machine, double speed_rad_s,
+                                      LoopBreakPoint at);
+
+/// State space of the closed loop with negative feedback, inputs the disturbance added to the
+/// current references (2n_b) and outputs the sensor signals (2n_s); its A matrix carries the
+/// closed-loop poles.
+lti::StateSpace closed_loop_state_space(const AmbMachine& machine, double speed_rad_s);
+
+}  // namespace ambra::models

@@ -1,0 +1,110 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ambra/models/controller_block.hpp"
+
+namespace ambra::models {
+
+/// Modal rotor model of paper 000 eq. A2–A3: n modal coordinates per lateral direction (rigid
+/// translation, rigid tilt, bending modes, ...), the same in x and in y.
+///
+/// With q_x, q_y ∈ ℝⁿ the modal coordinates, f_x, f_y ∈ ℝ^{n_b} the bearing forces and Ω the
+/// spin speed [rad/s] (positive rotating x toward y), the equations of motion are (A2 as
+/// printed, reading "ΩG_S" as ΩG·s and "ΩD" as the circulatory term of rotating damping — see
+/// docs/machine-model.md):
+///
+///   [Ms² + Ds + K_e      ΩGs + ΩD     ] [q_x]   [B_b f_x]
+///   [−ΩGs − ΩD        Ms² + Ds + K_e  ] [q_y] = [B_b f_y],   K_e = K − B_b diag(k_p) B_bᵀ,
+///
+/// and the sensor-plane displacements are p_x = C_S q_x, p_y = C_S q_y.
+struct ModalRotor {
+  Eigen::MatrixXd mass;                 ///< M, n×n, symmetric positive definite [modal kg]
+  Eigen::MatrixXd damping;              ///< D, n×n, symmetric PSD [N·s/m modal]
+  Eigen::MatrixXd stiffness;            ///< K, n×n, symmetric PSD [N/m modal]
+  Eigen::MatrixXd gyroscopic;           ///< G, n×n, symmetric [kg·m² modal] (A3 prints G·10³)
+  Eigen::MatrixXd bearing_input;        ///< B_b, n×n_b: modal forces per bearing force [-]
+  Eigen::MatrixXd sensor_output;        ///< C_S, n_s×n: sensor displacement per modal coordinate
+  bool circulatory_damping = true;      ///< include the ±ΩD terms of A2 (rotating damping)
+
+  int num_modes() const { return static_cast<int>(mass.rows()); }
+  int num_bearings() const { return static_cast<int>(bearing_input.cols()); }
+  int num_sensors() const { return static_cast<int>(sensor_output.rows()); }
+};
+
+/// One radial bearing axis pair (x and y identical) with a current-controlled amplifier,
+/// paper 000 eq. A1: f = G_B1(s) i_ref, G_B1 = k_C k_I / (L_dyn s + k_I), and the negative
+/// stiffness k_p entering the rotor as K − B_b k_p B_bᵀ.
+struct RadialBearing {
+  std::string name;
+  double current_stiffness_n_per_a = 0.0;   ///< k_C [N/A]
+  double negative_stiffness_n_per_m = 0.0;  ///< k_p [N/m], ≥ 0
+  double dynamic_inductance_h = 0.0;        ///< L_dyn [H]
+  double current_feedback_v_per_a = 0.0;    ///< k_I [V/A], the current-loop gain
+  /// Bandwidth of the current loop k_I/L_dyn [rad/s].
+  double current_loop_pole_rad_s() const {
+    return current_feedback_v_per_a / dynamic_inductance_h;
+  }
+};
+
+/// Decentralized-plus-coupling controller of paper 000 eq. A4, per direction:
+///   i_ref,dir = −coupling · diag(c_1(s), …, c_{n_s}(s)) · p_dir      (dir = x, y)
+/// where c_j is the series product of the blocks that apply to sensor channel j. The overall
+/// controller is blockdiag(x, y); the minus sign is the negative feedback convention.
+/// Channels of the whole machine are ordered [x_1 … x_{n_s}, y_1 … y_{n_s}] for sensors and
+/// [x_1 … x_{n_b}, y_1 … y_{n_b}] for bearings, so channel j of the blocks is the sensor plane j
+/// (the same blocks in x and y).
+struct CrossCoupledController {
+  std::vector<ControllerBlock> blocks;  ///< in series, input side first
+  Eigen::MatrixXd coupling;             ///< n_b×n_s static matrix (A4: [[1, 0.36], [0.36, 1]])
+};
+
+/// The whole machine: rotor, bearings (one per column of B_b), sensor gains and controller.
+/// Plain data; use validate_machine() (or the file reader, which calls it) before analysis.
+struct AmbMachine {
+  std::string name;
+  ModalRotor rotor;
+  std::vector<RadialBearing> bearings;  ///< n_b entries
+  std::vector<double> sensor_gains;     ///< 2·n_s entries in channel order, nominal 1 [-]
+  CrossCoupledController controller;
+  double nominal_speed_rad_s = 0.0;     ///< Ω used when no speed is given
+  double max_speed_rad_s = 0.0;         ///< top of the speed range (Campbell sweeps)
+
+  int num_inputs() const { return 2 * rotor.num_bearings(); }   ///< bearing current channels
+  int num_outputs() const { return 2 * rotor.num_sensors(); }   ///< sensor channels
+  /// "x1", "x2", …, "y1", … for bearing channels (named after the bearings when they are).
+  std::vector<std::string> bearing_channel_names() const;
+  std::vector<std::string> sensor_channel_names() const;
+};
+
+/// A machine description that breaks a rule of validate_machine(); field() names the offending
+/// field as machine files spell it ("rotor.M", "bearings[1].kc", "sensors.gains", ...).
+class MachineFieldError : public std::invalid_argument {
+ public:
+  MachineFieldError(std::string field, const std::string& expectation)
+      : std::invalid_argument("machine: " + field + ": " + expectation),
+        field_(std::move(field)),
+        expectation_(expectation) {}
+  const std::string& field() const noexcept { return field_; }
+  const std::string& expectation() const noexcept { return expectation_; }
+
+ private:
+  std::string field_;
+  std::string expectation_;
+};
+
+/// Checks dimensions and physics: M symmetric positive definite, D and K symmetric positive
+/// semidefinite, G symmetric, B_b n×n_b, C_S n_s×n, n_b bearings with positive k_C, L_dyn, k_I
+/// and non-negative k_p, 2·n_s positive finite sensor gains, a coupling of n_b×n_s, finite
+/// entries everywhere, and non-negative speeds. Throws MachineFieldError naming the field.
+void validate_machine(const AmbMachine& machine);
+
+/// Converts between rpm (1/min, used at the edges) and rad/s (used inside).
+constexpr double rpm_to_rad_s(double rpm) { return rpm * 3.14159265358979323846 / 30.0; }
+constexpr double rad_s_to_rpm(double rad_s) { return rad_s * 30.0 / 3.14159265358979323846; }
+
+}  // namespace ambra::models

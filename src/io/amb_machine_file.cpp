@@ -1,0 +1,199 @@
+#include "ambra/io/amb_machine_file.hpp"
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "ambra/io/input_error.hpp"
+#include "ambra/io/toml_reader.hpp"
+
+namespace ambra::io {
+
+namespace {
+
+using models::ControllerBlock;
+
+models::ControllerBlockKind read_block_kind(const TableReader& t) {
+  enum class Kind { kPid, kLowPass2, kLeadLag, kNotch, kTf, kSs };
+  const Kind kind = t.require_enum<Kind>("type", {{"pid", Kind::kPid},
+                                                   {"lowpass2", Kind::kLowPass2},
+                                                   {"leadlag", Kind::kLeadLag},
+                                                   {"notch", Kind::kNotch},
+                                                   {"tf", Kind::kTf},
+                                                   {"ss", Kind::kSs}});
+  switch (kind) {
+    case Kind::kPid: {
+      models::PidBlock b;
+      b.proportional_gain = t.require_number("kp", "A/m");
+      b.integral_time_s = t.number_or("Ti", 0.0, "s", NumberRange::NonNegative());
+      b.derivative_gain = t.number_or("kd", 0.0, "A*s/m");
+      b.derivative_filter_time_s = t.number_or("Tf", 0.0, "s", NumberRange::NonNegative());
+      if (b.derivative_gain != 0.0 && !(b.derivative_filter_time_s > 0.0)) {
+        t.fail("Tf", "a derivative term needs a filter time constant Tf > 0 [s] (else the "
+                     "controller is improper)");
+      }
+      return b;
+    }
+    case Kind::kLowPass2:
+      return models::LowPass2Block{t.require_positive("omega_rad_s", "rad/s"),
+                                   t.require_positive("zeta", "-")};
+    case Kind::kLeadLag:
+      return models::LeadLagBlock{t.number_or("gain", 1.0, "-"),
+                                  t.require_positive("zero_rad_s", "rad/s"),
+                                  t.require_positive("pole_rad_s", "rad/s")};
+    case Kind::kNotch:
+      return models::NotchBlock{t.require_positive("omega_rad_s", "rad/s"),
+                                t.require_nonnegative("zeta_zero", "-"),
+                                t.require_positive("zeta_pole", "-")};
+    case Kind::kTf: {
+      const std::vector<double> num = t.require_number_array("num", "-", NumberRange::Any(), 1);
+      const std::vector<double> den = t.require_number_array("den", "-", NumberRange::Any(), 1);
+      lti::RationalFunction f{lti::Polynomial(num), lti::Polynomial(den)};
+      if (f.denominator.is_zero()) t.fail("den", "the denominator must not be zero");
+      if (!f.is_proper()) t.fail("num", "the block must be proper (deg num <= deg den)");
+      return models::TransferFunctionBlock{f};
+    }
+    case Kind::kSs: {
+      const Eigen::MatrixXd a = t.require_matrix("A", "-");
+      const Eigen::MatrixXd b = t.require_matrix("B", "-");
+      const Eigen::MatrixXd c = t.require_matrix("C", "-");
+      const Eigen::MatrixXd d = t.require_matrix("D", "-");
+      if (a.rows() != a.cols()) t.fail("A", "must be square");
+      if (b.rows() != a.rows() || b.cols() != 1) {
+        t.fail("B", "must be a column with one row per state (the block is SISO)");
+      }
+      if (c.cols() != a.rows() || c.rows() != 1) {
+        t.fail("C", "must be a row with one column per state (the block is SISO)");
+      }
+      if (d.rows() != 1 || d.cols() != 1) t.fail("D", "must be 1x1 (the block is SISO)");
+      return models::StateSpaceBlock{lti::StateSpace(a, b, c, d)};
+    }
+  }
+  t.fail("type", "unknown block type");
+}
+
+struct Readers {
+  std::optional<TableReader> machine, rotor, sensors, controller;
+  std::vector<TableReader> bearings;
+  std::vector<TableReader> blocks;
+};
+
+// Maps a MachineFieldError's field ("rotor.M", "bearings[1].kc", ...) back to the table that
+// holds it, so the message carries the line of the offending value.
+[[noreturn]] void report_at_field(const TableReader& root, const Readers& r,
+                                  const models::MachineFieldError& e) {
+  const std::string& field = e.field();
+  const auto dot = field.find('.');
+  const std::string head = field.substr(0, dot);
+  const std::string key = dot == std::string::npos ? "" : field.substr(dot + 1);
+  if (head == "rotor" && r.rotor) r.rotor->fail(key, e.expectation());
+  if (head == "sensors" && r.sensors) r.sensors->fail(key, e.expectation());
+  if (head == "controller" && r.controller) r.controller->fail(key, e.expectation());
+  if (head == "machine" && r.machine) r.machine->fail(key, e.expectation());
+  if (head.rfind("bearings[", 0) == 0) {
+    const std::size_t j = std::stoul(head.substr(9));
+    if (j < r.bearings.size()) r.bearings[j].fail(key, e.expectation());
+  }
+  root.fail(head, e.expectation());
+}
+
+AmbMachineFile build(TomlDocument& document, std::span<const Override> overrides) {
+  apply_overrides(document, overrides);
+  const TableReader root(document);
+  AmbMachineFile f;
+  f.source = document.source_name();
+  models::AmbMachine& m = f.machine;
+  Readers r;
+
+  r.machine = root.require_table("machine");
+  m.name = r.machine->require_string("name");
+  f.description = r.machine->string_or("description", "");
+  m.nominal_speed_rad_s = models::rpm_to_rad_s(
+      r.machine->number_or("speed_rpm", 0.0, "1/min", NumberRange::NonNegative()));
+  m.max_speed_rad_s = models::rpm_to_rad_s(
+      r.machine->require_nonnegative("max_speed_rpm", "1/min"));
+  if (m.nominal_speed_rad_s > m.max_speed_rad_s) {
+    r.machine->fail("speed_rpm", "must not exceed max_speed_rpm");
+  }
+
+  r.rotor = root.require_table("rotor");
+  const TableReader& rotor = *r.rotor;
+  m.rotor.mass = rotor.require_matrix("M", "modal kg");
+  const Eigen::Index n = m.rotor.mass.rows();
+  m.rotor.damping = rotor.optional_matrix("D", "N*s/m").value_or(Eigen::MatrixXd::Zero(n, n));
+  m.rotor.stiffness = rotor.optional_matrix("K", "N/m").value_or(Eigen::MatrixXd::Zero(n, n));
+  const double g_scale = rotor.number_or("G_scale", 1.0, "-", NumberRange::Positive());
+  m.rotor.gyroscopic =
+      g_scale * rotor.optional_matrix("G", "kg*m^2").value_or(Eigen::MatrixXd::Zero(n, n));
+  m.rotor.bearing_input = rotor.require_matrix("Bb", "-");
+  m.rotor.sensor_output = rotor.require_matrix("Cs", "-");
+  m.rotor.circulatory_damping = rotor.bool_or("circulatory_damping", true);
+
+  r.bearings = root.table_array("bearings");
+  if (r.bearings.empty()) root.fail("bearings", "at least one [[bearings]] table is required");
+  for (const TableReader& b : r.bearings) {
+    models::RadialBearing bearing;
+    bearing.name = b.string_or("name", "");
+    bearing.current_stiffness_n_per_a = b.require_positive("kc", "N/A");
+    bearing.negative_stiffness_n_per_m = b.require_nonnegative("kp", "N/m");
+    bearing.dynamic_inductance_h = b.require_positive("L_dyn", "H");
+    bearing.current_feedback_v_per_a = b.require_positive("kI", "V/A");
+    m.bearings.push_back(bearing);
+  }
+
+  const int outputs = 2 * static_cast<int>(m.rotor.sensor_output.rows());
+  m.sensor_gains.assign(outputs, 1.0);
+  if ((r.sensors = root.optional_table("sensors"))) {
+    if (const auto g = r.sensors->optional_number_array("gains", "-", NumberRange::Positive(), 1)) {
+      if (static_cast<int>(g->size()) != outputs) {
+        r.sensors->fail("gains", "expected " + std::to_string(outputs) +
+                                     " gains, x then y for each sensor plane (rows of rotor.Cs)");
+      }
+      m.sensor_gains = *g;
+    }
+  }
+
+  r.controller = root.require_table("controller");
+  m.controller.coupling = r.controller->require_matrix("coupling", "-");
+  r.blocks = r.controller->table_array("blocks");
+  for (const TableReader& b : r.blocks) {
+    ControllerBlock block{read_block_kind(b), {}};
+    if (const auto channels = b.optional_number_array("channels", "-", NumberRange::Positive(), 1)) {
+      for (double c : *channels) {
+        if (c != std::floor(c) || c > static_cast<double>(outputs / 2)) {
+          b.fail("channels", "expected sensor-plane numbers 1.." + std::to_string(outputs / 2));
+        }
+        block.channels.push_back(static_cast<int>(c) - 1);
+      }
+    }
+    m.controller.blocks.push_back(std::move(block));
+  }
+  root.finish();
+  try {
+    models::validate_machine(m);
+  } catch (const models::MachineFieldError& e) {
+    report_at_field(root, r, e);
+  }
+  return f;
+}
+
+}  // namespace
+
+AmbMachineFile read_amb_machine_file(const std::filesystem::path& path,
+                                     std::span<const Override> overrides) {
+  TomlDocument document = TomlDocument::from_file(path);
+  return build(document, overrides);
+}
+
+AmbMachineFile parse_amb_machine_text(std::string_view toml_text, std::string source_name,
+                                      std::span<const Override> overrides) {
+  TomlDocument document = TomlDocument::from_text(toml_text, std::move(source_name));
+  return build(document, overrides);
+}
+
+bool is_amb_machine_file(const std::filesystem::path& path) {
+  const TomlDocument document = TomlDocument::from_file(path);
+  return document.root().contains("rotor");
+}
+
+}  // namespace ambra::io

@@ -1,0 +1,222 @@
+#include "ambra/models/amb_loop.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "ambra/check.hpp"
+#include "ambra/lti/interconnect.hpp"
+
+namespace ambra::models {
+
+namespace {
+
+using cd = std::complex<double>;
+
+Eigen::MatrixXd effective_stiffness(const AmbMachine& m) {
+  Eigen::VectorXd kp(m.rotor.num_bearings());
+  for (int j = 0; j < kp.size(); ++j) kp(j) = m.bearings[j].negative_stiffness_n_per_m;
+  const Eigen::MatrixXd& bb = m.rotor.bearing_input;
+  return m.rotor.stiffness - bb * kp.asDiagonal() * bb.transpose();
+}
+
+Eigen::MatrixXd block_diagonal(const Eigen::MatrixXd& a) {
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(2 * a.rows(), 2 * a.cols());
+  out.topLeftCorner(a.rows(), a.cols()) = a;
+  out.bottomRightCorner(a.rows(), a.cols()) = a;
+  return out;
+}
+
+// [[0, X], [−X, 0]]: the skew x–y coupling pattern of A2.
+Eigen::MatrixXd skew_coupling(const Eigen::MatrixXd& x) {
+  const Eigen::Index n = x.rows();
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  out.topRightCorner(n, n) = x;
+  out.bottomLeftCorner(n, n) = -x;
+  return out;
+}
+
+Eigen::MatrixXd circulatory(const ModalRotor& r) {
+  return r.circulatory_damping ? r.damping : Eigen::MatrixXd::Zero(r.damping.rows(), r.damping.cols());
+}
+
+// A rational factor is at a pole when its denominator vanishes relative to the size of its
+// terms (rounding level, 1e3·ε of the evaluation scale).
+bool at_pole(const lti::Polynomial& den, cd s) {
+  return std::abs(den.evaluate(s)) <= 1e3 * std::numeric_limits<double>::epsilon() *
+                                            den.evaluation_scale(s);
+}
+
+void set(lti::ResponseStatus* status, lti::ResponseStatus value) {
+  if (status != nullptr) *status = value;
+}
+
+}  // namespace
+
+MachineLoop::MachineLoop(const AmbMachine& machine, double speed_rad_s)
+    : machine_((validate_machine(machine), machine)),
+      speed_rad_s_(speed_rad_s),
+      effective_stiffness_(effective_stiffness(machine)) {
+  AMBRA_DEMAND(std::isfinite(speed_rad_s));
+  for (int j = 0; j < machine_.rotor.num_sensors(); ++j) {
+    std::vector<lti::RationalFunction> factors;
+    for (const ControllerBlock& block : machine_.controller.blocks) {
+      if (block.applies_to(j)) factors.push_back(block_transfer_function(block.kind));
+    }
+    channel_factors_.push_back(std::move(factors));
+  }
+}
+
+Eigen::MatrixXcd MachineLoop::plant(cd s, lti::ResponseStatus* status) const {
+  const ModalRotor& r = machine_.rotor;
+  const Eigen::Index n = r.num_modes();
+  const int nb = r.num_bearings();
+  const int ns = r.num_sensors();
+  const double w = speed_rad_s_;
+
+  Eigen::MatrixXcd diagonal = (s * s) * r.mass.cast<cd>() + s * r.damping.cast<cd>() +
+                              effective_stiffness_.cast<cd>();
+  const Eigen::MatrixXcd cross = w * (s * r.gyroscopic.cast<cd>() + circulatory(r).cast<cd>());
+  Eigen::MatrixXcd z(2 * n, 2 * n);
+  z << diagonal, cross, -cross, diagonal;
+
+  Eigen::MatrixXcd forcing = Eigen::MatrixXcd::Zero(2 * n, 2 * nb);
+  for (int j = 0; j < nb; ++j) {
+    const RadialBearing& b = machine_.bearings[j];
+    const cd den = b.dynamic_inductance_h * s + b.current_feedback_v_per_a;
+    if (std::abs(den) <= 1e3 * std::numeric_limits<double>::epsilon() *
+                             (std::abs(b.dynamic_inductance_h * s) + b.current_feedback_v_per_a)) {
+      set(status, lti::ResponseStatus::kAtPole);
+      return {};
+    }
+    const cd g_b = b.current_stiffness_n_per_a * b.current_feedback_v_per_a / den;
+    forcing.block(0, j, n, 1) = g_b * r.bearing_input.col(j).cast<cd>();
+    forcing.block(n, nb + j, n, 1) = g_b * r.bearing_input.col(j).cast<cd>();
+  }
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(z);
+  // Z(s) is singular exactly at the poles of the rotor; its reciprocal condition estimate at
+  // rounding level says s is (numerically) one of them.
+  if (!(lu.rcond() > 1e2 * std::numeric_limits<double>::epsilon())) {
+    set(status, lti::ResponseStatus::kAtPole);
+    return {};
+  }
+  const Eigen::MatrixXcd q = lu.solve(forcing);
+  Eigen::MatrixXcd p(2 * ns, 2 * nb);
+  p.topRows(ns) = r.sensor_output.cast<cd>() * q.topRows(n);
+  p.bottomRows(ns) = r.sensor_output.cast<cd>() * q.bottomRows(n);
+  for (int i = 0; i < 2 * ns; ++i) p.row(i) *= machine_.sensor_gains[i];
+  set(status, lti::ResponseStatus::kOk);
+  return p;
+}
+
+Eigen::MatrixXcd MachineLoop::controller(cd s, lti::ResponseStatus* status) const {
+  const int ns = machine_.rotor.num_sensors();
+  const int nb = machine_.rotor.num_bearings();
+  Eigen::VectorXcd c(ns);
+  for (int j = 0; j < ns; ++j) {
+    cd value = 1.0;
+    for (const lti::RationalFunction& f : channel_factors_[j]) {
+      if (at_pole(f.denominator, s)) {
+        set(status, lti::ResponseStatus::kAtPole);
+        return {};
+      }
+      value *= f.evaluate(s);
+    }
+    c(j) = value;
+  }
+  const Eigen::MatrixXcd one_direction = machine_.controller.coupling.cast<cd>() * c.asDiagonal();
+  Eigen::MatrixXcd g = Eigen::MatrixXcd::Zero(2 * nb, 2 * ns);
+  g.topLeftCorner(nb, ns) = one_direction;
+  g.bottomRightCorner(nb, ns) = one_direction;
+  set(status, lti::ResponseStatus::kOk);
+  return g;
+}
+
+Eigen::MatrixXcd MachineLoop::open_loop(cd s, LoopBreakPoint at, lti::ResponseStatus* status) const {
+  lti::ResponseStatus plant_status = lti::ResponseStatus::kOk;
+  lti::ResponseStatus controller_status = lti::ResponseStatus::kOk;
+  const Eigen::MatrixXcd p = plant(s, &plant_status);
+  const Eigen::MatrixXcd g = controller(s, &controller_status);
+  if (plant_status != lti::ResponseStatus::kOk || controller_status != lti::ResponseStatus::kOk) {
+    set(status, lti::ResponseStatus::kAtPole);
+    return {};
+  }
+  set(status, lti::ResponseStatus::kOk);
+  return at == LoopBreakPoint::kBearingInput ? Eigen::MatrixXcd(g * p) : Eigen::MatrixXcd(p * g);
+}
+
+lti::StateSpace plant_state_space(const AmbMachine& machine, double speed_rad_s) {
+  validate_machine(machine);
+  const ModalRotor& r = machine.rotor;
+  const Eigen::Index n = r.num_modes();
+  const int nb = r.num_bearings();
+  const int ns = r.num_sensors();
+  const Eigen::Index nq = 2 * n;
+  const Eigen::Index ni = 2 * nb;
+
+  const Eigen::MatrixXd m_inv = block_diagonal(r.mass).inverse();
+  const Eigen::MatrixXd k_total =
+      block_diagonal(effective_stiffness(machine)) + speed_rad_s * skew_coupling(circulatory(r));
+  const Eigen::MatrixXd d_total =
+      block_diagonal(r.damping) + speed_rad_s * skew_coupling(r.gyroscopic);
+  Eigen::VectorXd kc(ni), pole(ni);
+  for (int j = 0; j < nb; ++j) {
+    kc(j) = kc(nb + j) = machine.bearings[j].current_stiffness_n_per_a;
+    pole(j) = pole(nb + j) = machine.bearings[j].current_loop_pole_rad_s();
+  }
+
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * nq + ni, 2 * nq + ni);
+  a.block(0, nq, nq, nq).setIdentity();
+  a.block(nq, 0, nq, nq) = -m_inv * k_total;
+  a.block(nq, nq, nq, nq) = -m_inv * d_total;
+  a.block(nq, 2 * nq, nq, ni) = m_inv * block_diagonal(r.bearing_input) * kc.asDiagonal();
+  a.block(2 * nq, 2 * nq, ni, ni) = -Eigen::MatrixXd(pole.asDiagonal());
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(2 * nq + ni, ni);
+  b.bottomRows(ni) = pole.asDiagonal();
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(2 * ns, 2 * nq + ni);
+  c.leftCols(nq) = block_diagonal(r.sensor_output);
+  for (int i = 0; i < 2 * ns; ++i) c.row(i) *= machine.sensor_gains[i];
+
+  std::vector<std::string> states;
+  for (const char* kind : {"q", "dq"}) {
+    for (const char* dir : {"x", "y"}) {
+      for (Eigen::Index k = 0; k < n; ++k) {
+        states.push_back(std::string(kind) + dir + std::to_string(k + 1));
+      }
+    }
+  }
+  for (const std::string& name : machine.bearing_channel_names()) states.push_back("i_" + name);
+  return lti::StateSpace(a, b, c, Eigen::MatrixXd::Zero(2 * ns, ni), machine.bearing_channel_names(),
+                         machine.sensor_channel_names(), states);
+}
+
+lti::StateSpace controller_state_space(const AmbMachine& machine) {
+  validate_machine(machine);
+  const int ns = machine.rotor.num_sensors();
+  std::vector<lti::StateSpace> channels;
+  for (int j = 0; j < ns; ++j) {
+    lti::StateSpace chain = lti::StateSpace::Gain(Eigen::MatrixXd::Identity(1, 1));
+    for (const ControllerBlock& block : machine.controller.blocks) {
+      if (block.applies_to(j)) chain = lti::series(chain, block_state_space(block.kind));
+    }
+    channels.push_back(chain);
+  }
+  const lti::StateSpace filters = lti::append(channels);
+  const lti::StateSpace one_direction =
+      lti::series(filters, lti::StateSpace::Gain(machine.controller.coupling));
+  const lti::StateSpace both = lti::append(one_direction, one_direction);
+  return lti::rename(both, machine.sensor_channel_names(), machine.bearing_channel_names());
+}
+
+lti::StateSpace open_loop_state_space(const AmbMachine& machine, double speed_rad_s,
+                                      LoopBreakPoint at) {
+  const lti::StateSpace p = plant_state_space(machine, speed_rad_s);
+  const lti::StateSpace g = controller_state_space(machine);
+  return at == LoopBreakPoint::kBearingInput ? lti::series(p, g) : lti::series(g, p);
+}
+
+lti::StateSpace closed_loop_state_space(const AmbMachine& machine, double speed_rad_s) {
+  return lti::feedback(plant_state_space(machine, speed_rad_s), controller_state_space(machine),
+                       lti::FeedbackSign::kNegative);
+}
+
+}  // namespace ambra::models

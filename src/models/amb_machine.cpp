@@ -1,0 +1,146 @@
+#include "ambra/models/amb_machine.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace ambra::models {
+
+namespace {
+
+[[noreturn]] void reject(const std::string& field, const std::string& expectation) {
+  throw MachineFieldError(field, expectation);
+}
+
+std::string shape(const Eigen::MatrixXd& m) {
+  std::ostringstream out;
+  out << m.rows() << "x" << m.cols();
+  return out.str();
+}
+
+void require_shape(const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols,
+                   const std::string& field) {
+  if (m.rows() != rows || m.cols() != cols) {
+    std::ostringstream expected;
+    expected << "expected a " << rows << "x" << cols << " matrix, got " << shape(m);
+    reject(field, expected.str());
+  }
+  if (!m.allFinite()) reject(field, "expected finite entries");
+}
+
+// Symmetry is judged relative to the largest entry: machine files carry 2–4 significant digits,
+// so exact symmetry of the printed numbers is what is expected (1e-12 allows only rounding).
+void require_symmetric(const Eigen::MatrixXd& m, const std::string& field) {
+  const double scale = std::max(1.0, m.cwiseAbs().maxCoeff());
+  if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) {
+    reject(field, "expected a symmetric matrix");
+  }
+}
+
+// Positive (semi)definiteness from the smallest eigenvalue, with a tolerance of n·ε·‖m‖ for the
+// semidefinite case so that exact zeros (rigid-body stiffness) pass.
+void require_definite(const Eigen::MatrixXd& m, bool strictly, const std::string& field) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m, Eigen::EigenvaluesOnly);
+  const double lowest = eig.eigenvalues().minCoeff();
+  const double tol = static_cast<double>(m.rows()) * 1e-15 * eig.eigenvalues().cwiseAbs().maxCoeff();
+  if (strictly ? !(lowest > tol) : lowest < -tol) {
+    std::ostringstream out;
+    out << "expected a symmetric positive " << (strictly ? "definite" : "semidefinite")
+        << " matrix, its smallest eigenvalue is " << lowest;
+    reject(field, out.str());
+  }
+}
+
+void require_positive(double value, const std::string& field) {
+  if (!(std::isfinite(value) && value > 0.0)) reject(field, "expected a finite positive number");
+}
+
+}  // namespace
+
+std::vector<std::string> AmbMachine::bearing_channel_names() const {
+  std::vector<std::string> names;
+  for (const char* dir : {"x", "y"}) {
+    for (int j = 0; j < rotor.num_bearings(); ++j) {
+      const bool named = j < static_cast<int>(bearings.size()) && !bearings[j].name.empty();
+      names.push_back(std::string(dir) + (named ? "_" + bearings[j].name : std::to_string(j + 1)));
+    }
+  }
+  return names;
+}
+
+std::vector<std::string> AmbMachine::sensor_channel_names() const {
+  std::vector<std::string> names;
+  for (const char* dir : {"x", "y"}) {
+    for (int j = 0; j < rotor.num_sensors(); ++j) {
+      names.push_back(std::string("s") + dir + std::to_string(j + 1));
+    }
+  }
+  return names;
+}
+
+void validate_machine(const AmbMachine& machine) {
+  const ModalRotor& r = machine.rotor;
+  const Eigen::Index n = r.mass.rows();
+  if (n < 1) reject("rotor.M", "expected at least one mode");
+  require_shape(r.mass, n, n, "rotor.M");
+  require_shape(r.damping, n, n, "rotor.D");
+  require_shape(r.stiffness, n, n, "rotor.K");
+  require_shape(r.gyroscopic, n, n, "rotor.G");
+  if (r.bearing_input.rows() != n || r.bearing_input.cols() < 1) {
+    reject("rotor.Bb", "expected " + std::to_string(n) + " rows (one per mode) and a column per "
+                       "bearing, got " + shape(r.bearing_input));
+  }
+  require_shape(r.bearing_input, n, r.bearing_input.cols(), "rotor.Bb");
+  if (r.sensor_output.cols() != n || r.sensor_output.rows() < 1) {
+    reject("rotor.Cs", "expected " + std::to_string(n) + " columns (one per mode) and a row per "
+                       "sensor plane, got " + shape(r.sensor_output));
+  }
+  require_shape(r.sensor_output, r.sensor_output.rows(), n, "rotor.Cs");
+  require_symmetric(r.mass, "rotor.M");
+  require_symmetric(r.damping, "rotor.D");
+  require_symmetric(r.stiffness, "rotor.K");
+  require_symmetric(r.gyroscopic, "rotor.G");
+  require_definite(r.mass, true, "rotor.M");
+  require_definite(r.damping, false, "rotor.D");
+  require_definite(r.stiffness, false, "rotor.K");
+
+  const int nb = r.num_bearings();
+  if (static_cast<int>(machine.bearings.size()) != nb) {
+    reject("bearings", "expected " + std::to_string(nb) + " bearings (one per column of rotor.Bb), "
+                       "got " + std::to_string(machine.bearings.size()));
+  }
+  for (int j = 0; j < nb; ++j) {
+    const RadialBearing& b = machine.bearings[j];
+    const std::string at = "bearings[" + std::to_string(j) + "].";
+    require_positive(b.current_stiffness_n_per_a, at + "kc");
+    require_positive(b.dynamic_inductance_h, at + "L_dyn");
+    require_positive(b.current_feedback_v_per_a, at + "kI");
+    if (!(std::isfinite(b.negative_stiffness_n_per_m) && b.negative_stiffness_n_per_m >= 0.0)) {
+      reject(at + "kp", "expected a finite non-negative number");
+    }
+  }
+  if (static_cast<int>(machine.sensor_gains.size()) != machine.num_outputs()) {
+    reject("sensors.gains", "expected " + std::to_string(machine.num_outputs()) +
+                                " gains (x then y for each sensor plane)");
+  }
+  for (std::size_t j = 0; j < machine.sensor_gains.size(); ++j) {
+    require_positive(machine.sensor_gains[j], "sensors.gains");
+  }
+  require_shape(machine.controller.coupling, nb, r.num_sensors(), "controller.coupling");
+  for (const ControllerBlock& block : machine.controller.blocks) {
+    for (int c : block.channels) {
+      if (c < 0 || c >= r.num_sensors()) {
+        reject("controller.blocks",
+               "expected sensor-plane indices between 1 and " + std::to_string(r.num_sensors()));
+      }
+    }
+  }
+  if (!(std::isfinite(machine.nominal_speed_rad_s) && machine.nominal_speed_rad_s >= 0.0)) {
+    reject("machine.speed_rpm", "expected a finite non-negative speed");
+  }
+  if (!(std::isfinite(machine.max_speed_rad_s) && machine.max_speed_rad_s >= 0.0)) {
+    reject("machine.max_speed_rpm", "expected a finite non-negative speed");
+  }
+}
+
+}  // namespace ambra::models
