@@ -56,4 +56,8 @@ std::function<int()> add_lti_command(CLI::App& app);
 /// Adds the `limits` subcommand (paper 003's achievable-robustness limits of a 1-DOF bearing).
 std::function<int()> add_limits_command(CLI::App& app);
 
+/// The rotor–bearing–controller commands of paper 000 machines.
+std::function<int()> add_poles_command(CLI::App& app);
+std::function<int()> add_campbell_command(CLI::App& app);
+
 }  // namespace ambra::cli

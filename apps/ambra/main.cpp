@@ -29,6 +29,8 @@ int run(int argc, char** argv) {
       "Machine-file format: docs/machine-files.md.");
   const auto run_lti = ambra::cli::add_lti_command(app);
   const auto run_limits = ambra::cli::add_limits_command(app);
+  const auto run_poles = ambra::cli::add_poles_command(app);
+  const auto run_campbell = ambra::cli::add_campbell_command(app);
 
   try {
     app.parse(argc, argv);
@@ -56,6 +58,8 @@ int run(int argc, char** argv) {
   }
   if (app.got_subcommand("lti")) return run_lti();
   if (app.got_subcommand("limits")) return run_limits();
+  if (app.got_subcommand("poles")) return run_poles();
+  if (app.got_subcommand("campbell")) return run_campbell();
   ambra::cli::report_error("no command given (see ambra --help)");
   return ambra::cli::kExitBadInput;
 }

@@ -17,23 +17,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double to_hz(double omega_rad_s) { return omega_rad_s / (2.0 * std::numbers::pi); }
 
-Root make_root(std::complex<double> lambda) {
-  Root root;
-  root.value_rad_s = lambda;
-  root.natural_frequency_rad_s = std::abs(lambda);
-  root.natural_frequency_hz = to_hz(root.natural_frequency_rad_s);
-  if (root.natural_frequency_rad_s > 0.0)
-    root.damping = -lambda.real() / root.natural_frequency_rad_s;
-  return root;
-}
-
-std::vector<Root> make_roots(const std::vector<std::complex<double>>& values) {
-  std::vector<Root> roots;
-  roots.reserve(values.size());
-  for (const auto& value : values) roots.push_back(make_root(value));
-  return roots;
-}
-
 Frequency make_frequency(double omega_rad_s) {
   // hinf_norm() reports a supremum approached as ω → ∞ with the largest double.
   if (omega_rad_s >= std::numeric_limits<double>::max()) return {kInf, kInf};
@@ -42,23 +25,7 @@ Frequency make_frequency(double omega_rad_s) {
 
 // ---- JSON --------------------------------------------------------------------------------------
 
-nlohmann::json number(double x) {
-  if (std::isnan(x)) return nullptr;
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  return x;
-}
-
-nlohmann::json roots_json(const std::vector<Root>& roots) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& root : roots) {
-    out.push_back({{"real_rad_s", number(root.value_rad_s.real())},
-                   {"imag_rad_s", number(root.value_rad_s.imag())},
-                   {"natural_frequency_rad_s", number(root.natural_frequency_rad_s)},
-                   {"natural_frequency_hz", number(root.natural_frequency_hz)},
-                   {"damping", root.damping ? number(*root.damping) : nlohmann::json(nullptr)}});
-  }
-  return out;
-}
+nlohmann::json number(double x) { return json_number(x); }
 
 nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
   nlohmann::json rows = nlohmann::json::array();

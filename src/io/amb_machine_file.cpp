@@ -128,6 +128,7 @@ AmbMachineFile build(TomlDocument& document, std::span<const Override> overrides
   m.rotor.bearing_input = rotor.require_matrix("Bb", "-");
   m.rotor.sensor_output = rotor.require_matrix("Cs", "-");
   m.rotor.circulatory_damping = rotor.bool_or("circulatory_damping", true);
+  m.rotor.mode_names = rotor.optional_string_array("modes").value_or(std::vector<std::string>{});
 
   r.bearings = root.table_array("bearings");
   if (r.bearings.empty()) root.fail("bearings", "at least one [[bearings]] table is required");

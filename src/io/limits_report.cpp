@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "ambra/io/svg_plot.hpp"
+#include "io/text_format.hpp"
 
 namespace ambra::io {
 
@@ -13,20 +14,8 @@ namespace {
 
 using analysis::LimitsResult;
 
-std::string fixed(double v, int digits = 4) {
-  if (!std::isfinite(v)) return "inf";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*g", digits + 1, v);
-  return buffer;
-}
-
-std::string row(const std::string& label, const std::string& value, const std::string& unit = "") {
-  std::string line = "  " + label;
-  if (line.size() < 34) line.resize(34, ' ');
-  line += value;
-  if (!unit.empty()) line += " " + unit;
-  return line + "\n";
-}
+using internal::fixed;
+using internal::row;
 
 std::string bound_row(const std::string& label, const analysis::BoundMeaning& m) {
   std::string line = "  " + label;

@@ -203,8 +203,10 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
             << "\" r=\"2.5\" fill=\"" << color << "\"/>\n";
       }
     }
-    svg << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << color
-        << "\" stroke-width=\"1.6\"/>\n";
+    if (s.line) {
+      svg << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << color
+          << "\" stroke-width=\"1.6\"/>\n";
+    }
   }
   svg << "</g>\n";
   for (std::size_t k = 0; k < series.size(); ++k) {

@@ -104,6 +104,9 @@ void validate_machine(const AmbMachine& machine) {
   require_definite(r.damping, false, "rotor.D");
   require_definite(r.stiffness, false, "rotor.K");
 
+  if (!r.mode_names.empty() && static_cast<Eigen::Index>(r.mode_names.size()) != n) {
+    reject("rotor.modes", "expected " + std::to_string(n) + " names, one per mode (row of M)");
+  }
   const int nb = r.num_bearings();
   if (static_cast<int>(machine.bearings.size()) != nb) {
     reject("bearings", "expected " + std::to_string(nb) + " bearings (one per column of rotor.Bb), "

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "ambra/analysis/root.hpp"
 #include "ambra/io/lti_file.hpp"
 #include "ambra/lti/hinf_norm.hpp"
 #include "ambra/lti/margins.hpp"
@@ -21,14 +22,6 @@ struct LtiAnalysisOptions {
   bool compute_margins = true;           ///< SISO only: margins of the system as a loop L
 };
 
-/// A pole or zero λ [rad/s] with its natural frequency and damping (as MATLAB's damp()).
-struct Root {
-  std::complex<double> value_rad_s;
-  double natural_frequency_rad_s = 0.0;  ///< ω_n = |λ|
-  double natural_frequency_hz = 0.0;     ///< ω_n / 2π
-  /// ζ = -Re λ / |λ|, in [-1, 1] (negative: unstable); absent for λ = 0, where it is undefined.
-  std::optional<double> damping;
-};
 
 /// A frequency [rad/s] with the same in Hz, for reporting.
 struct Frequency {

@@ -13,6 +13,7 @@ struct PlotSeries {
   std::vector<double> x;
   std::vector<double> y;
   bool markers = false;  ///< draw a dot at every point as well
+  bool line = true;      ///< join the points (false: markers only)
 };
 
 /// A horizontal reference line with a label (e.g. an ISO 14839-3 zone limit).

@@ -30,6 +30,12 @@ struct ModalRotor {
   Eigen::MatrixXd bearing_input;        ///< B_b, n×n_b: modal forces per bearing force [-]
   Eigen::MatrixXd sensor_output;        ///< C_S, n_s×n: sensor displacement per modal coordinate
   bool circulatory_damping = true;      ///< include the ±ΩD terms of A2 (rotating damping)
+  std::vector<std::string> mode_names;  ///< n names ("translation", ...); empty: "mode 1", ...
+
+  /// The name of mode k (0-based): mode_names[k] or "mode k+1".
+  std::string mode_name(int k) const {
+    return k < static_cast<int>(mode_names.size()) ? mode_names[k] : "mode " + std::to_string(k + 1);
+  }
 
   int num_modes() const { return static_cast<int>(mass.rows()); }
   int num_bearings() const { return static_cast<int>(bearing_input.cols()); }

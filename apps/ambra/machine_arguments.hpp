@@ -1,0 +1,42 @@
+#pragma once
+
+// Arguments and loading shared by the machine commands (poles, campbell, loci, sensitivity).
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ambra/io/amb_machine_file.hpp"
+#include "ambra/io/limits_report.hpp"
+#include "ambra/models/amb_loop.hpp"
+#include "commands.hpp"
+
+namespace ambra::cli {
+
+struct MachineArguments {
+  std::string file;
+  std::vector<std::string> assignments;
+  std::optional<double> speed_rpm;
+  std::string break_point = "bearing-input";
+  bool json = false;
+  std::string out_dir;
+};
+
+struct LoadedMachine {
+  io::AmbMachineFile file;
+  double speed_rad_s = 0.0;
+  models::LoopBreakPoint break_point = models::LoopBreakPoint::kBearingInput;
+};
+
+void add_machine_arguments(CLI::App& command, MachineArguments& args, bool with_speed);
+
+/// Reads the file with the overrides and resolves --speed (rpm at the edge, rad/s inside).
+LoadedMachine load_machine(const MachineArguments& args);
+
+/// The command's output with ambra_version and source added to its JSON.
+CommandOutput make_output(std::string summary, nlohmann::json json, const std::string& source,
+                          std::vector<io::ReportFile> files);
+
+}  // namespace ambra::cli

@@ -1,0 +1,114 @@
+// The rotor–bearing–controller commands (paper 000 machines): poles, campbell, loci,
+// sensitivity. Each reads a machine file, runs one analysis and delivers summary/JSON/files.
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ambra/analysis/machine_poles.hpp"
+#include "ambra/analysis/machine_stability.hpp"
+#include "ambra/io/amb_machine_file.hpp"
+#include "ambra/io/machine_report.hpp"
+#include "ambra/io/overrides.hpp"
+#include "commands.hpp"
+#include "machine_arguments.hpp"
+
+namespace ambra::cli {
+
+void add_machine_arguments(CLI::App& command, MachineArguments& args, bool with_speed) {
+  command.add_option("FILE", args.file, "Machine file (TOML), e.g. examples/lantto-compressor.toml")
+      ->required();
+  command
+      .add_option("--set", args.assignments,
+                  "Override a value of the file: path=value, e.g. --set bearings[0].kc=110 "
+                  "(repeatable)")
+      ->type_name("PATH=VALUE");
+  if (with_speed) {
+    command.add_option("--speed", args.speed_rpm, "Spin speed [1/min] (default: machine.speed_rpm)")
+        ->type_name("RPM");
+  }
+  command.add_option("--break", args.break_point,
+                     "Where the loop is broken: bearing-input (default) or sensor-output")
+      ->check(CLI::IsMember({"bearing-input", "sensor-output"}));
+  command.add_flag("--json", args.json, "Print one JSON document instead of the summary");
+  command.add_option("--out", args.out_dir, "Also write summary.txt, the JSON, SVG plots and CSV into DIR")
+      ->type_name("DIR");
+}
+
+LoadedMachine load_machine(const MachineArguments& args) {
+  const std::vector<io::Override> overrides = io::parse_overrides(args.assignments);
+  LoadedMachine loaded{io::read_amb_machine_file(args.file, overrides), 0.0,
+                       args.break_point == "sensor-output" ? models::LoopBreakPoint::kSensorOutput
+                                                           : models::LoopBreakPoint::kBearingInput};
+  loaded.speed_rad_s = loaded.file.machine.nominal_speed_rad_s;
+  if (args.speed_rpm) {
+    if (!(*args.speed_rpm >= 0.0) || !std::isfinite(*args.speed_rpm)) {
+      throw UsageError("--speed " + std::to_string(*args.speed_rpm) +
+                       ": expected a finite speed >= 0 [1/min]");
+    }
+    loaded.speed_rad_s = models::rpm_to_rad_s(*args.speed_rpm);
+  }
+  return loaded;
+}
+
+CommandOutput make_output(std::string summary, nlohmann::json json, const std::string& source,
+                          std::vector<io::ReportFile> files) {
+  json["ambra_version"] = AMBRA_VERSION;
+  json["source"] = source;
+  CommandOutput output{std::move(summary), json.dump(2) + "\n", {}};
+  for (io::ReportFile& f : files) output.files.emplace_back(std::move(f.name), std::move(f.content));
+  return output;
+}
+
+std::function<int()> add_poles_command(CLI::App& app) {
+  auto args = std::make_shared<MachineArguments>();
+  CLI::App* command = app.add_subcommand(
+      "poles",
+      "Nominal stability of a rotor-bearing-controller machine (paper 000) at one speed: "
+      "closed-loop poles with mode and whirl, open-loop RHP poles, and the generalized Nyquist "
+      "criterion checked against the eigenvalues.");
+  add_machine_arguments(*command, *args, true);
+  return [args] {
+    return run_reporting_input_errors([&] {
+      const LoadedMachine m = load_machine(*args);
+      analysis::MachineStabilityOptions options;
+      options.break_point = m.break_point;
+      const analysis::MachineStability r =
+          analysis::analyze_machine_stability(m.file.machine, m.speed_rad_s, options);
+      return deliver(make_output(io::format_stability_summary(r), analysis::to_json(r),
+                                 m.file.source, io::render_stability_figures(r)),
+                     args->out_dir, "poles.json", args->json);
+    });
+  };
+}
+
+std::function<int()> add_campbell_command(CLI::App& app) {
+  auto args = std::make_shared<MachineArguments>();
+  auto speeds = std::make_shared<int>(51);
+  auto max_rpm = std::make_shared<std::optional<double>>();
+  CLI::App* command = app.add_subcommand(
+      "campbell",
+      "Closed-loop poles of a machine from standstill to top speed (Campbell diagram with "
+      "damping, forward and backward whirl).");
+  add_machine_arguments(*command, *args, false);
+  command->add_option("--speeds", *speeds, "Number of speeds from 0 to the top speed (default 51)")
+      ->check(CLI::Range(2, 100000));
+  command->add_option("--max-speed", *max_rpm, "Top speed [1/min] (default: machine.max_speed_rpm)")
+      ->type_name("RPM")
+      ->check(CLI::PositiveNumber);
+  return [args, speeds, max_rpm] {
+    return run_reporting_input_errors([&] {
+      const LoadedMachine m = load_machine(*args);
+      analysis::CampbellOptions options;
+      options.speeds = *speeds;
+      if (*max_rpm) options.max_speed_rad_s = models::rpm_to_rad_s(**max_rpm);
+      const analysis::CampbellResult r = analysis::sweep_campbell(m.file.machine, options);
+      return deliver(make_output(io::format_campbell_summary(r), analysis::to_json(r),
+                                 m.file.source, io::render_campbell_figures(r)),
+                     args->out_dir, "campbell.json", args->json);
+    });
+  };
+}
+
+}  // namespace ambra::cli

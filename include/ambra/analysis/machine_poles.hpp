@@ -1,0 +1,70 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "ambra/analysis/root.hpp"
+#include "ambra/models/amb_machine.hpp"
+
+namespace ambra::analysis {
+
+/// Direction of whirl of a closed-loop mode of a rotor, from its eigenvector (see ModalPole).
+enum class Whirl {
+  kForward,     ///< orbit turning with the spin (x toward y for Ω > 0)
+  kBackward,    ///< against the spin
+  kMixed,       ///< elliptic orbit without a clear sense (|whirl ratio| < 0.5)
+  kDegenerate,  ///< x and y modes coincide (standstill, isotropic machine): no defined sense
+  kNotOscillatory,  ///< real pole
+};
+const char* whirl_name(Whirl w);
+
+/// A closed-loop pole of the machine with the rotor mode that dominates it.
+/// For the eigenvector v of λ (Im λ > 0) with modal parts q_x, q_y, the dominant mode k maximizes
+/// M_kk (|q_x,k|² + |q_y,k|²); its whirl ratio is
+///   r = (|q_x,k + j q_y,k|² − |q_x,k − j q_y,k|²) / (|q_x,k + j q_y,k|² + |q_x,k − j q_y,k|²),
+/// +1 for a circular forward orbit (q_y = −j q_x: x = cos ωt, y = sin ωt) and −1 backward.
+struct ModalPole {
+  Root root;
+  int mode = -1;          ///< dominant rotor mode (0-based), −1 for controller/current states
+  std::string mode_name;  ///< "translation", "bending", ..., or "controller"
+  double whirl_ratio = 0.0;
+  Whirl whirl = Whirl::kNotOscillatory;
+};
+
+/// Closed-loop poles of the machine at one speed with mode and whirl labels, sorted by natural
+/// frequency; complex poles are listed once, with Im λ > 0.
+std::vector<ModalPole> closed_loop_modal_poles(const models::AmbMachine& machine,
+                                               double speed_rad_s);
+
+/// Campbell-like sweep of the closed-loop poles over speed.
+struct CampbellOptions {
+  int speeds = 51;                  ///< equally spaced speeds from 0 to the top speed, ≥ 2
+  double max_speed_rad_s = 0.0;     ///< top speed; 0 = the machine's max_speed_rpm
+  double max_frequency_hz = 5000.0; ///< poles above this natural frequency are not reported
+};
+
+struct CampbellPoint {
+  double speed_rad_s = 0.0;
+  double speed_rpm = 0.0;
+  bool stable = false;
+  std::vector<ModalPole> poles;  ///< oscillatory poles (Im λ > 0) up to max_frequency_hz
+};
+
+struct CampbellResult {
+  std::string machine;
+  std::vector<CampbellPoint> points;
+  bool stable_over_range = false;
+  double first_unstable_speed_rpm = -1.0;  ///< −1 when stable at every speed swept
+  double min_damping = 0.0;                ///< over all listed poles and speeds
+  double min_damping_speed_rpm = 0.0;
+  double min_damping_frequency_hz = 0.0;
+  std::string min_damping_mode;
+};
+
+CampbellResult sweep_campbell(const models::AmbMachine& machine, const CampbellOptions& options);
+
+nlohmann::json to_json(const ModalPole& pole);
+nlohmann::json to_json(const CampbellResult& result);
+
+}  // namespace ambra::analysis

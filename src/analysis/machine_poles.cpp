@@ -1,0 +1,185 @@
+#include "ambra/analysis/machine_poles.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "ambra/models/amb_loop.hpp"
+#include "lti/balancing.hpp"
+
+namespace ambra::analysis {
+
+namespace {
+
+using cd = std::complex<double>;
+
+// Eigenvalues and right eigenvectors of A after an exact power-of-two balancing (the closed
+// loop mixes modal states with 1e9 controller gains); the eigenvectors are mapped back to the
+// original states, where the modal coordinates are read.
+struct EigenPairs {
+  Eigen::VectorXcd values;
+  Eigen::MatrixXcd vectors;           // in the original states
+  Eigen::MatrixXcd balanced_vectors;  // in the balanced states, comparable in size
+};
+
+EigenPairs eigen_pairs(const Eigen::MatrixXd& a_original) {
+  Eigen::MatrixXd a = a_original;
+  Eigen::MatrixXd no_inputs(a.rows(), 0);
+  Eigen::MatrixXd scaling = Eigen::MatrixXd::Identity(a.rows(), a.cols());
+  lti::internal::balance_states(a, no_inputs, scaling);  // scaling becomes T in A_b = T⁻¹ A T
+  const Eigen::EigenSolver<Eigen::MatrixXd> eig(a);
+  return {eig.eigenvalues(), scaling * eig.eigenvectors(), eig.eigenvectors()};
+}
+
+// Two closed-loop poles closer than this (relative) are one x–y pair of an isotropic machine
+// at standstill, whose eigenvectors may be any combination, so no whirl sense exists. 1e-6 is
+// far above the rounding of the eigenvalues (~1e-12 relative) and far below the split that a
+// speed of 1 rpm produces.
+constexpr double kDegenerateRelTol = 1e-6;
+// |r| below this is reported as a mixed (elliptic) orbit rather than forward or backward.
+constexpr double kClearWhirl = 0.5;
+
+}  // namespace
+
+const char* whirl_name(Whirl w) {
+  switch (w) {
+    case Whirl::kForward: return "forward";
+    case Whirl::kBackward: return "backward";
+    case Whirl::kMixed: return "mixed";
+    case Whirl::kDegenerate: return "degenerate";
+    case Whirl::kNotOscillatory: return "real";
+  }
+  return "?";
+}
+
+std::vector<ModalPole> closed_loop_modal_poles(const models::AmbMachine& machine,
+                                               double speed_rad_s) {
+  const lti::StateSpace closed = models::closed_loop_state_space(machine, speed_rad_s);
+  const EigenPairs eig = eigen_pairs(closed.a());
+  const int n = machine.rotor.num_modes();
+  const Eigen::VectorXd mass = machine.rotor.mass.diagonal();
+  std::vector<ModalPole> out;
+  for (Eigen::Index i = 0; i < eig.values.size(); ++i) {
+    const cd lambda = eig.values(i);
+    if (lambda.imag() < 0.0) continue;
+    ModalPole pole;
+    // A real pole's imaginary part from the QR iteration is rounding (~1e-14 relative); 1e-8
+    // relative keeps split real pairs of a spinning rotor real as well.
+    const bool oscillatory = lambda.imag() > 1e-8 * std::abs(lambda);
+    pole.root = make_root(oscillatory ? lambda : cd(lambda.real(), 0.0));
+    const Eigen::VectorXcd v = eig.vectors.col(i);
+    double best = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double weight = mass(k) * (std::norm(v(k)) + std::norm(v(n + k)));
+      if (weight > best) {
+        best = weight;
+        pole.mode = k;
+      }
+    }
+    // Whether the pole belongs to the rotor at all is judged in the balanced states, where
+    // rotor, coil and controller states are of comparable size: below 5 % of the eigenvector in
+    // the rotor's positions and velocities it is a current-loop or controller pole.
+    const Eigen::VectorXcd vb = eig.balanced_vectors.col(i);
+    const double rotor_share = vb.head(4 * n).squaredNorm() / vb.squaredNorm();
+    if (pole.mode < 0 || rotor_share < 0.05) {
+      pole.mode = -1;
+      pole.mode_name = "controller";
+    } else {
+      pole.mode_name = machine.rotor.mode_name(pole.mode);
+    }
+    if (oscillatory && pole.mode >= 0) {
+      const cd qx = v(pole.mode);
+      const cd qy = v(n + pole.mode);
+      const double forward = std::norm(qx + cd(0, 1) * qy);
+      const double backward = std::norm(qx - cd(0, 1) * qy);
+      pole.whirl_ratio = (forward - backward) / (forward + backward);
+      pole.whirl = pole.whirl_ratio > kClearWhirl    ? Whirl::kForward
+                   : pole.whirl_ratio < -kClearWhirl ? Whirl::kBackward
+                                                     : Whirl::kMixed;
+      for (Eigen::Index j = 0; j < eig.values.size(); ++j) {
+        if (j != i && std::abs(eig.values(j) - lambda) <= kDegenerateRelTol * std::abs(lambda)) {
+          pole.whirl = Whirl::kDegenerate;
+        }
+      }
+    } else if (oscillatory) {
+      pole.whirl = Whirl::kMixed;
+    }
+    out.push_back(pole);
+  }
+  std::sort(out.begin(), out.end(), [](const ModalPole& a, const ModalPole& b) {
+    return a.root.natural_frequency_rad_s < b.root.natural_frequency_rad_s;
+  });
+  return out;
+}
+
+CampbellResult sweep_campbell(const models::AmbMachine& machine, const CampbellOptions& options) {
+  if (options.speeds < 2) throw std::invalid_argument("campbell: speeds must be at least 2");
+  if (!(options.max_speed_rad_s >= 0.0) || !(options.max_frequency_hz > 0.0)) {
+    throw std::invalid_argument("campbell: max speed must be >= 0 and max frequency > 0");
+  }
+  const double top = options.max_speed_rad_s > 0.0 ? options.max_speed_rad_s : machine.max_speed_rad_s;
+  CampbellResult result;
+  result.machine = machine.name;
+  result.stable_over_range = true;
+  result.min_damping = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < options.speeds; ++i) {
+    CampbellPoint point;
+    point.speed_rad_s = top * i / (options.speeds - 1);
+    point.speed_rpm = models::rad_s_to_rpm(point.speed_rad_s);
+    point.stable = true;
+    for (const ModalPole& p : closed_loop_modal_poles(machine, point.speed_rad_s)) {
+      if (p.root.value_rad_s.real() >= 0.0) point.stable = false;
+      if (p.root.value_rad_s.imag() <= 0.0 || p.root.natural_frequency_hz > options.max_frequency_hz) {
+        continue;
+      }
+      if (p.root.damping && *p.root.damping < result.min_damping) {
+        result.min_damping = *p.root.damping;
+        result.min_damping_speed_rpm = point.speed_rpm;
+        result.min_damping_frequency_hz = p.root.natural_frequency_hz;
+        result.min_damping_mode = p.mode_name;
+      }
+      point.poles.push_back(p);
+    }
+    if (!point.stable && result.stable_over_range) {
+      result.stable_over_range = false;
+      result.first_unstable_speed_rpm = point.speed_rpm;
+    }
+    result.points.push_back(std::move(point));
+  }
+  if (!std::isfinite(result.min_damping)) result.min_damping = 1.0;
+  return result;
+}
+
+nlohmann::json to_json(const ModalPole& pole) {
+  nlohmann::json j = roots_json({pole.root}).front();
+  j["mode"] = pole.mode_name;
+  j["whirl"] = whirl_name(pole.whirl);
+  j["whirl_ratio"] = json_number(pole.whirl_ratio);
+  return j;
+}
+
+nlohmann::json to_json(const CampbellResult& r) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const CampbellPoint& p : r.points) {
+    nlohmann::json poles = nlohmann::json::array();
+    for (const ModalPole& pole : p.poles) poles.push_back(to_json(pole));
+    points.push_back({{"speed_rpm", json_number(p.speed_rpm)},
+                      {"speed_rad_s", json_number(p.speed_rad_s)},
+                      {"stable", p.stable},
+                      {"poles", poles}});
+  }
+  return {{"machine", r.machine},
+          {"stable_over_range", r.stable_over_range},
+          {"first_unstable_speed_rpm",
+           r.first_unstable_speed_rpm < 0 ? nlohmann::json(nullptr) : json_number(r.first_unstable_speed_rpm)},
+          {"min_damping",
+           {{"damping", json_number(r.min_damping)},
+            {"speed_rpm", json_number(r.min_damping_speed_rpm)},
+            {"frequency_hz", json_number(r.min_damping_frequency_hz)},
+            {"mode", r.min_damping_mode}}},
+          {"points", points}};
+}
+
+}  // namespace ambra::analysis

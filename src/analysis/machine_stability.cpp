@@ -1,0 +1,105 @@
+#include "ambra/analysis/machine_stability.hpp"
+
+#include <algorithm>
+
+#include "ambra/lti/poles_zeros.hpp"
+
+namespace ambra::analysis {
+
+namespace {
+
+using cd = std::complex<double>;
+
+const char* nyquist_status_name(NyquistStatus s) {
+  switch (s) {
+    case NyquistStatus::kOk: return "ok";
+    case NyquistStatus::kClosedLoopPoleOnAxis: return "closed_loop_pole_on_axis";
+    case NyquistStatus::kNotWellPosed: return "not_well_posed";
+    case NyquistStatus::kNotResolved: return "not_resolved";
+  }
+  return "?";
+}
+
+std::vector<Root> upper_half(const std::vector<cd>& values) {
+  std::vector<cd> kept;
+  for (const cd& v : values) {
+    if (v.imag() >= 0.0) kept.push_back(v);
+  }
+  std::sort(kept.begin(), kept.end(), [](cd a, cd b) { return std::abs(a) < std::abs(b); });
+  return make_roots(kept);
+}
+
+}  // namespace
+
+const char* break_point_name(models::LoopBreakPoint at) {
+  return at == models::LoopBreakPoint::kBearingInput ? "bearing_input" : "sensor_output";
+}
+
+MachineStability analyze_machine_stability(const models::AmbMachine& machine, double speed_rad_s,
+                                           const MachineStabilityOptions& options) {
+  MachineStability r;
+  r.machine = machine.name;
+  r.speed_rad_s = speed_rad_s;
+  r.speed_rpm = models::rad_s_to_rpm(speed_rad_s);
+  r.break_point = break_point_name(options.break_point);
+
+  const std::vector<cd> open =
+      lti::poles(models::open_loop_state_space(machine, speed_rad_s, options.break_point));
+  r.open_loop_poles = upper_half(open);
+  // The controller's integrators are exact poles at 0 that rounding places at ±1e-17: the
+  // imaginary axis is a band of the Nyquist criterion's own relative width.
+  const double axis = options.nyquist.axis_pole_tolerance;
+  r.open_loop_rhp_poles = static_cast<int>(std::count_if(open.begin(), open.end(), [axis](cd p) {
+    return p.real() > axis * std::max(1.0, std::abs(p));
+  }));
+  const std::vector<cd> closed = lti::poles(models::closed_loop_state_space(machine, speed_rad_s));
+  r.closed_loop_rhp_poles = static_cast<int>(
+      std::count_if(closed.begin(), closed.end(), [](cd p) { return p.real() >= 0; }));
+  r.closed_loop_stable = r.closed_loop_rhp_poles == 0;
+  r.closed_loop_poles = closed_loop_modal_poles(machine, speed_rad_s);
+  double least = std::numeric_limits<double>::infinity();
+  for (const ModalPole& p : r.closed_loop_poles) {
+    if (p.mode >= 0 && p.whirl != Whirl::kNotOscillatory && p.root.damping &&
+        *p.root.damping < least) {
+      least = *p.root.damping;
+      r.least_damped = p;
+    }
+  }
+
+  const models::MachineLoop loop(machine, speed_rad_s);
+  NyquistOptions nyquist = options.nyquist;
+  nyquist.real_system = true;
+  const models::LoopBreakPoint at = options.break_point;
+  r.nyquist = evaluate_nyquist_criterion(
+      [&loop, at](cd s) { return loop.open_loop(s, at); }, open, nyquist);
+  r.nyquist_consistent = r.nyquist.status == NyquistStatus::kOk &&
+                         r.nyquist.closed_loop_rhp_poles == r.closed_loop_rhp_poles;
+  return r;
+}
+
+nlohmann::json to_json(const MachineStability& r) {
+  nlohmann::json closed = nlohmann::json::array();
+  for (const ModalPole& p : r.closed_loop_poles) closed.push_back(to_json(p));
+  return {{"machine", r.machine},
+          {"speed_rpm", json_number(r.speed_rpm)},
+          {"speed_rad_s", json_number(r.speed_rad_s)},
+          {"break_point", r.break_point},
+          {"open_loop_rhp_poles", r.open_loop_rhp_poles},
+          {"closed_loop_rhp_poles", r.closed_loop_rhp_poles},
+          {"closed_loop_stable", r.closed_loop_stable},
+          {"least_damped_rotor_pole",
+           r.least_damped.mode >= 0 ? to_json(r.least_damped) : nlohmann::json(nullptr)},
+          {"closed_loop_poles", closed},
+          {"open_loop_poles", roots_json(r.open_loop_poles)},
+          {"nyquist",
+           {{"status", nyquist_status_name(r.nyquist.status)},
+            {"encirclements_ccw", r.nyquist.encirclements_ccw},
+            {"winding_number_ccw", json_number(r.nyquist.winding_number_ccw)},
+            {"open_loop_rhp_poles", r.nyquist.open_loop_rhp_poles},
+            {"open_loop_axis_poles", r.nyquist.open_loop_axis_poles},
+            {"closed_loop_rhp_poles", r.nyquist.closed_loop_rhp_poles},
+            {"evaluations", r.nyquist.evaluations},
+            {"consistent_with_poles", r.nyquist_consistent}}}};
+}
+
+}  // namespace ambra::analysis
