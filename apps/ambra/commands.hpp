@@ -59,5 +59,7 @@ std::function<int()> add_limits_command(CLI::App& app);
 /// The rotor–bearing–controller commands of paper 000 machines.
 std::function<int()> add_poles_command(CLI::App& app);
 std::function<int()> add_campbell_command(CLI::App& app);
+std::function<int()> add_loci_command(CLI::App& app);
+std::function<int()> add_sensitivity_command(CLI::App& app);
 
 }  // namespace ambra::cli

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ambra/analysis/machine_frequency.hpp"
 #include "ambra/analysis/machine_poles.hpp"
 #include "ambra/analysis/machine_stability.hpp"
 #include "ambra/io/amb_machine_file.hpp"
@@ -107,6 +108,82 @@ std::function<int()> add_campbell_command(CLI::App& app) {
       return deliver(make_output(io::format_campbell_summary(r), analysis::to_json(r),
                                  m.file.source, io::render_campbell_figures(r)),
                      args->out_dir, "campbell.json", args->json);
+    });
+  };
+}
+
+namespace {
+
+struct FrequencyArguments {
+  double min_hz = 1.0;
+  double max_hz = 2000.0;
+  int points = 400;
+};
+
+void add_frequency_arguments(CLI::App& command, FrequencyArguments& f) {
+  command.add_option("--fmin", f.min_hz, "Lowest frequency [Hz] (default 1)")
+      ->check(CLI::PositiveNumber);
+  command.add_option("--fmax", f.max_hz, "Highest frequency [Hz] (default 2000)")
+      ->check(CLI::PositiveNumber);
+  command.add_option("--points", f.points,
+                     "Log-spaced background points; lightly damped poles add clusters (default 400)")
+      ->check(CLI::Range(2, 1000000));
+}
+
+analysis::MachineFrequencyOptions frequency_options(const FrequencyArguments& f,
+                                                    models::LoopBreakPoint at) {
+  if (!(f.max_hz > f.min_hz)) {
+    throw UsageError("--fmin " + std::to_string(f.min_hz) + " --fmax " + std::to_string(f.max_hz) +
+                     ": expected fmin < fmax [Hz]");
+  }
+  analysis::MachineFrequencyOptions o;
+  o.min_frequency_hz = f.min_hz;
+  o.max_frequency_hz = f.max_hz;
+  o.base_points = f.points;
+  o.break_point = at;
+  return o;
+}
+
+}  // namespace
+
+std::function<int()> add_loci_command(CLI::App& app) {
+  auto args = std::make_shared<MachineArguments>();
+  auto f = std::make_shared<FrequencyArguments>();
+  CLI::App* command = app.add_subcommand(
+      "loci",
+      "Characteristic loci of L0 with crossovers and margins, principal gains and phases, "
+      "Gershgorin bands with Mees' optimal scaling, and the normality of L0.");
+  add_machine_arguments(*command, *args, true);
+  add_frequency_arguments(*command, *f);
+  return [args, f] {
+    return run_reporting_input_errors([&] {
+      const LoadedMachine m = load_machine(*args);
+      const analysis::MachineLoci r = analysis::analyze_machine_loci(
+          m.file.machine, m.speed_rad_s, frequency_options(*f, m.break_point));
+      return deliver(make_output(io::format_loci_summary(r), analysis::to_json(r), m.file.source,
+                                 io::render_loci_figures(r)),
+                     args->out_dir, "loci.json", args->json);
+    });
+  };
+}
+
+std::function<int()> add_sensitivity_command(CLI::App& app) {
+  auto args = std::make_shared<MachineArguments>();
+  auto f = std::make_shared<FrequencyArguments>();
+  CLI::App* command = app.add_subcommand(
+      "sensitivity",
+      "Singular values of S and T at the plant input and output, per-channel sensitivity with "
+      "the other loops closed, and the ISO 14839-3 zone.");
+  add_machine_arguments(*command, *args, true);
+  add_frequency_arguments(*command, *f);
+  return [args, f] {
+    return run_reporting_input_errors([&] {
+      const LoadedMachine m = load_machine(*args);
+      const analysis::MachineSensitivity r = analysis::analyze_machine_sensitivity(
+          m.file.machine, m.speed_rad_s, frequency_options(*f, m.break_point));
+      return deliver(make_output(io::format_sensitivity_summary(r), analysis::to_json(r),
+                                 m.file.source, io::render_sensitivity_figures(r)),
+                     args->out_dir, "sensitivity.json", args->json);
     });
   };
 }

@@ -31,6 +31,8 @@ int run(int argc, char** argv) {
   const auto run_limits = ambra::cli::add_limits_command(app);
   const auto run_poles = ambra::cli::add_poles_command(app);
   const auto run_campbell = ambra::cli::add_campbell_command(app);
+  const auto run_loci = ambra::cli::add_loci_command(app);
+  const auto run_sensitivity = ambra::cli::add_sensitivity_command(app);
 
   try {
     app.parse(argc, argv);
@@ -60,6 +62,8 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("limits")) return run_limits();
   if (app.got_subcommand("poles")) return run_poles();
   if (app.got_subcommand("campbell")) return run_campbell();
+  if (app.got_subcommand("loci")) return run_loci();
+  if (app.got_subcommand("sensitivity")) return run_sensitivity();
   ambra::cli::report_error("no command given (see ambra --help)");
   return ambra::cli::kExitBadInput;
 }

@@ -153,3 +153,217 @@ std::vector<ReportFile> render_stability_figures(const analysis::MachineStabilit
 }
 
 }  // namespace ambra::io
+
+namespace ambra::io {
+
+namespace {
+
+const std::vector<ReferenceLine> kIsoZoneLines{{3.0, "ISO 14839-3 A/B"}, {4.0, "B/C"}, {5.0, "C/D"}};
+
+std::string crossing_line(const analysis::LocusCrossing& c, const char* what) {
+  char buffer[200];
+  std::snprintf(buffer, sizeof buffer, "    locus %d at %9.4g Hz  (%+.4f %+.4fj)   %s %.4g\n",
+                c.branch + 1, c.frequency_hz, c.value.real(), c.value.imag(), what, c.margin);
+  return buffer;
+}
+
+std::string peak_text(const analysis::GridPeak& p) {
+  if (p.status == analysis::GridPeak::Status::kUnbounded) return "unbounded (closed-loop pole on the axis)";
+  return fixed(p.value) + " at " + fixed(p.omega_rad_s / kTwoPi) + " Hz";
+}
+
+}  // namespace
+
+std::string format_loci_summary(const analysis::MachineLoci& r) {
+  std::ostringstream s;
+  s << "Characteristic loci: " << r.machine << " at " << fixed(r.speed_rpm, 5)
+    << " 1/min, loop broken at " << r.break_point << "\n\n";
+  const auto& omega = r.analysis.loci.omega_rad_s;
+  s << row("frequency grid", std::to_string(omega.size()) + " points, " +
+                                 fixed(omega.front() / kTwoPi) + " .. " +
+                                 fixed(omega.back() / kTwoPi) + " Hz (pole-aware)");
+  s << "  gain crossovers (|lambda| = 1)\n";
+  for (const auto& c : r.gain_crossovers) {
+    s << crossing_line(c, c.margin >= 0 ? "phase margin (lag) [deg]" : "phase margin (lead) [deg]");
+  }
+  s << "  phase crossovers (lambda on the negative real axis)\n";
+  for (const auto& c : r.phase_crossovers) s << crossing_line(c, "gain margin");
+  s << row("smallest |phase margin|", fixed(r.min_phase_margin_deg), "deg");
+  s << row("gain margin, increase", std::isfinite(r.min_gain_margin_upper)
+                                        ? fixed(r.min_gain_margin_upper)
+                                        : std::string("none"));
+  s << row("gain margin, decrease", r.max_gain_margin_lower > 0 ? fixed(r.max_gain_margin_lower)
+                                                                : std::string("none"));
+  s << row("Henrici departure at crossover", fixed(r.max_henrici_near_crossover) + "  (0 = normal)");
+  s << row("Gershgorin rows exclude -1", fixed(100.0 * r.gershgorin_excludes_fraction, 3) +
+                                            " % of the grid; with Mees' scaling " +
+                                            fixed(100.0 * r.mees_excludes_fraction, 3) + " %");
+  s << "  (the loci margins are for one common gain on all channels; independent channel gains\n"
+       "   need the eigenvalue regions and gain sets of paper 000)\n";
+  return s.str();
+}
+
+std::vector<ReportFile> render_loci_figures(const analysis::MachineLoci& r) {
+  const auto& loci = r.analysis.loci;
+  std::vector<PlotSeries> branches;
+  std::ostringstream csv;
+  csv << "frequency_hz";
+  for (std::size_t b = 0; b < loci.branches.size(); ++b) csv << ",re_" << b + 1 << ",im_" << b + 1;
+  csv << ",sigma_max,sigma_min,henrici,gershgorin_row_ratio,mees_row_ratio\n";
+  for (std::size_t b = 0; b < loci.branches.size(); ++b) {
+    PlotSeries s;
+    s.label = "locus " + std::to_string(b + 1);
+    for (std::size_t k = 0; k < loci.omega_rad_s.size(); ++k) {
+      const bool ok = loci.valid[k];
+      s.x.push_back(ok ? loci.branches[b][k].real() : std::nan(""));
+      s.y.push_back(ok ? loci.branches[b][k].imag() : std::nan(""));
+    }
+    branches.push_back(std::move(s));
+  }
+  PlotSeries circle{"unit circle", {}, {}, false};
+  for (int i = 0; i <= 200; ++i) {
+    circle.x.push_back(std::cos(kTwoPi * i / 200));
+    circle.y.push_back(std::sin(kTwoPi * i / 200));
+  }
+  branches.push_back(circle);
+  branches.push_back({"-1", {-1.0}, {0.0}, true, false});
+  PlotOptions lo;
+  lo.title = "Characteristic loci at " + fixed(r.speed_rpm, 5) + " 1/min - " + r.machine;
+  lo.x_label = "Re";
+  lo.y_label = "Im";
+  lo.x_min = -4.0;
+  lo.x_max = 2.0;
+  lo.y_min = -3.0;
+  lo.y_max = 3.0;
+  lo.width_px = 720;
+  lo.height_px = 560;
+
+  std::vector<PlotSeries> gains, dominance;
+  const int n = r.analysis.size;
+  for (int i = 0; i < n; ++i) gains.push_back({"sigma " + std::to_string(i + 1), {}, {}, false});
+  PlotSeries henrici{"Henrici departure", {}, {}, false};
+  PlotSeries gershgorin{"Gershgorin row ratio to -1", {}, {}, false};
+  PlotSeries mees{"with Mees' scaling", {}, {}, false};
+  for (std::size_t k = 0; k < r.analysis.points.size(); ++k) {
+    const auto& p = r.analysis.points[k];
+    const double hz = p.omega_rad_s / kTwoPi;
+    csv << hz;
+    for (std::size_t b = 0; b < loci.branches.size(); ++b) {
+      if (p.valid) {
+        csv << ',' << loci.branches[b][k].real() << ',' << loci.branches[b][k].imag();
+      } else {
+        csv << ",,";
+      }
+    }
+    if (!p.valid) {
+      csv << ",,,,,\n";
+      continue;
+    }
+    for (int i = 0; i < n; ++i) {
+      gains[i].x.push_back(hz);
+      gains[i].y.push_back(p.principal.gains(i));
+    }
+    henrici.x.push_back(hz);
+    henrici.y.push_back(p.normality.henrici_departure);
+    gershgorin.x.push_back(hz);
+    gershgorin.y.push_back(p.bands.row_ratio_critical);
+    mees.x.push_back(hz);
+    mees.y.push_back(p.rows_critical.achieved_ratio);
+    csv << ',' << p.principal.gains(0) << ',' << p.principal.gains(n - 1) << ','
+        << p.normality.henrici_departure << ',' << p.bands.row_ratio_critical << ','
+        << p.rows_critical.achieved_ratio << '\n';
+  }
+  dominance = {gershgorin, mees, henrici};
+  PlotOptions go;
+  go.title = "Principal gains of L0 - " + r.machine;
+  go.x_label = "frequency [Hz]";
+  go.y_label = "singular value [-]";
+  go.log_x = true;
+  go.log_y = true;
+  go.reference_lines = {{1.0, "1"}};
+  PlotOptions d;
+  d.title = "Diagonal dominance and normality of L0 - " + r.machine;
+  d.x_label = "frequency [Hz]";
+  d.y_label = "ratio [-]";
+  d.log_x = true;
+  d.log_y = true;
+  d.reference_lines = {{1.0, "bands exclude -1 below"}};
+  return {{"loci.svg", render_line_plot(branches, lo)},
+          {"principal_gains.svg", render_line_plot(gains, go)},
+          {"dominance.svg", render_line_plot(dominance, d)},
+          {"loci.csv", csv.str()}};
+}
+
+std::string format_sensitivity_summary(const analysis::MachineSensitivity& r) {
+  std::ostringstream s;
+  s << "Sensitivity: " << r.machine << " at " << fixed(r.speed_rpm, 5) << " 1/min\n\n";
+  s << row("grid", std::to_string(r.frequency_hz.size()) + " points, " +
+                       fixed(r.frequency_hz.front()) + " .. " + fixed(r.frequency_hz.back()) +
+                       " Hz (pole-aware)");
+  s << row("plant input  max sigma(S)", peak_text(r.input.sensitivity_peak));
+  s << row("plant input  max sigma(T)", peak_text(r.input.complementary_peak));
+  s << row("plant output max sigma(S)", peak_text(r.output.sensitivity_peak));
+  s << row("plant output max sigma(T)", peak_text(r.output.complementary_peak));
+  s << "\n  |S_ii| with the other loops closed (injection at the controller output, ISO 14839-3)\n";
+  for (const auto& c : r.input_channels) {
+    s << row("  " + c.channel, fixed(c.peak) + " at " + fixed(c.frequency_hz) + " Hz, zone " +
+                                   std::string(1, c.zone));
+  }
+  s << "  |S_ii| at the sensor outputs\n";
+  for (const auto& c : r.output_channels) {
+    s << row("  " + c.channel, fixed(c.peak) + " at " + fixed(c.frequency_hz) + " Hz, zone " +
+                                   std::string(1, c.zone));
+  }
+  s << row("ISO 14839-3 zone, worst", std::string(1, r.worst_zone));
+  return s.str();
+}
+
+std::vector<ReportFile> render_sensitivity_figures(const analysis::MachineSensitivity& r) {
+  PlotSeries s_in{"max sigma(S) input", {}, {}, false}, t_in{"max sigma(T) input", {}, {}, false};
+  PlotSeries s_out{"max sigma(S) output", {}, {}, false}, t_out{"max sigma(T) output", {}, {}, false};
+  std::vector<PlotSeries> channels;
+  for (const auto& c : r.input_channels) channels.push_back({"|S| " + c.channel, {}, {}, false});
+  std::ostringstream csv;
+  csv << "frequency_hz,sigma_S_input,sigma_T_input,sigma_S_output,sigma_T_output";
+  for (const auto& c : r.input_channels) csv << ",abs_S_" << c.channel;
+  csv << '\n';
+  for (std::size_t k = 0; k < r.frequency_hz.size(); ++k) {
+    const auto& pi = r.input.points[k];
+    const auto& po = r.output.points[k];
+    if (!pi.valid || !po.valid ||
+        pi.sensitivities.status != analysis::LoopSensitivities::Status::kOk ||
+        po.sensitivities.status != analysis::LoopSensitivities::Status::kOk) {
+      continue;
+    }
+    const double hz = r.frequency_hz[k];
+    for (PlotSeries* p : {&s_in, &t_in, &s_out, &t_out}) p->x.push_back(hz);
+    s_in.y.push_back(pi.sensitivities.max_sensitivity);
+    t_in.y.push_back(pi.sensitivities.max_complementary);
+    s_out.y.push_back(po.sensitivities.max_sensitivity);
+    t_out.y.push_back(po.sensitivities.max_complementary);
+    csv << hz << ',' << pi.sensitivities.max_sensitivity << ',' << pi.sensitivities.max_complementary
+        << ',' << po.sensitivities.max_sensitivity << ',' << po.sensitivities.max_complementary;
+    for (std::size_t i = 0; i < channels.size(); ++i) {
+      const double v = std::abs(pi.sensitivities.channel_sensitivity(static_cast<Eigen::Index>(i)));
+      channels[i].x.push_back(hz);
+      channels[i].y.push_back(v);
+      csv << ',' << v;
+    }
+    csv << '\n';
+  }
+  PlotOptions o;
+  o.title = "Sensitivity and complementary sensitivity - " + r.machine;
+  o.x_label = "frequency [Hz]";
+  o.y_label = "largest singular value [-]";
+  o.log_x = true;
+  o.log_y = true;
+  o.reference_lines = kIsoZoneLines;
+  PlotOptions c = o;
+  c.title = "Channel sensitivity |S_ii| (other loops closed) - " + r.machine;
+  c.y_label = "|S_ii| [-]";
+  return {{"sensitivity.svg", render_line_plot({s_in, t_in, s_out, t_out}, o)},
+          {"channel_sensitivity.svg", render_line_plot(channels, c)},
+          {"sensitivity.csv", csv.str()}};
+}
+
+}  // namespace ambra::io

@@ -137,6 +137,8 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
   }
   if (options.y_min) ylo = *options.y_min;
   if (options.y_max) yhi = *options.y_max;
+  if (options.x_min) xlo = *options.x_min;
+  if (options.x_max) xhi = *options.x_max;
   fit_range(x, xlo, xhi);
   fit_range(y, ylo, yhi);
 

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "ambra/analysis/machine_frequency.hpp"
 #include "ambra/analysis/machine_poles.hpp"
 #include "ambra/analysis/machine_stability.hpp"
 #include "ambra/io/limits_report.hpp"
@@ -23,5 +24,21 @@ std::vector<ReportFile> render_campbell_figures(const analysis::CampbellResult& 
 
 /// poles.svg (closed-loop poles in the s-plane, Hz) and poles.csv.
 std::vector<ReportFile> render_stability_figures(const analysis::MachineStability& result);
+
+/// Summary of `ambra loci`: crossovers and margins of the characteristic loci, normality,
+/// Gershgorin dominance with and without Mees' scaling.
+std::string format_loci_summary(const analysis::MachineLoci& result);
+
+/// loci.svg (characteristic loci near −1 with the unit circle), principal_gains.svg,
+/// dominance.svg (Gershgorin ratio and Henrici departure vs frequency) and loci.csv.
+std::vector<ReportFile> render_loci_figures(const analysis::MachineLoci& result);
+
+/// Summary of `ambra sensitivity`: peaks of σ̄(S), σ̄(T) at plant input and output, per-channel
+/// |S_ii| peaks and their ISO 14839-3 zones.
+std::string format_sensitivity_summary(const analysis::MachineSensitivity& result);
+
+/// sensitivity.svg (σ̄(S), σ̄(T) at input and output), channel_sensitivity.svg (|S_ii| with the
+/// ISO 14839-3 zone limits) and sensitivity.csv.
+std::vector<ReportFile> render_sensitivity_figures(const analysis::MachineSensitivity& result);
 
 }  // namespace ambra::io

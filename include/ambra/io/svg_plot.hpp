@@ -31,6 +31,8 @@ struct PlotOptions {
   bool log_y = false;
   std::optional<double> y_min;  ///< fixed lower end of the y axis (default: the data)
   std::optional<double> y_max;
+  std::optional<double> x_min;  ///< fixed x range (default: the data); points outside are clipped
+  std::optional<double> x_max;
   std::vector<ReferenceLine> reference_lines;
   int width_px = 760;
   int height_px = 480;
