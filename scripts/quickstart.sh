@@ -1,13 +1,29 @@
 #!/usr/bin/env bash
 # The README's first command: set up, build, and run ambra's main job on the bundled examples:
-# the achievable-robustness limits of the MBC500 bearing (paper 003) and the LTI analyses of the
-# example loops. Prints the summaries and writes reports (JSON, SVG figures, CSV) to out/quickstart/.
+# the nominal analysis of the compressor of paper 000 (poles and Nyquist at standstill and top
+# speed, Campbell sweep, characteristic loci, sensitivity and ISO zone), the achievable-robustness
+# limits of the MBC500 bearing (paper 003) and the LTI analyses of the example loops. Prints the summaries and writes reports (JSON, SVG figures, CSV) to out/quickstart/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh release >&2
 out=out/quickstart
 mkdir -p "$out"
 ambra=build/release/bin/ambra
+
+compressor=examples/lantto-compressor.toml
+for rpm in 0 50000; do
+  echo "=== ambra poles $compressor --speed $rpm ==="
+  "$ambra" poles "$compressor" --speed "$rpm" --out "$out/compressor-poles-${rpm}rpm"
+  echo
+done
+echo "=== ambra campbell $compressor ==="
+"$ambra" campbell "$compressor" --out "$out/compressor-campbell" | head -n 6
+echo
+for command in loci sensitivity; do
+  echo "=== ambra $command $compressor ==="
+  "$ambra" "$command" "$compressor" --out "$out/compressor-$command"
+  echo
+done
 
 echo "=== ambra limits examples/mbc500.toml --wc 1000 --rho 0.5 --k 2 ==="
 "$ambra" limits examples/mbc500.toml --wc 1000 --rho 0.5 --k 2 --out "$out/mbc500-limits"
