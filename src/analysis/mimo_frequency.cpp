@@ -18,9 +18,10 @@ using Complex = std::complex<double>;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-// Power steps polishing a Perron vector: each contracts the error by |λ₂ + ρ|/(2ρ), at most 1/2
-// for the imprimitive patterns (λ₂ = -ρ) and far less for dense Z; 100 reach rounding level for
-// any but nearly reducible Z, at a cost of 100 products by an n×n matrix.
+// Power steps polishing a Perron vector (see perron()). The Perron vector is their fixed point,
+// so they cannot spoil an accurate one; a poor one improves by max |λ + ρ|/(2ρ) over the other
+// eigenvalues λ per step (0 for a 2-cycle, cos(π/n) for an n-cycle, far less for dense Z). 100
+// steps cost 100 products by an n×n matrix.
 constexpr int kPerronPolishSteps = 100;
 
 std::string shape(const Eigen::MatrixXcd& m) {
@@ -107,7 +108,10 @@ Eigenpairs eigenpairs(const Eigen::MatrixXcd& l, const char* function) {
   if (solver.info() != Eigen::Success) {
     throw std::runtime_error(std::string(function) + ": the eigenvalue iteration did not converge");
   }
-  return {solver.eigenvalues(), solver.eigenvectors()};
+  Eigenpairs e{solver.eigenvalues(), solver.eigenvectors()};
+  // |v_oldᴴ u_new| is a cosine only for unit vectors.
+  e.vectors.colwise().normalize();
+  return e;
 }
 
 // ---- Dominance scaling ----------------------------------------------------------------------

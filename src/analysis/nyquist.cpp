@@ -63,11 +63,11 @@ constexpr double kIntegerTolerance = 1e-6;
 // One evaluated point of the contour.
 struct Sample {
   Complex s;
-  Complex det = 0.0;             // det(I + L(s)); may overflow near high-order poles (plots only)
-  double log_abs_det = 0.0;      // ln|det|, -∞ when exactly singular
-  double arg_det = 0.0;          // arg det in (-π, π]
-  double log_relative = -kInf;   // ln ρ(s), see NyquistOptions::det_zero_tolerance
-  bool finite = false;           // L(s) was finite
+  Complex det = 0.0;            // det(I + L(s)); may overflow near high-order poles (plots only)
+  double log_abs_det = 0.0;     // ln|det|, -∞ when exactly singular
+  double arg_det = 0.0;         // arg det in (-π, π]
+  double log_relative = -kInf;  // ln ρ(s), see NyquistOptions::det_zero_tolerance
+  bool finite = false;          // L(s) was finite
 };
 
 Sample conjugate(Sample x) {
@@ -82,6 +82,30 @@ double phase_step(const Sample& a, const Sample& b) {
   return std::remainder(b.arg_det - a.arg_det, kTwoPi);
 }
 
+// ρ of NyquistOptions::det_zero_tolerance: the characteristic locus λ_i (eigenvalue of L)
+// nearest to -1, relative to its size. Not det(I + L) against a norm of L: near a pole L is huge
+// in one direction only, and any such measure would call the well-conditioned I + L there nearly
+// singular.
+double relative_singularity(const Eigen::MatrixXcd& l) {
+  if (l.rows() == 1) return std::abs(1.0 + l(0, 0)) / (1.0 + std::abs(l(0, 0)));
+  const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> loci(l, /*computeEigenvectors=*/false);
+  if (loci.info() != Eigen::Success) {
+    // Hadamard's inequality and Weyl's majorant theorem bound ρ from below by
+    // |det(I + L)| / Π_j (1 + ‖L e_j‖₂): conservative where the eigenvalues are not available.
+    Eigen::MatrixXcd m = l;
+    m.diagonal().array() += 1.0;
+    double bound = std::abs(m.partialPivLu().determinant());
+    for (Eigen::Index j = 0; j < l.cols(); ++j) bound /= 1.0 + l.col(j).norm();
+    return bound;
+  }
+  double relative = 1.0;
+  for (Eigen::Index i = 0; i < l.rows(); ++i) {
+    const Complex lambda = loci.eigenvalues()(i);
+    relative = std::min(relative, std::abs(1.0 + lambda) / (1.0 + std::abs(lambda)));
+  }
+  return relative;
+}
+
 // Evaluates det(I + L(s)) through an LU factorization: ln|det| and arg det come from the pivots
 // separately, so neither overflows however large L is near a pole.
 class DetEvaluator {
@@ -93,9 +117,9 @@ class DetEvaluator {
     ++evaluations_;
     const Eigen::MatrixXcd l = loop_(s);
     if (l.rows() == 0 || l.rows() != l.cols()) {
-      throw std::invalid_argument("evaluate_nyquist_criterion: the loop must be square and not "
-                                  "empty, but L(s) is " +
-                                  std::to_string(l.rows()) + "×" + std::to_string(l.cols()));
+      throw std::invalid_argument(
+          "evaluate_nyquist_criterion: the loop must be square and not empty, but L(s) is " +
+          std::to_string(l.rows()) + "×" + std::to_string(l.cols()));
     }
     if (size_ < 0) size_ = l.rows();
     if (l.rows() != size_) {
@@ -122,25 +146,9 @@ class DetEvaluator {
       log_abs += std::log(r);
       phase *= u / r;
     }
-    // ρ from the characteristic loci λ_i (eigenvalues of L): the one nearest to -1, relative to
-    // its size. Not from det(I + L) against a norm of L: near a pole L is huge in one direction
-    // only, and any such measure would call the well-conditioned I + L there nearly singular.
-    double relative = 1.0;
-    if (log_abs == -kInf) {
-      relative = 0.0;
-    } else if (size_ == 1) {
-      relative = std::abs(1.0 + l(0, 0)) / (1.0 + std::abs(l(0, 0)));
-    } else {
-      const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> loci(l, /*computeEigenvectors=*/false);
-      AMBRA_DEMAND(loci.info() == Eigen::Success);
-      for (Eigen::Index i = 0; i < size_; ++i) {
-        const Complex lambda = loci.eigenvalues()(i);
-        relative = std::min(relative, std::abs(1.0 + lambda) / (1.0 + std::abs(lambda)));
-      }
-    }
     out.log_abs_det = log_abs;
     out.arg_det = std::arg(phase);
-    out.log_relative = std::log(relative);
+    out.log_relative = log_abs == -kInf ? -kInf : std::log(relative_singularity(l));
     out.det = log_abs == -kInf ? Complex(0.0) : std::polar(std::exp(log_abs), out.arg_det);
     return out;
   }
@@ -233,8 +241,8 @@ class Tracer {
            std::abs(b.log_abs_det - a.log_abs_det) > max_log_ratio_;
   }
 
-  void refine(const Piece& piece, double ta, const Sample& a, double tb, const Sample& b,
-              int depth, std::vector<Sample>& path) {
+  void refine(const Piece& piece, double ta, const Sample& a, double tb, const Sample& b, int depth,
+              std::vector<Sample>& path) {
     if (depth >= max_depth_ || !eval_.budget_left() || !needs_split(a, b)) return;
     const double tm = midpoint(piece, ta, tb);
     // At the rounding resolution of the parameter no point lies between: stop.
@@ -257,7 +265,6 @@ class Tracer {
 struct Disk {
   double center = 0.0;
   double radius = 0.0;
-  int poles = 0;
   double lowest = 0.0, highest = 0.0;  // extreme imaginary parts of its poles
   std::vector<Complex> members;
 };
@@ -298,7 +305,6 @@ Classification classify_poles(std::span<const Complex> poles, const NyquistOptio
       d.center = r <= origin_level ? 0.0 : p.imag();
       d.lowest = d.highest = p.imag();
       d.members = {p};
-      d.poles = 1;
       disks.push_back(std::move(d));
     }
   }
@@ -319,7 +325,6 @@ Classification classify_poles(std::span<const Complex> poles, const NyquistOptio
       a.lowest = std::min(a.lowest, b.lowest);
       a.highest = std::max(a.highest, b.highest);
       a.members.insert(a.members.end(), b.members.begin(), b.members.end());
-      a.poles += b.poles;
       a.center = a.center == 0.0 && b.center == 0.0 ? 0.0 : 0.5 * (a.lowest + a.highest);
       set_radius(a);
       disks.erase(disks.begin() + static_cast<std::ptrdiff_t>(i) + 1);
@@ -353,8 +358,7 @@ Classification classify_poles(std::span<const Complex> poles, const NyquistOptio
   return c;
 }
 
-void validate(const LoopFunction& loop, std::span<const Complex> poles,
-              const NyquistOptions& o) {
+void validate(const LoopFunction& loop, std::span<const Complex> poles, const NyquistOptions& o) {
   const auto fail = [](const std::string& what) {
     throw std::invalid_argument("evaluate_nyquist_criterion: " + what);
   };
@@ -364,8 +368,7 @@ void validate(const LoopFunction& loop, std::span<const Complex> poles,
   }
   const auto check_omega = [&](double w, const char* name) {
     if (!std::isfinite(w) || w < 0.0) {
-      fail(std::string(name) + " must be finite and >= 0 (0: automatic), got " +
-           std::to_string(w));
+      fail(std::string(name) + " must be finite and >= 0 (0: automatic), got " + std::to_string(w));
     }
   };
   check_omega(o.omega_min_rad_s, "omega_min_rad_s");
@@ -381,8 +384,7 @@ void validate(const LoopFunction& loop, std::span<const Complex> poles,
   if (o.max_refinements < 0) fail("max_refinements must be >= 0");
   if (o.max_evaluations < 1) fail("max_evaluations must be >= 1");
   if (!(o.axis_pole_tolerance >= 0.0 && o.axis_pole_tolerance < 1e-2)) {
-    fail("axis_pole_tolerance must lie in [0, 1e-2), got " +
-         std::to_string(o.axis_pole_tolerance));
+    fail("axis_pole_tolerance must lie in [0, 1e-2), got " + std::to_string(o.axis_pole_tolerance));
   }
   if (!(o.indentation_radius_rel > 0.0 && o.indentation_radius_rel < 1e-2)) {
     fail("indentation_radius_rel must lie in (0, 1e-2), got " +
@@ -483,9 +485,10 @@ NyquistResult evaluate_nyquist_criterion(const LoopFunction& loop,
   lti::PoleAwareGridOptions grid_options;
   grid_options.base_points = options.base_points;
   std::vector<double> positive = lti::pole_aware_grid(poles, omega_lo, omega_hi, grid_options);
-  append_log_grid(positive, origin != nullptr ? origin->radius
-                                              : omega_lo * std::pow(10.0, -kLowerExtensionDecades),
-                  omega_lo);
+  append_log_grid(
+      positive,
+      origin != nullptr ? origin->radius : omega_lo * std::pow(10.0, -kLowerExtensionDecades),
+      omega_lo);
   append_log_grid(positive, omega_hi, radius);
   std::vector<double> axis;
   for (double w : positive) {
@@ -497,9 +500,8 @@ NyquistResult evaluate_nyquist_criterion(const LoopFunction& loop,
   // Points inside an indentation or beyond R are not on the contour.
   std::erase_if(axis, [&](double w) {
     if (w <= axis_start || w >= radius) return true;
-    return std::any_of(cls.disks.begin(), cls.disks.end(), [&](const Disk& d) {
-      return std::abs(w - d.center) <= d.radius;
-    });
+    return std::any_of(cls.disks.begin(), cls.disks.end(),
+                       [&](const Disk& d) { return std::abs(w - d.center) <= d.radius; });
   });
   std::sort(axis.begin(), axis.end());
   axis.erase(std::unique(axis.begin(), axis.end()), axis.end());
@@ -507,7 +509,8 @@ NyquistResult evaluate_nyquist_criterion(const LoopFunction& loop,
   // ---- Pieces in the order traversed. ------------------------------------------------------
   std::vector<Piece> pieces;
   const auto indentation_points = [](const Disk& d, bool quarter) {
-    const int n = std::max(kIndentationPointsMin, kIndentationPointsPerPole * d.poles + 1);
+    const int poles_inside = static_cast<int>(d.members.size());
+    const int n = std::max(kIndentationPointsMin, kIndentationPointsPerPole * poles_inside + 1);
     return quarter ? (n + 1) / 2 : n;
   };
   if (symmetric && origin != nullptr) {
@@ -553,7 +556,7 @@ NyquistResult evaluate_nyquist_criterion(const LoopFunction& loop,
 
   // ---- Winding and status. -------------------------------------------------------------------
   double total = 0.0;
-  double min_log_relative = kInf;
+  double min_log_relative = 0.0;  // ρ ≤ 1 always: |1 + λ| ≤ 1 + |λ|
   bool all_finite = true;
   int unresolved = 0;
   for (std::size_t k = 0; k < cycle.size(); ++k) {
@@ -624,12 +627,7 @@ NyquistResult evaluate_nyquist_criterion(const lti::StateSpace& loop,
   };
 
   // I + D singular: the closed loop is improper, whatever the contour would show.
-  Eigen::MatrixXcd at_infinity = loop.d().cast<Complex>();
-  double log_scale = 0.0;
-  for (Eigen::Index j = 0; j < m; ++j) log_scale += std::log1p(at_infinity.col(j).norm());
-  at_infinity.diagonal().array() += 1.0;
-  const double abs_det = std::abs(at_infinity.partialPivLu().determinant());
-  if (abs_det == 0.0 || std::log(abs_det) - log_scale <= std::log(o.det_zero_tolerance)) {
+  if (relative_singularity(loop.d().cast<Complex>()) <= o.det_zero_tolerance) {
     validate(function, poles, o);
     NyquistResult r;
     const Classification cls = classify_poles(poles, o);

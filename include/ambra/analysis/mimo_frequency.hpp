@@ -32,7 +32,7 @@ struct LociTrackingOptions {
   /// Predict each branch at ω_k by linear extrapolation in ω from the two previous frequencies
   /// (when both are valid), so that branches that cross in value continue straight through the
   /// crossing instead of bouncing off it.
-  bool predict = false;
+  bool predict = true;
   /// Weight w of the eigenvector term of the matching cost (see track_characteristic_loci()),
   /// in units of the typical step of the eigenvalues: a pair of orthogonal eigenvectors costs as
   /// much as w steps of eigenvalue distance. 0 matches on eigenvalues only.
@@ -59,12 +59,13 @@ struct CharacteristicLoci {
 /// where λ̂_b is the prediction of branch b (its previous value, or the linear extrapolation of
 /// LociTrackingOptions::predict), v_b its unit eigenvector at the previous valid frequency, w
 /// the eigenvector weight and s the typical step (the largest branch step of the previous
-/// interval, or, without one, the largest distance from a previous eigenvalue to its nearest new
-/// one). Tracking continues across invalid frequencies from the last valid one, without
-/// prediction. values[k] is n×n, or empty (0×0) to mark ω_k as invalid (a pole of L on the
-/// axis). Throws std::invalid_argument when the sizes of omega_rad_s and values differ, when ω is
-/// not finite and strictly increasing, or when a matrix is not square, not n×n or not finite;
-/// std::runtime_error if an eigenvalue iteration does not converge.
+/// interval, scaled by the ratio of the interval lengths, or, without a previous interval, the
+/// largest distance from a previous eigenvalue to its nearest new one). Tracking continues across
+/// invalid frequencies from the last valid one, without prediction. values[k] is n×n, or empty
+/// (0×0) to mark ω_k as invalid (a pole of L on the axis). Throws std::invalid_argument when the
+/// sizes of omega_rad_s and values differ, when ω is not finite and strictly increasing, or when a
+/// matrix is not square, not n×n or not finite; std::runtime_error if an eigenvalue iteration does
+/// not converge.
 CharacteristicLoci track_characteristic_loci(std::span<const double> omega_rad_s,
                                              std::span<const Eigen::MatrixXcd> values,
                                              const LociTrackingOptions& options = {});
@@ -112,16 +113,18 @@ struct DominanceScalingOptions {
 struct DominanceScaling {
   enum class Status {
     kPerronVector,  ///< Z irreducible: d from its Perron vector attains the infimum
-    kPerturbed,     ///< Z reducible: the infimum ρ(Z) is in general not attained; d comes from
-                    ///< the perturbed Z (DominanceScalingOptions::reducible_floor)
-    kUnbounded,     ///< some |l_ii| (or |1 + l_ii|) is 0: a disc contains the point for every
-                    ///< D; perron_root and achieved_ratio are +∞, d is all ones
+    kPerturbed,     ///< Z reducible (or its Perron vector not representable in doubles): the
+                    ///< infimum ρ(Z) is in general not attained; d comes from the perturbed Z
+                    ///< (DominanceScalingOptions::reducible_floor)
+    kUnbounded,     ///< some |l_ii| (or |1 + l_ii|) is 0, so that a disc contains the point for
+                    ///< every D, or so small that Z overflows; perron_root and achieved_ratio
+                    ///< are +∞, d is all ones
   };
   Status status = Status::kPerronVector;
   /// ρ(Z), the infimum over positive diagonal D of the largest ratio of D L D⁻¹ [-].
   double perron_root = 0.0;
   /// The largest ratio of D L D⁻¹ with the returned d: equal to perron_root (to rounding) for
-  /// kPerronVector, in [ρ(Z), ρ(Z + perturbation)] for kPerturbed [-].
+  /// kPerronVector, in [ρ(Z), ρ(Z + perturbation)] (to rounding) for kPerturbed [-].
   double achieved_ratio = 0.0;
   Eigen::VectorXd d;  ///< D = diag(d), n, positive, normalized to d_0 = 1
 };

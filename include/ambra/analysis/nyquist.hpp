@@ -46,11 +46,13 @@ struct NyquistOptions {
   /// their rounding).
   double indentation_radius_rel = 1e-6;
   /// det(I + L) counts as zero, i.e. a closed-loop pole lies on the contour, where
-  ///   ρ(s) = |det(I + L(s))| / Π_j (1 + ‖L(s) e_j‖₂) ≤ det_zero_tolerance.
-  /// ρ ∈ [0, 1] (Hadamard's inequality) measures the cancellation in I + L against the size of
-  /// its columns, so it does not depend on the scaling of L, and rounding makes it ~1e-16 at an
-  /// exact zero. The tolerance also sets how close to the axis a closed-loop pole may come: one
-  /// at relative distance well above it is resolved by the refinement.
+  ///   ρ(s) = min_i |1 + λ_i(s)| / (1 + |λ_i(s)|) ≤ det_zero_tolerance,
+  /// λ_i(s) being the characteristic loci (eigenvalues of L(s); for SISO ρ = |1 + L|/(1 + |L|)).
+  /// ρ ∈ [0, 1] is the relative distance of the nearest locus from -1: it does not depend on the
+  /// scaling of L, stays of order one near the open-loop poles (where one locus is huge) and is
+  /// rounding-small, ~1e-16 times the loci's condition, at an exact closed-loop pole. The
+  /// tolerance also sets how close to the axis a closed-loop pole may come: one at a relative
+  /// distance well above it is resolved by the refinement.
   double det_zero_tolerance = 1e-10;
   /// The loop is real, L(s̄) = conj L(s), and the poles come in conjugate pairs: only the upper
   /// half of the contour is evaluated and the lower half is its mirror image (half the cost).
@@ -110,17 +112,19 @@ struct NyquistResult {
 /// poles there, N being the anticlockwise encirclements of the origin by det(I + L(s)) as s
 /// traverses the Nyquist D-contour clockwise: up the imaginary axis, indented to the right
 /// around the open-loop poles on it (s = 0 included), and closed by a large half circle in the
-/// right half plane. The argument principle gives it from det(I + L) = det(I + D)·φ_cl/φ_ol for
-/// a realization with characteristic polynomials φ_ol, φ_cl; both count uncontrollable and
-/// unobservable modes alike, so Z counts every closed-loop eigenvalue in the right half plane
-/// as long as `open_loop_poles` are all the eigenvalues of the realization.
+/// right half plane. det(I + L) = Π_i (1 + λ_i(s)), so N is also the total number of
+/// anticlockwise encirclements of -1 by the characteristic loci λ_i. The argument principle gives
+/// it from det(I + L) = det(I + D)·φ_cl/φ_ol for a realization with characteristic polynomials
+/// φ_ol, φ_cl; both count uncontrollable and unobservable modes alike, so Z counts every
+/// closed-loop eigenvalue in the right half plane as long as `open_loop_poles` are all the
+/// eigenvalues of the realization.
 ///
 /// The winding is accumulated as Σ arg(det_{k+1}/det_k) over a pole-aware frequency grid
 /// refined by bisection until every step is below max_phase_step_rad (no phase unwrapping).
-/// The half circle has radius R ≥ 10·max|p|, increased by decades (up to 12) until det(I + L)
-/// is constant on it to 1e-2 relative: then every pole and zero of det(I + L) lies inside and
-/// the half circle at infinity adds nothing. L must therefore be proper. Closed-loop poles
-/// inside an indentation (within about indentation_radius_rel of an open-loop axis pole) are
+/// The half circle has radius R ≥ max(10·max|p|, omega_max), increased by decades (up to 12) until
+/// det(I + L) is constant on it to 1e-2 relative: then every pole and zero of det(I + L) lies
+/// inside and the half circle at infinity adds nothing. L must therefore be proper. Closed-loop
+/// poles inside an indentation (within about indentation_radius_rel of an open-loop axis pole) are
 /// not counted.
 ///
 /// `loop` evaluates L(s) (the fast path: a block-by-block product needs no realization);
@@ -132,8 +136,10 @@ NyquistResult evaluate_nyquist_criterion(const LoopFunction& loop,
                                          const NyquistOptions& options = {});
 
 /// The criterion for a state-space loop: poles from lti::poles(), L(s) by
-/// lti::HessenbergRealization, the conjugate symmetry of a real system used (real_system is
-/// set whatever `options` says). det(I + D) = 0 gives kNotWellPosed without evaluating the
+/// lti::HessenbergRealization of the diagonally balanced realization (exact, powers of two: a
+/// badly scaled companion form would otherwise have its pole-proximity test swallow the
+/// indentations), the conjugate symmetry of a real system used (real_system is set whatever
+/// `options` says). det(I + D) = 0 gives kNotWellPosed without evaluating the
 /// contour. Throws std::invalid_argument for a non-square or empty loop.
 NyquistResult evaluate_nyquist_criterion(const lti::StateSpace& loop,
                                          const NyquistOptions& options = {});
