@@ -25,7 +25,8 @@ const models::AmbMachine& compressor() {
 }
 
 const std::vector<double>& grid() {
-  static const std::vector<double> g = lti::log_grid(2 * 3.14159265 * 1.0, 2 * 3.14159265 * 2000.0, 10000);
+  static const std::vector<double> g =
+      lti::log_grid(2 * 3.14159265 * 1.0, 2 * 3.14159265 * 2000.0, 10000);
   return g;
 }
 
@@ -36,8 +37,7 @@ void BM_OpenLoopBlockPath(benchmark::State& state) {
     for (double speed : kSpeeds) {
       const models::MachineLoop loop(compressor(), speed);
       for (double w : grid()) {
-        benchmark::DoNotOptimize(
-            loop.open_loop({0.0, w}, models::LoopBreakPoint::kBearingInput));
+        benchmark::DoNotOptimize(loop.open_loop({0.0, w}, models::LoopBreakPoint::kBearingInput));
       }
     }
   }

@@ -18,7 +18,8 @@
 namespace ambra::cli {
 
 void add_machine_arguments(CLI::App& command, MachineArguments& args, bool with_speed) {
-  command.add_option("FILE", args.file, "Machine file (TOML), e.g. examples/lantto-compressor.toml")
+  command
+      .add_option("FILE", args.file, "Machine file (TOML), e.g. examples/lantto-compressor.toml")
       ->required();
   command
       .add_option("--set", args.assignments,
@@ -26,14 +27,18 @@ void add_machine_arguments(CLI::App& command, MachineArguments& args, bool with_
                   "(repeatable)")
       ->type_name("PATH=VALUE");
   if (with_speed) {
-    command.add_option("--speed", args.speed_rpm, "Spin speed [1/min] (default: machine.speed_rpm)")
+    command
+        .add_option("--speed", args.speed_rpm, "Spin speed [1/min] (default: machine.speed_rpm)")
         ->type_name("RPM");
   }
-  command.add_option("--break", args.break_point,
-                     "Where the loop is broken: bearing-input (default) or sensor-output")
+  command
+      .add_option("--break", args.break_point,
+                  "Where the loop is broken: bearing-input (default) or sensor-output")
       ->check(CLI::IsMember({"bearing-input", "sensor-output"}));
   command.add_flag("--json", args.json, "Print one JSON document instead of the summary");
-  command.add_option("--out", args.out_dir, "Also write summary.txt, the JSON, SVG plots and CSV into DIR")
+  command
+      .add_option("--out", args.out_dir,
+                  "Also write summary.txt, the JSON, SVG plots and CSV into DIR")
       ->type_name("DIR");
 }
 
@@ -58,7 +63,8 @@ CommandOutput make_output(std::string summary, nlohmann::json json, const std::s
   json["ambra_version"] = AMBRA_VERSION;
   json["source"] = source;
   CommandOutput output{std::move(summary), json.dump(2) + "\n", {}};
-  for (io::ReportFile& f : files) output.files.emplace_back(std::move(f.name), std::move(f.content));
+  for (io::ReportFile& f : files)
+    output.files.emplace_back(std::move(f.name), std::move(f.content));
   return output;
 }
 
@@ -125,8 +131,9 @@ void add_frequency_arguments(CLI::App& command, FrequencyArguments& f) {
       ->check(CLI::PositiveNumber);
   command.add_option("--fmax", f.max_hz, "Highest frequency [Hz] (default 2000)")
       ->check(CLI::PositiveNumber);
-  command.add_option("--points", f.points,
-                     "Log-spaced background points; lightly damped poles add clusters (default 400)")
+  command
+      .add_option("--points", f.points,
+                  "Log-spaced background points; lightly damped poles add clusters (default 400)")
       ->check(CLI::Range(2, 1000000));
 }
 

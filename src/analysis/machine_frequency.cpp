@@ -40,7 +40,8 @@ cd nearest_eigenvalue(const models::MachineLoop& loop, double w, models::LoopBre
   const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> eig(l, false);
   cd best = eig.eigenvalues()(0);
   for (Eigen::Index i = 1; i < eig.eigenvalues().size(); ++i) {
-    if (std::abs(eig.eigenvalues()(i) - guess) < std::abs(best - guess)) best = eig.eigenvalues()(i);
+    if (std::abs(eig.eigenvalues()(i) - guess) < std::abs(best - guess))
+      best = eig.eigenvalues()(i);
   }
   return best;
 }
@@ -73,10 +74,11 @@ std::vector<ChannelSensitivityPeak> channel_peaks(const MimoFrequencyAnalysis& a
   std::vector<ChannelSensitivityPeak> out;
   for (std::size_t i = 0; i < a.channel_sensitivity_peaks.size(); ++i) {
     const GridPeak& p = a.channel_sensitivity_peaks[i];
-    const double value =
-        p.status == GridPeak::Status::kUnbounded ? std::numeric_limits<double>::infinity() : p.value;
-    out.push_back({i < names.size() ? names[i] : std::to_string(i), value,
-                   p.omega_rad_s / kTwoPi, iso14839_zone(value)});
+    const double value = p.status == GridPeak::Status::kUnbounded
+                             ? std::numeric_limits<double>::infinity()
+                             : p.value;
+    out.push_back({i < names.size() ? names[i] : std::to_string(i), value, p.omega_rad_s / kTwoPi,
+                   iso14839_zone(value)});
   }
   return out;
 }
@@ -236,11 +238,10 @@ nlohmann::json to_json(const MachineLoci& r) {
 
 nlohmann::json to_json(const MachineSensitivity& r) {
   auto peak = [](const GridPeak& p) {
-    return nlohmann::json{
-        {"value", json_number(p.status == GridPeak::Status::kUnbounded
-                                  ? std::numeric_limits<double>::infinity()
-                                  : p.value)},
-        {"frequency_hz", json_number(p.omega_rad_s / kTwoPi)}};
+    return nlohmann::json{{"value", json_number(p.status == GridPeak::Status::kUnbounded
+                                                    ? std::numeric_limits<double>::infinity()
+                                                    : p.value)},
+                          {"frequency_hz", json_number(p.omega_rad_s / kTwoPi)}};
   };
   return {{"machine", r.machine},
           {"speed_rpm", json_number(r.speed_rpm)},

@@ -45,11 +45,16 @@ constexpr double kClearWhirl = 0.5;
 
 const char* whirl_name(Whirl w) {
   switch (w) {
-    case Whirl::kForward: return "forward";
-    case Whirl::kBackward: return "backward";
-    case Whirl::kMixed: return "mixed";
-    case Whirl::kDegenerate: return "degenerate";
-    case Whirl::kNotOscillatory: return "real";
+    case Whirl::kForward:
+      return "forward";
+    case Whirl::kBackward:
+      return "backward";
+    case Whirl::kMixed:
+      return "mixed";
+    case Whirl::kDegenerate:
+      return "degenerate";
+    case Whirl::kNotOscillatory:
+      return "real";
   }
   return "?";
 }
@@ -119,7 +124,8 @@ CampbellResult sweep_campbell(const models::AmbMachine& machine, const CampbellO
   if (!(options.max_speed_rad_s >= 0.0) || !(options.max_frequency_hz > 0.0)) {
     throw std::invalid_argument("campbell: max speed must be >= 0 and max frequency > 0");
   }
-  const double top = options.max_speed_rad_s > 0.0 ? options.max_speed_rad_s : machine.max_speed_rad_s;
+  const double top =
+      options.max_speed_rad_s > 0.0 ? options.max_speed_rad_s : machine.max_speed_rad_s;
   CampbellResult result;
   result.machine = machine.name;
   result.stable_over_range = true;
@@ -131,7 +137,8 @@ CampbellResult sweep_campbell(const models::AmbMachine& machine, const CampbellO
     point.stable = true;
     for (const ModalPole& p : closed_loop_modal_poles(machine, point.speed_rad_s)) {
       if (p.root.value_rad_s.real() >= 0.0) point.stable = false;
-      if (p.root.value_rad_s.imag() <= 0.0 || p.root.natural_frequency_hz > options.max_frequency_hz) {
+      if (p.root.value_rad_s.imag() <= 0.0 ||
+          p.root.natural_frequency_hz > options.max_frequency_hz) {
         continue;
       }
       if (p.root.damping && *p.root.damping < result.min_damping) {
@@ -172,8 +179,9 @@ nlohmann::json to_json(const CampbellResult& r) {
   }
   return {{"machine", r.machine},
           {"stable_over_range", r.stable_over_range},
-          {"first_unstable_speed_rpm",
-           r.first_unstable_speed_rpm < 0 ? nlohmann::json(nullptr) : json_number(r.first_unstable_speed_rpm)},
+          {"first_unstable_speed_rpm", r.first_unstable_speed_rpm < 0
+                                           ? nlohmann::json(nullptr)
+                                           : json_number(r.first_unstable_speed_rpm)},
           {"min_damping",
            {{"damping", json_number(r.min_damping)},
             {"speed_rpm", json_number(r.min_damping_speed_rpm)},

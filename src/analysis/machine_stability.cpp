@@ -12,10 +12,14 @@ using cd = std::complex<double>;
 
 const char* nyquist_status_name(NyquistStatus s) {
   switch (s) {
-    case NyquistStatus::kOk: return "ok";
-    case NyquistStatus::kClosedLoopPoleOnAxis: return "closed_loop_pole_on_axis";
-    case NyquistStatus::kNotWellPosed: return "not_well_posed";
-    case NyquistStatus::kNotResolved: return "not_resolved";
+    case NyquistStatus::kOk:
+      return "ok";
+    case NyquistStatus::kClosedLoopPoleOnAxis:
+      return "closed_loop_pole_on_axis";
+    case NyquistStatus::kNotWellPosed:
+      return "not_well_posed";
+    case NyquistStatus::kNotResolved:
+      return "not_resolved";
   }
   return "?";
 }
@@ -70,8 +74,8 @@ MachineStability analyze_machine_stability(const models::AmbMachine& machine, do
   NyquistOptions nyquist = options.nyquist;
   nyquist.real_system = true;
   const models::LoopBreakPoint at = options.break_point;
-  r.nyquist = evaluate_nyquist_criterion(
-      [&loop, at](cd s) { return loop.open_loop(s, at); }, open, nyquist);
+  r.nyquist = evaluate_nyquist_criterion([&loop, at](cd s) { return loop.open_loop(s, at); }, open,
+                                         nyquist);
   r.nyquist_consistent = r.nyquist.status == NyquistStatus::kOk &&
                          r.nyquist.closed_loop_rhp_poles == r.closed_loop_rhp_poles;
   return r;

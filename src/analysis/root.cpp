@@ -32,11 +32,12 @@ nlohmann::json json_number(double x) {
 nlohmann::json roots_json(const std::vector<Root>& roots) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& root : roots) {
-    out.push_back({{"real_rad_s", json_number(root.value_rad_s.real())},
-                   {"imag_rad_s", json_number(root.value_rad_s.imag())},
-                   {"natural_frequency_rad_s", json_number(root.natural_frequency_rad_s)},
-                   {"natural_frequency_hz", json_number(root.natural_frequency_hz)},
-                   {"damping", root.damping ? json_number(*root.damping) : nlohmann::json(nullptr)}});
+    out.push_back(
+        {{"real_rad_s", json_number(root.value_rad_s.real())},
+         {"imag_rad_s", json_number(root.value_rad_s.imag())},
+         {"natural_frequency_rad_s", json_number(root.natural_frequency_rad_s)},
+         {"natural_frequency_hz", json_number(root.natural_frequency_hz)},
+         {"damping", root.damping ? json_number(*root.damping) : nlohmann::json(nullptr)}});
   }
   return out;
 }

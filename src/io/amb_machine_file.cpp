@@ -16,11 +16,11 @@ using models::ControllerBlock;
 models::ControllerBlockKind read_block_kind(const TableReader& t) {
   enum class Kind { kPid, kLowPass2, kLeadLag, kNotch, kTf, kSs };
   const Kind kind = t.require_enum<Kind>("type", {{"pid", Kind::kPid},
-                                                   {"lowpass2", Kind::kLowPass2},
-                                                   {"leadlag", Kind::kLeadLag},
-                                                   {"notch", Kind::kNotch},
-                                                   {"tf", Kind::kTf},
-                                                   {"ss", Kind::kSs}});
+                                                  {"lowpass2", Kind::kLowPass2},
+                                                  {"leadlag", Kind::kLeadLag},
+                                                  {"notch", Kind::kNotch},
+                                                  {"tf", Kind::kTf},
+                                                  {"ss", Kind::kSs}});
   switch (kind) {
     case Kind::kPid: {
       models::PidBlock b;
@@ -29,8 +29,9 @@ models::ControllerBlockKind read_block_kind(const TableReader& t) {
       b.derivative_gain = t.number_or("kd", 0.0, "A*s/m");
       b.derivative_filter_time_s = t.number_or("Tf", 0.0, "s", NumberRange::NonNegative());
       if (b.derivative_gain != 0.0 && !(b.derivative_filter_time_s > 0.0)) {
-        t.fail("Tf", "a derivative term needs a filter time constant Tf > 0 [s] (else the "
-                     "controller is improper)");
+        t.fail("Tf",
+               "a derivative term needs a filter time constant Tf > 0 [s] (else the "
+               "controller is improper)");
       }
       return b;
     }
@@ -110,8 +111,8 @@ AmbMachineFile build(TomlDocument& document, std::span<const Override> overrides
   f.description = r.machine->string_or("description", "");
   m.nominal_speed_rad_s = models::rpm_to_rad_s(
       r.machine->number_or("speed_rpm", 0.0, "1/min", NumberRange::NonNegative()));
-  m.max_speed_rad_s = models::rpm_to_rad_s(
-      r.machine->require_nonnegative("max_speed_rpm", "1/min"));
+  m.max_speed_rad_s =
+      models::rpm_to_rad_s(r.machine->require_nonnegative("max_speed_rpm", "1/min"));
   if (m.nominal_speed_rad_s > m.max_speed_rad_s) {
     r.machine->fail("speed_rpm", "must not exceed max_speed_rpm");
   }
@@ -159,7 +160,8 @@ AmbMachineFile build(TomlDocument& document, std::span<const Override> overrides
   r.blocks = r.controller->table_array("blocks");
   for (const TableReader& b : r.blocks) {
     ControllerBlock block{read_block_kind(b), {}};
-    if (const auto channels = b.optional_number_array("channels", "-", NumberRange::Positive(), 1)) {
+    if (const auto channels =
+            b.optional_number_array("channels", "-", NumberRange::Positive(), 1)) {
       for (double c : *channels) {
         if (c != std::floor(c) || c > static_cast<double>(outputs / 2)) {
           b.fail("channels", "expected sensor-plane numbers 1.." + std::to_string(outputs / 2));

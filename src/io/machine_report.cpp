@@ -19,14 +19,14 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 std::string pole_line(const analysis::ModalPole& p) {
   char buffer[200];
   std::snprintf(buffer, sizeof buffer, "  %12.6g %+12.6g j   %10.5g Hz   zeta %9.5f   %-12s %s\n",
-                p.root.value_rad_s.real(), p.root.value_rad_s.imag(),
-                p.root.natural_frequency_hz, p.root.damping.value_or(0.0), p.mode_name.c_str(),
-                analysis::whirl_name(p.whirl));
+                p.root.value_rad_s.real(), p.root.value_rad_s.imag(), p.root.natural_frequency_hz,
+                p.root.damping.value_or(0.0), p.mode_name.c_str(), analysis::whirl_name(p.whirl));
   return buffer;
 }
 
 std::string pole_table(const std::vector<analysis::ModalPole>& poles) {
-  std::string s = "      Re [rad/s]   Im [rad/s]         f_n              damping     mode    whirl\n";
+  std::string s =
+      "      Re [rad/s]   Im [rad/s]         f_n              damping     mode    whirl\n";
   for (const auto& p : poles) s += pole_line(p);
   return s;
 }
@@ -41,9 +41,9 @@ std::string format_stability_summary(const analysis::MachineStability& r) {
   s << row("closed-loop RHP poles", std::to_string(r.closed_loop_rhp_poles) + "  (eigenvalues)");
   const auto& n = r.nyquist;
   if (n.status == analysis::NyquistStatus::kOk) {
-    s << row("Nyquist: encirclements of -1", std::to_string(n.encirclements_ccw) +
-                                                 " anticlockwise  => Z = P - N = " +
-                                                 std::to_string(n.closed_loop_rhp_poles));
+    s << row("Nyquist: encirclements of -1",
+             std::to_string(n.encirclements_ccw) +
+                 " anticlockwise  => Z = P - N = " + std::to_string(n.closed_loop_rhp_poles));
   } else {
     s << row("Nyquist", "not resolved (status " + std::to_string(static_cast<int>(n.status)) + ")");
   }
@@ -68,11 +68,11 @@ std::string format_campbell_summary(const analysis::CampbellResult& r) {
   s << row("speeds", std::to_string(r.points.size()) + " from " + fixed(first.speed_rpm, 5) +
                          " to " + fixed(last.speed_rpm, 5) + " 1/min");
   s << row("stable over the range", r.stable_over_range ? "yes" : "NO");
-  if (!r.stable_over_range) s << row("first unstable speed", fixed(r.first_unstable_speed_rpm, 5), "1/min");
-  s << row("least damped pole", "zeta " + fixed(r.min_damping) + " at " +
-                                    fixed(r.min_damping_frequency_hz) + " Hz, " +
-                                    fixed(r.min_damping_speed_rpm, 5) + " 1/min (" +
-                                    r.min_damping_mode + ")");
+  if (!r.stable_over_range)
+    s << row("first unstable speed", fixed(r.first_unstable_speed_rpm, 5), "1/min");
+  s << row("least damped pole",
+           "zeta " + fixed(r.min_damping) + " at " + fixed(r.min_damping_frequency_hz) + " Hz, " +
+               fixed(r.min_damping_speed_rpm, 5) + " 1/min (" + r.min_damping_mode + ")");
   s << "\nAt " << fixed(first.speed_rpm, 5) << " 1/min\n" << pole_table(first.poles);
   s << "\nAt " << fixed(last.speed_rpm, 5) << " 1/min\n" << pole_table(last.poles);
   return s.str();
@@ -140,8 +140,8 @@ std::vector<ReportFile> render_stability_figures(const analysis::MachineStabilit
     s.markers = true;
     s.line = false;
     csv << p.root.value_rad_s.real() << ',' << p.root.value_rad_s.imag() << ','
-        << p.root.natural_frequency_hz << ',' << p.root.damping.value_or(0.0) << ','
-        << p.mode_name << ',' << analysis::whirl_name(p.whirl) << '\n';
+        << p.root.natural_frequency_hz << ',' << p.root.damping.value_or(0.0) << ',' << p.mode_name
+        << ',' << analysis::whirl_name(p.whirl) << '\n';
   }
   std::vector<PlotSeries> series;
   for (auto& [name, s] : by_mode) series.push_back(std::move(s));
@@ -158,7 +158,8 @@ namespace ambra::io {
 
 namespace {
 
-const std::vector<ReferenceLine> kIsoZoneLines{{3.0, "ISO 14839-3 A/B"}, {4.0, "B/C"}, {5.0, "C/D"}};
+const std::vector<ReferenceLine> kIsoZoneLines{
+    {3.0, "ISO 14839-3 A/B"}, {4.0, "B/C"}, {5.0, "C/D"}};
 
 std::string crossing_line(const analysis::LocusCrossing& c, const char* what) {
   char buffer[200];
@@ -167,8 +168,22 @@ std::string crossing_line(const analysis::LocusCrossing& c, const char* what) {
   return buffer;
 }
 
+// Log–log plot against frequency in Hz, the axes of every loop-gain figure.
+PlotOptions log_frequency_plot(std::string title, std::string y_label,
+                               std::vector<ReferenceLine> reference_lines) {
+  PlotOptions o;
+  o.title = std::move(title);
+  o.x_label = "frequency [Hz]";
+  o.y_label = std::move(y_label);
+  o.log_x = true;
+  o.log_y = true;
+  o.reference_lines = std::move(reference_lines);
+  return o;
+}
+
 std::string peak_text(const analysis::GridPeak& p) {
-  if (p.status == analysis::GridPeak::Status::kUnbounded) return "unbounded (closed-loop pole on the axis)";
+  if (p.status == analysis::GridPeak::Status::kUnbounded)
+    return "unbounded (closed-loop pole on the axis)";
   return fixed(p.value) + " at " + fixed(p.omega_rad_s / kTwoPi) + " Hz";
 }
 
@@ -192,12 +207,13 @@ std::string format_loci_summary(const analysis::MachineLoci& r) {
   s << row("gain margin, increase", std::isfinite(r.min_gain_margin_upper)
                                         ? fixed(r.min_gain_margin_upper)
                                         : std::string("none"));
-  s << row("gain margin, decrease", r.max_gain_margin_lower > 0 ? fixed(r.max_gain_margin_lower)
-                                                                : std::string("none"));
-  s << row("Henrici departure at crossover", fixed(r.max_henrici_near_crossover) + "  (0 = normal)");
+  s << row("gain margin, decrease",
+           r.max_gain_margin_lower > 0 ? fixed(r.max_gain_margin_lower) : std::string("none"));
+  s << row("Henrici departure at crossover",
+           fixed(r.max_henrici_near_crossover) + "  (0 = normal)");
   s << row("Gershgorin rows exclude -1", fixed(100.0 * r.gershgorin_excludes_fraction, 3) +
-                                            " % of the grid; with Mees' scaling " +
-                                            fixed(100.0 * r.mees_excludes_fraction, 3) + " %");
+                                             " % of the grid; with Mees' scaling " +
+                                             fixed(100.0 * r.mees_excludes_fraction, 3) + " %");
   s << "  (the loci margins are for one common gain on all channels; independent channel gains\n"
        "   need the eigenvalue regions and gain sets of paper 000)\n";
   return s.str();
@@ -274,20 +290,10 @@ std::vector<ReportFile> render_loci_figures(const analysis::MachineLoci& r) {
         << p.rows_critical.achieved_ratio << '\n';
   }
   dominance = {gershgorin, mees, henrici};
-  PlotOptions go;
-  go.title = "Principal gains of L0 - " + r.machine;
-  go.x_label = "frequency [Hz]";
-  go.y_label = "singular value [-]";
-  go.log_x = true;
-  go.log_y = true;
-  go.reference_lines = {{1.0, "1"}};
-  PlotOptions d;
-  d.title = "Diagonal dominance and normality of L0 - " + r.machine;
-  d.x_label = "frequency [Hz]";
-  d.y_label = "ratio [-]";
-  d.log_x = true;
-  d.log_y = true;
-  d.reference_lines = {{1.0, "bands exclude -1 below"}};
+  const PlotOptions go = log_frequency_plot("Principal gains of L0 - " + r.machine,
+                                            "singular value [-]", {{1.0, "1"}});
+  const PlotOptions d = log_frequency_plot("Diagonal dominance and normality of L0 - " + r.machine,
+                                           "ratio [-]", {{1.0, "bands exclude -1 below"}});
   return {{"loci.svg", render_line_plot(branches, lo)},
           {"principal_gains.svg", render_line_plot(gains, go)},
           {"dominance.svg", render_line_plot(dominance, d)},
@@ -320,7 +326,8 @@ std::string format_sensitivity_summary(const analysis::MachineSensitivity& r) {
 
 std::vector<ReportFile> render_sensitivity_figures(const analysis::MachineSensitivity& r) {
   PlotSeries s_in{"max sigma(S) input", {}, {}, false}, t_in{"max sigma(T) input", {}, {}, false};
-  PlotSeries s_out{"max sigma(S) output", {}, {}, false}, t_out{"max sigma(T) output", {}, {}, false};
+  PlotSeries s_out{"max sigma(S) output", {}, {}, false},
+      t_out{"max sigma(T) output", {}, {}, false};
   std::vector<PlotSeries> channels;
   for (const auto& c : r.input_channels) channels.push_back({"|S| " + c.channel, {}, {}, false});
   std::ostringstream csv;
@@ -341,8 +348,9 @@ std::vector<ReportFile> render_sensitivity_figures(const analysis::MachineSensit
     t_in.y.push_back(pi.sensitivities.max_complementary);
     s_out.y.push_back(po.sensitivities.max_sensitivity);
     t_out.y.push_back(po.sensitivities.max_complementary);
-    csv << hz << ',' << pi.sensitivities.max_sensitivity << ',' << pi.sensitivities.max_complementary
-        << ',' << po.sensitivities.max_sensitivity << ',' << po.sensitivities.max_complementary;
+    csv << hz << ',' << pi.sensitivities.max_sensitivity << ','
+        << pi.sensitivities.max_complementary << ',' << po.sensitivities.max_sensitivity << ','
+        << po.sensitivities.max_complementary;
     for (std::size_t i = 0; i < channels.size(); ++i) {
       const double v = std::abs(pi.sensitivities.channel_sensitivity(static_cast<Eigen::Index>(i)));
       channels[i].x.push_back(hz);
@@ -351,16 +359,12 @@ std::vector<ReportFile> render_sensitivity_figures(const analysis::MachineSensit
     }
     csv << '\n';
   }
-  PlotOptions o;
-  o.title = "Sensitivity and complementary sensitivity - " + r.machine;
-  o.x_label = "frequency [Hz]";
-  o.y_label = "largest singular value [-]";
-  o.log_x = true;
-  o.log_y = true;
-  o.reference_lines = kIsoZoneLines;
-  PlotOptions c = o;
-  c.title = "Channel sensitivity |S_ii| (other loops closed) - " + r.machine;
-  c.y_label = "|S_ii| [-]";
+  const PlotOptions o =
+      log_frequency_plot("Sensitivity and complementary sensitivity - " + r.machine,
+                         "largest singular value [-]", kIsoZoneLines);
+  const PlotOptions c =
+      log_frequency_plot("Channel sensitivity |S_ii| (other loops closed) - " + r.machine,
+                         "|S_ii| [-]", kIsoZoneLines);
   return {{"sensitivity.svg", render_line_plot({s_in, t_in, s_out, t_out}, o)},
           {"channel_sensitivity.svg", render_line_plot(channels, c)},
           {"sensitivity.csv", csv.str()}};

@@ -1,10 +1,10 @@
 #include "ambra/lti/frequency_response.hpp"
 
-#include "lti/balancing.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "lti/balancing.hpp"
 
 namespace ambra::lti {
 

@@ -1,7 +1,5 @@
 #include "ambra/lti/hinf_norm.hpp"
 
-#include "lti/balancing.hpp"
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -12,6 +10,7 @@
 #include <vector>
 
 #include "ambra/lti/frequency_response.hpp"
+#include "lti/balancing.hpp"
 
 namespace ambra::lti {
 

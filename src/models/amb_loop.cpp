@@ -36,14 +36,15 @@ Eigen::MatrixXd skew_coupling(const Eigen::MatrixXd& x) {
 }
 
 Eigen::MatrixXd circulatory(const ModalRotor& r) {
-  return r.circulatory_damping ? r.damping : Eigen::MatrixXd::Zero(r.damping.rows(), r.damping.cols());
+  return r.circulatory_damping ? r.damping
+                               : Eigen::MatrixXd::Zero(r.damping.rows(), r.damping.cols());
 }
 
 // A rational factor is at a pole when its denominator vanishes relative to the size of its
 // terms (rounding level, 1e3·ε of the evaluation scale).
 bool at_pole(const lti::Polynomial& den, cd s) {
-  return std::abs(den.evaluate(s)) <= 1e3 * std::numeric_limits<double>::epsilon() *
-                                            den.evaluation_scale(s);
+  return std::abs(den.evaluate(s)) <=
+         1e3 * std::numeric_limits<double>::epsilon() * den.evaluation_scale(s);
 }
 
 void set(lti::ResponseStatus* status, lti::ResponseStatus value) {
@@ -73,8 +74,8 @@ Eigen::MatrixXcd MachineLoop::plant(cd s, lti::ResponseStatus* status) const {
   const int ns = r.num_sensors();
   const double w = speed_rad_s_;
 
-  Eigen::MatrixXcd diagonal = (s * s) * r.mass.cast<cd>() + s * r.damping.cast<cd>() +
-                              effective_stiffness_.cast<cd>();
+  Eigen::MatrixXcd diagonal =
+      (s * s) * r.mass.cast<cd>() + s * r.damping.cast<cd>() + effective_stiffness_.cast<cd>();
   const Eigen::MatrixXcd cross = w * (s * r.gyroscopic.cast<cd>() + circulatory(r).cast<cd>());
   Eigen::MatrixXcd z(2 * n, 2 * n);
   z << diagonal, cross, -cross, diagonal;
@@ -131,7 +132,8 @@ Eigen::MatrixXcd MachineLoop::controller(cd s, lti::ResponseStatus* status) cons
   return g;
 }
 
-Eigen::MatrixXcd MachineLoop::open_loop(cd s, LoopBreakPoint at, lti::ResponseStatus* status) const {
+Eigen::MatrixXcd MachineLoop::open_loop(cd s, LoopBreakPoint at,
+                                        lti::ResponseStatus* status) const {
   lti::ResponseStatus plant_status = lti::ResponseStatus::kOk;
   lti::ResponseStatus controller_status = lti::ResponseStatus::kOk;
   const Eigen::MatrixXcd p = plant(s, &plant_status);
@@ -185,8 +187,8 @@ lti::StateSpace plant_state_space(const AmbMachine& machine, double speed_rad_s)
     }
   }
   for (const std::string& name : machine.bearing_channel_names()) states.push_back("i_" + name);
-  return lti::StateSpace(a, b, c, Eigen::MatrixXd::Zero(2 * ns, ni), machine.bearing_channel_names(),
-                         machine.sensor_channel_names(), states);
+  return lti::StateSpace(a, b, c, Eigen::MatrixXd::Zero(2 * ns, ni),
+                         machine.bearing_channel_names(), machine.sensor_channel_names(), states);
 }
 
 lti::StateSpace controller_state_space(const AmbMachine& machine) {
@@ -217,6 +219,16 @@ lti::StateSpace open_loop_state_space(const AmbMachine& machine, double speed_ra
 lti::StateSpace closed_loop_state_space(const AmbMachine& machine, double speed_rad_s) {
   return lti::feedback(plant_state_space(machine, speed_rad_s), controller_state_space(machine),
                        lti::FeedbackSign::kNegative);
+}
+
+lti::StateSpace closed_loop_state_space(const AmbMachine& machine, double speed_rad_s,
+                                        const Eigen::MatrixXd& bearing_gain) {
+  AMBRA_DEMAND(bearing_gain.rows() == machine.num_inputs() &&
+               bearing_gain.cols() == machine.num_inputs());
+  const lti::StateSpace plant = plant_state_space(machine, speed_rad_s);
+  const lti::StateSpace gained = lti::series(
+      lti::StateSpace::Gain(bearing_gain, plant.input_names(), plant.input_names()), plant);
+  return lti::feedback(gained, controller_state_space(machine), lti::FeedbackSign::kNegative);
 }
 
 }  // namespace ambra::models

@@ -42,7 +42,8 @@ void require_symmetric(const Eigen::MatrixXd& m, const std::string& field) {
 void require_definite(const Eigen::MatrixXd& m, bool strictly, const std::string& field) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m, Eigen::EigenvaluesOnly);
   const double lowest = eig.eigenvalues().minCoeff();
-  const double tol = static_cast<double>(m.rows()) * 1e-15 * eig.eigenvalues().cwiseAbs().maxCoeff();
+  const double tol =
+      static_cast<double>(m.rows()) * 1e-15 * eig.eigenvalues().cwiseAbs().maxCoeff();
   if (strictly ? !(lowest > tol) : lowest < -tol) {
     std::ostringstream out;
     out << "expected a symmetric positive " << (strictly ? "definite" : "semidefinite")
@@ -87,13 +88,17 @@ void validate_machine(const AmbMachine& machine) {
   require_shape(r.stiffness, n, n, "rotor.K");
   require_shape(r.gyroscopic, n, n, "rotor.G");
   if (r.bearing_input.rows() != n || r.bearing_input.cols() < 1) {
-    reject("rotor.Bb", "expected " + std::to_string(n) + " rows (one per mode) and a column per "
-                       "bearing, got " + shape(r.bearing_input));
+    reject("rotor.Bb", "expected " + std::to_string(n) +
+                           " rows (one per mode) and a column per "
+                           "bearing, got " +
+                           shape(r.bearing_input));
   }
   require_shape(r.bearing_input, n, r.bearing_input.cols(), "rotor.Bb");
   if (r.sensor_output.cols() != n || r.sensor_output.rows() < 1) {
-    reject("rotor.Cs", "expected " + std::to_string(n) + " columns (one per mode) and a row per "
-                       "sensor plane, got " + shape(r.sensor_output));
+    reject("rotor.Cs", "expected " + std::to_string(n) +
+                           " columns (one per mode) and a row per "
+                           "sensor plane, got " +
+                           shape(r.sensor_output));
   }
   require_shape(r.sensor_output, r.sensor_output.rows(), n, "rotor.Cs");
   require_symmetric(r.mass, "rotor.M");
@@ -109,8 +114,10 @@ void validate_machine(const AmbMachine& machine) {
   }
   const int nb = r.num_bearings();
   if (static_cast<int>(machine.bearings.size()) != nb) {
-    reject("bearings", "expected " + std::to_string(nb) + " bearings (one per column of rotor.Bb), "
-                       "got " + std::to_string(machine.bearings.size()));
+    reject("bearings", "expected " + std::to_string(nb) +
+                           " bearings (one per column of rotor.Bb), "
+                           "got " +
+                           std::to_string(machine.bearings.size()));
   }
   for (int j = 0; j < nb; ++j) {
     const RadialBearing& b = machine.bearings[j];

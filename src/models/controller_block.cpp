@@ -47,9 +47,8 @@ RationalFunction block_transfer_function(const ControllerBlockKind& block) {
                                     Polynomial({1.0, 2.0 * b.damping_ratio * w, w * w})};
           },
           [](const LeadLagBlock& b) {
-            return RationalFunction{
-                b.gain * Polynomial({1.0 / b.zero_frequency_rad_s, 1.0}),
-                Polynomial({1.0 / b.pole_frequency_rad_s, 1.0})};
+            return RationalFunction{b.gain * Polynomial({1.0 / b.zero_frequency_rad_s, 1.0}),
+                                    Polynomial({1.0 / b.pole_frequency_rad_s, 1.0})};
           },
           [](const NotchBlock& b) {
             const double w = b.frequency_rad_s;

@@ -33,8 +33,8 @@ TEST(CliMachine, PolesJsonCarriesStabilityAndPoles) {
 TEST(CliMachine, SetChangesTheMachine) {
   // Half the current stiffness in both bearings is past the tilt's static limit (gain factor
   // 0.450 at standstill, docs/machine-model.md): the closed loop becomes unstable.
-  const auto run = run_cli({"poles", kExample, "--json", "--set", "bearings[0].kc=88",
-                            "--set", "bearings[1].kc=88"});
+  const auto run = run_cli(
+      {"poles", kExample, "--json", "--set", "bearings[0].kc=88", "--set", "bearings[1].kc=88"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_FALSE(j["closed_loop_stable"].get<bool>());
@@ -44,12 +44,14 @@ TEST(CliMachine, SetChangesTheMachine) {
 TEST(CliMachine, EveryCommandWritesItsFiles) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> commands{
       {"poles", {"summary.txt", "poles.json", "poles.svg", "poles.csv"}},
-      {"campbell", {"summary.txt", "campbell.json", "campbell.svg", "campbell_damping.svg",
-                    "campbell.csv"}},
-      {"loci", {"summary.txt", "loci.json", "loci.svg", "principal_gains.svg", "dominance.svg",
-                "loci.csv"}},
-      {"sensitivity", {"summary.txt", "sensitivity.json", "sensitivity.svg",
-                       "channel_sensitivity.svg", "sensitivity.csv"}}};
+      {"campbell",
+       {"summary.txt", "campbell.json", "campbell.svg", "campbell_damping.svg", "campbell.csv"}},
+      {"loci",
+       {"summary.txt", "loci.json", "loci.svg", "principal_gains.svg", "dominance.svg",
+        "loci.csv"}},
+      {"sensitivity",
+       {"summary.txt", "sensitivity.json", "sensitivity.svg", "channel_sensitivity.svg",
+        "sensitivity.csv"}}};
   for (const auto& [command, files] : commands) {
     const fs::path dir = ambra::testing::scratch_dir() / ("machine_" + command);
     std::vector<std::string> args{command, kExample, "--out", dir.string()};

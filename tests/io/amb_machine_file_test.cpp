@@ -29,7 +29,7 @@ TEST(IoAmbMachineFile, ReadsTheAppendixOfPaper000) {
   EXPECT_EQ(m.rotor.num_modes(), 3);
   EXPECT_EQ(m.rotor.num_bearings(), 2);
   EXPECT_EQ(m.rotor.num_sensors(), 2);
-  EXPECT_DOUBLE_EQ(m.rotor.mass(0, 0), 40.7);      // A3
+  EXPECT_DOUBLE_EQ(m.rotor.mass(0, 0), 40.7);  // A3
   EXPECT_DOUBLE_EQ(m.rotor.stiffness(2, 2), 37.5e6);
   EXPECT_DOUBLE_EQ(m.rotor.gyroscopic(1, 1), 55.0 * 1e-3);  // printed as 55 · 10⁻³
   EXPECT_DOUBLE_EQ(m.rotor.gyroscopic(1, 2), 0.86 * 1e-3);
@@ -56,13 +56,15 @@ TEST(IoAmbMachineFile, ReadsTheAppendixOfPaper000) {
 }
 
 TEST(IoAmbMachineFile, NonSymmetricMassIsRejectedAtItsLine) {
-  const InputError e = error_with({"rotor.M=[[40.7, 1.0, 0.0], [0.0, 1.22, 0.0], [0.0, 0.0, 0.99]]"});
+  const InputError e =
+      error_with({"rotor.M=[[40.7, 1.0, 0.0], [0.0, 1.22, 0.0], [0.0, 0.0, 0.99]]"});
   expect_located(e, "lantto-compressor.toml", 16, "rotor.M");
   expect_contains(e.what(), "symmetric");
 }
 
 TEST(IoAmbMachineFile, IndefiniteMassIsRejected) {
-  const InputError e = error_with({"rotor.M=[[40.7, 0.0, 0.0], [0.0, -1.22, 0.0], [0.0, 0.0, 0.99]]"});
+  const InputError e =
+      error_with({"rotor.M=[[40.7, 0.0, 0.0], [0.0, -1.22, 0.0], [0.0, 0.0, 0.99]]"});
   expect_located(e, "lantto-compressor.toml", 16, "rotor.M");
   expect_contains(e.what(), "positive definite");
 }
@@ -156,13 +158,14 @@ channels = [1]
   EXPECT_EQ(models::block_kind_name(f.machine.controller.blocks[2].kind), "tf");
 
   const InputError e = capture_input_error([&] {
-    (void)parse_amb_machine_text(text + "[[controller.blocks]]\ntype = \"tf\"\nnum = [1.0, 0.0]\nden = [1.0]\n",
-                                 "one.toml");
+    (void)parse_amb_machine_text(
+        text + "[[controller.blocks]]\ntype = \"tf\"\nnum = [1.0, 0.0]\nden = [1.0]\n", "one.toml");
   });
   expect_contains(e.what(), "proper");
   const InputError c = capture_input_error([&] {
-    (void)parse_amb_machine_text(text + "[[controller.blocks]]\ntype = \"tf\"\nnum = [1.0]\nden = [1.0]\nchannels = [2]\n",
-                                 "one.toml");
+    (void)parse_amb_machine_text(
+        text + "[[controller.blocks]]\ntype = \"tf\"\nnum = [1.0]\nden = [1.0]\nchannels = [2]\n",
+        "one.toml");
   });
   expect_contains(c.what(), "channels");
 }

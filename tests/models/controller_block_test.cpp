@@ -30,7 +30,8 @@ TEST(ControllerBlock, PidOfA4) {
     return 18300.0 * (1.0 + 1.0 / (0.15 * s)) + 40.0 * s / (0.0002 * s + 1.0);
   });
   expect_block(PidBlock{5.0, 0.0, 0.0, 0.0}, [](cd) { return cd(5.0); });
-  expect_block(PidBlock{5.0, 0.0, 2.0, 0.01}, [](cd s) { return 5.0 + 2.0 * s / (0.01 * s + 1.0); });
+  expect_block(PidBlock{5.0, 0.0, 2.0, 0.01},
+               [](cd s) { return 5.0 + 2.0 * s / (0.01 * s + 1.0); });
   expect_block(PidBlock{5.0, 0.5, 0.0, 0.0}, [](cd s) { return 5.0 * (1.0 + 1.0 / (0.5 * s)); });
 }
 
@@ -42,8 +43,9 @@ TEST(ControllerBlock, FiltersAndGeneralBlocks) {
   expect_block(NotchBlock{6000.0, 0.01, 0.3}, [](cd s) {
     return (s * s + 2 * 0.01 * 6000.0 * s + 36e6) / (s * s + 2 * 0.3 * 6000.0 * s + 36e6);
   });
-  expect_block(TransferFunctionBlock{{lti::Polynomial({1.0, 2.0}), lti::Polynomial({1.0, 3.0, 5.0})}},
-               [](cd s) { return (s + 2.0) / (s * s + 3.0 * s + 5.0); });
+  expect_block(
+      TransferFunctionBlock{{lti::Polynomial({1.0, 2.0}), lti::Polynomial({1.0, 3.0, 5.0})}},
+      [](cd s) { return (s + 2.0) / (s * s + 3.0 * s + 5.0); });
   Eigen::MatrixXd a(1, 1), b(1, 1), c(1, 1), d(1, 1);
   a << -4.0;
   b << 2.0;

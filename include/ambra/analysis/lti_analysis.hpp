@@ -22,7 +22,6 @@ struct LtiAnalysisOptions {
   bool compute_margins = true;           ///< SISO only: margins of the system as a loop L
 };
 
-
 /// A frequency [rad/s] with the same in Hz, for reporting.
 struct Frequency {
   double rad_s = 0.0;

@@ -31,8 +31,8 @@ std::vector<Eigen::MatrixXcd> evaluate_open_loop(const models::MachineLoop& loop
 
 /// A crossing of one characteristic locus: of the unit circle (gain crossover, with the phase
 /// margin 180° + arg λ wrapped to (−180°, 180°]: > 0 a phase lag of that size, < 0 a phase
-/// lead of |margin|, reaches −1) or of the negative real axis (phase crossover, with the gain margin
-/// 1/|λ|: the factor on the loop gain that brings that locus to −1).
+/// lead of |margin|, reaches −1) or of the negative real axis (phase crossover, with the gain
+/// margin 1/|λ|: the factor on the loop gain that brings that locus to −1).
 struct LocusCrossing {
   int branch = 0;
   double frequency_hz = 0.0;
@@ -72,9 +72,9 @@ struct MachineSensitivity {
   std::string machine;
   double speed_rpm = 0.0;
   std::vector<double> frequency_hz;
-  MimoFrequencyAnalysis input;   ///< L0 broken at the bearing input
-  MimoFrequencyAnalysis output;  ///< L0 broken at the sensor output
-  std::vector<ChannelSensitivityPeak> input_channels;   ///< the ISO 14839-3 channels
+  MimoFrequencyAnalysis input;                         ///< L0 broken at the bearing input
+  MimoFrequencyAnalysis output;                        ///< L0 broken at the sensor output
+  std::vector<ChannelSensitivityPeak> input_channels;  ///< the ISO 14839-3 channels
   std::vector<ChannelSensitivityPeak> output_channels;
   char worst_zone = 'A';  ///< over the input channels (injection at the controller output)
 };

@@ -11,10 +11,10 @@ namespace ambra::analysis {
 
 /// Direction of whirl of a closed-loop mode of a rotor, from its eigenvector (see ModalPole).
 enum class Whirl {
-  kForward,     ///< orbit turning with the spin (x toward y for Ω > 0)
-  kBackward,    ///< against the spin
-  kMixed,       ///< elliptic orbit without a clear sense (|whirl ratio| < 0.5)
-  kDegenerate,  ///< x and y modes coincide (standstill, isotropic machine): no defined sense
+  kForward,         ///< orbit turning with the spin (x toward y for Ω > 0)
+  kBackward,        ///< against the spin
+  kMixed,           ///< elliptic orbit without a clear sense (|whirl ratio| < 0.5)
+  kDegenerate,      ///< x and y modes coincide (standstill, isotropic machine): no defined sense
   kNotOscillatory,  ///< real pole
 };
 const char* whirl_name(Whirl w);
@@ -39,9 +39,9 @@ std::vector<ModalPole> closed_loop_modal_poles(const models::AmbMachine& machine
 
 /// Campbell-like sweep of the closed-loop poles over speed.
 struct CampbellOptions {
-  int speeds = 51;                  ///< equally spaced speeds from 0 to the top speed, ≥ 2
-  double max_speed_rad_s = 0.0;     ///< top speed; 0 = the machine's max_speed_rpm
-  double max_frequency_hz = 5000.0; ///< poles above this natural frequency are not reported
+  int speeds = 51;                   ///< equally spaced speeds from 0 to the top speed, ≥ 2
+  double max_speed_rad_s = 0.0;      ///< top speed; 0 = the machine's max_speed_rpm
+  double max_frequency_hz = 5000.0;  ///< poles above this natural frequency are not reported
 };
 
 struct CampbellPoint {

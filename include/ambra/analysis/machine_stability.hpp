@@ -26,11 +26,11 @@ struct MachineStability {
   std::string machine;
   double speed_rad_s = 0.0;
   double speed_rpm = 0.0;
-  std::string break_point;               ///< "bearing_input" or "sensor_output"
+  std::string break_point;                   ///< "bearing_input" or "sensor_output"
   std::vector<ModalPole> closed_loop_poles;  ///< Im λ ≥ 0, sorted by natural frequency
-  std::vector<Root> open_loop_poles;     ///< of L0 (plant and controller), Im λ ≥ 0
-  int open_loop_rhp_poles = 0;           ///< counting both members of complex pairs
-  int closed_loop_rhp_poles = 0;         ///< from the eigenvalues, both members of pairs
+  std::vector<Root> open_loop_poles;         ///< of L0 (plant and controller), Im λ ≥ 0
+  int open_loop_rhp_poles = 0;               ///< counting both members of complex pairs
+  int closed_loop_rhp_poles = 0;             ///< from the eigenvalues, both members of pairs
   bool closed_loop_stable = false;
   NyquistResult nyquist;
   bool nyquist_consistent = false;  ///< Nyquist resolved and its Z equals the eigenvalue count

@@ -37,8 +37,7 @@ class MachineLoop {
   /// pole of a block (Z(s) singular or a current-loop pole); the matrix is then empty.
   Eigen::MatrixXcd plant(std::complex<double> s, lti::ResponseStatus* status = nullptr) const;
   /// Controller G_C(s), n_u×n_y [A/m], without the feedback sign.
-  Eigen::MatrixXcd controller(std::complex<double> s,
-                              lti::ResponseStatus* status = nullptr) const;
+  Eigen::MatrixXcd controller(std::complex<double> s, lti::ResponseStatus* status = nullptr) const;
   /// Open loop L0(s) at the chosen break point.
   Eigen::MatrixXcd open_loop(std::complex<double> s, LoopBreakPoint at,
                              lti::ResponseStatus* status = nullptr) const;
@@ -46,7 +45,7 @@ class MachineLoop {
  private:
   AmbMachine machine_;
   double speed_rad_s_;
-  Eigen::MatrixXd effective_stiffness_;  // K − B_b diag(k_p) B_bᵀ
+  Eigen::MatrixXd effective_stiffness_;                              // K − B_b diag(k_p) B_bᵀ
   std::vector<std::vector<lti::RationalFunction>> channel_factors_;  // c_j(s) as factors
 };
 
@@ -66,5 +65,10 @@ lti::StateSpace open_loop_state_space(const AmbMachine& machine, double speed_ra
 /// current references (2n_b) and outputs the sensor signals (2n_s); its A matrix carries the
 /// closed-loop poles.
 lti::StateSpace closed_loop_state_space(const AmbMachine& machine, double speed_rad_s);
+
+/// The same closed loop with a real gain matrix K (2n_b×2n_b) between the controller and the
+/// bearings, f = G_B K i_ref: paper 000's current-stiffness uncertainty K_B (section 3).
+lti::StateSpace closed_loop_state_space(const AmbMachine& machine, double speed_rad_s,
+                                        const Eigen::MatrixXd& bearing_gain);
 
 }  // namespace ambra::models

@@ -34,7 +34,8 @@ struct ModalRotor {
 
   /// The name of mode k (0-based): mode_names[k] or "mode k+1".
   std::string mode_name(int k) const {
-    return k < static_cast<int>(mode_names.size()) ? mode_names[k] : "mode " + std::to_string(k + 1);
+    return k < static_cast<int>(mode_names.size()) ? mode_names[k]
+                                                   : "mode " + std::to_string(k + 1);
   }
 
   int num_modes() const { return static_cast<int>(mass.rows()); }
@@ -52,9 +53,7 @@ struct RadialBearing {
   double dynamic_inductance_h = 0.0;        ///< L_dyn [H]
   double current_feedback_v_per_a = 0.0;    ///< k_I [V/A], the current-loop gain
   /// Bandwidth of the current loop k_I/L_dyn [rad/s].
-  double current_loop_pole_rad_s() const {
-    return current_feedback_v_per_a / dynamic_inductance_h;
-  }
+  double current_loop_pole_rad_s() const { return current_feedback_v_per_a / dynamic_inductance_h; }
 };
 
 /// Decentralized-plus-coupling controller of paper 000 eq. A4, per direction:
@@ -77,11 +76,11 @@ struct AmbMachine {
   std::vector<RadialBearing> bearings;  ///< n_b entries
   std::vector<double> sensor_gains;     ///< 2·n_s entries in channel order, nominal 1 [-]
   CrossCoupledController controller;
-  double nominal_speed_rad_s = 0.0;     ///< Ω used when no speed is given
-  double max_speed_rad_s = 0.0;         ///< top of the speed range (Campbell sweeps)
+  double nominal_speed_rad_s = 0.0;  ///< Ω used when no speed is given
+  double max_speed_rad_s = 0.0;      ///< top of the speed range (Campbell sweeps)
 
-  int num_inputs() const { return 2 * rotor.num_bearings(); }   ///< bearing current channels
-  int num_outputs() const { return 2 * rotor.num_sensors(); }   ///< sensor channels
+  int num_inputs() const { return 2 * rotor.num_bearings(); }  ///< bearing current channels
+  int num_outputs() const { return 2 * rotor.num_sensors(); }  ///< sensor channels
   /// "x1", "x2", …, "y1", … for bearing channels (named after the bearings when they are).
   std::vector<std::string> bearing_channel_names() const;
   std::vector<std::string> sensor_channel_names() const;

@@ -16,8 +16,8 @@ namespace ambra::models {
 /// [output·s/input], T_f [s] (> 0 when k_d ≠ 0, so that C is proper).
 struct PidBlock {
   double proportional_gain = 0.0;
-  double integral_time_s = 0.0;  ///< T_i; 0 = no integral action
-  double derivative_gain = 0.0;  ///< k_d
+  double integral_time_s = 0.0;           ///< T_i; 0 = no integral action
+  double derivative_gain = 0.0;           ///< k_d
   double derivative_filter_time_s = 0.0;  ///< T_f
 };
 
