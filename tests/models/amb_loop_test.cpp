@@ -183,6 +183,27 @@ TEST(AmbLoop, NominalLoopIsStableAtStandstillAndTopSpeed) {
   }
 }
 
+TEST(AmbLoop, BearingGainMatrixEqualsScaledCurrentStiffness) {
+  // K_B = k·I at the bearing input is the same machine with every k_C scaled by k: the closed-loop
+  // poles must agree (sorted by |λ|, rounding of two different 32×32 matrices: 1e-7 relative).
+  AmbMachine scaled = testing::lantto_compressor();
+  for (RadialBearing& b : scaled.bearings) b.current_stiffness_n_per_a *= 1.7;
+  const double speed = rpm_to_rad_s(50000.0);
+  auto sorted = [](std::vector<cd> p) {
+    std::sort(p.begin(), p.end(), [](cd a, cd b) {
+      return std::abs(a) != std::abs(b) ? std::abs(a) < std::abs(b) : a.imag() < b.imag();
+    });
+    return p;
+  };
+  const std::vector<cd> a = sorted(lti::poles(closed_loop_state_space(scaled, speed)));
+  const std::vector<cd> b = sorted(lti::poles(closed_loop_state_space(
+      testing::lantto_compressor(), speed, 1.7 * Eigen::MatrixXd::Identity(4, 4))));
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_LE(distance_to_set(a[i], b), kPoleRelTol * std::max(1.0, std::abs(a[i])));
+  }
+}
+
 TEST(AmbLoop, AtPoleStatusAtTheControllerIntegrator) {
   const MachineLoop loop(testing::lantto_compressor(), 0.0);
   lti::ResponseStatus status = lti::ResponseStatus::kOk;
