@@ -73,8 +73,30 @@ models::ControllerBlockKind read_block_kind(const TableReader& t) {
   t.fail("type", "unknown block type");
 }
 
+// A [lower, upper] pair of the [uncertainty] table; the model's validation checks the order.
+void read_pair(const TableReader& t, std::string_view key, std::string_view unit, double& lower,
+               double& upper) {
+  if (const auto v = t.optional_number_array(key, unit, NumberRange::Any(), 2)) {
+    if (v->size() != 2) t.fail(key, "must be [lower, upper], two numbers");
+    lower = (*v)[0];
+    upper = (*v)[1];
+  }
+}
+
+void read_uncertainty(const TableReader& t, models::GainUncertainty& u) {
+  read_pair(t, "bearing_gain", "-", u.gain_lower, u.gain_upper);
+  u.phase_rad = t.number_or("bearing_phase_deg", 0.0, "deg", NumberRange::NonNegative()) *
+                3.14159265358979323846 / 180.0;
+  u.cross_coupling = t.number_or("bearing_cross_coupling", u.cross_coupling, "-",
+                                 NumberRange::NonNegative());
+  read_pair(t, "sensor_gain", "-", u.sensor_lower, u.sensor_upper);
+  read_pair(t, "structured_band_hz", "Hz", u.structured_min_hz, u.structured_max_hz);
+  u.performance_radius =
+      t.number_or("performance_radius", u.performance_radius, "-", NumberRange::Positive());
+}
+
 struct Readers {
-  std::optional<TableReader> machine, rotor, sensors, controller;
+  std::optional<TableReader> machine, rotor, sensors, controller, uncertainty;
   std::vector<TableReader> bearings;
   std::vector<TableReader> blocks;
 };
@@ -91,6 +113,7 @@ struct Readers {
   if (head == "sensors" && r.sensors) r.sensors->fail(key, e.expectation());
   if (head == "controller" && r.controller) r.controller->fail(key, e.expectation());
   if (head == "machine" && r.machine) r.machine->fail(key, e.expectation());
+  if (head == "uncertainty" && r.uncertainty) r.uncertainty->fail(key, e.expectation());
   if (head.rfind("bearings[", 0) == 0) {
     const std::size_t j = std::stoul(head.substr(9));
     if (j < r.bearings.size()) r.bearings[j].fail(key, e.expectation());
@@ -170,6 +193,9 @@ AmbMachineFile build(TomlDocument& document, std::span<const Override> overrides
       }
     }
     m.controller.blocks.push_back(std::move(block));
+  }
+  if ((r.uncertainty = root.optional_table("uncertainty"))) {
+    read_uncertainty(*r.uncertainty, m.uncertainty);
   }
   root.finish();
   try {

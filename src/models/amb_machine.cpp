@@ -145,6 +145,28 @@ void validate_machine(const AmbMachine& machine) {
       }
     }
   }
+  const GainUncertainty& u = machine.uncertainty;
+  if (!(u.gain_lower > 0.0 && u.gain_lower <= 1.0 && u.gain_upper >= 1.0 &&
+        std::isfinite(u.gain_upper))) {
+    reject("uncertainty.bearing_gain", "expected [lower, upper] with 0 < lower <= 1 <= upper");
+  }
+  if (!(u.phase_rad >= 0.0 && u.phase_rad < 1.5707963267948966)) {
+    reject("uncertainty.bearing_phase_deg", "expected a phase in [0, 90) degrees");
+  }
+  if (!(u.cross_coupling >= 0.0 && u.cross_coupling < 1.0)) {
+    reject("uncertainty.bearing_cross_coupling", "expected a ratio in [0, 1)");
+  }
+  if (!(u.sensor_lower > 0.0 && u.sensor_lower <= 1.0 && u.sensor_upper >= 1.0 &&
+        std::isfinite(u.sensor_upper))) {
+    reject("uncertainty.sensor_gain", "expected [lower, upper] with 0 < lower <= 1 <= upper");
+  }
+  if (!(u.structured_min_hz > 0.0 && u.structured_max_hz >= u.structured_min_hz &&
+        std::isfinite(u.structured_max_hz))) {
+    reject("uncertainty.structured_band_hz", "expected [min, max] with 0 < min <= max [Hz]");
+  }
+  if (!(u.performance_radius > 0.0 && std::isfinite(u.performance_radius))) {
+    reject("uncertainty.performance_radius", "expected a positive radius");
+  }
   if (!(std::isfinite(machine.nominal_speed_rad_s) && machine.nominal_speed_rad_s >= 0.0)) {
     reject("machine.speed_rpm", "expected a finite non-negative speed");
   }

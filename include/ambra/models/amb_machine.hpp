@@ -68,6 +68,23 @@ struct CrossCoupledController {
   Eigen::MatrixXd coupling;             ///< n_b×n_s static matrix (A4: [[1, 0.36], [0.36, 1]])
 };
 
+/// The uncertainty of paper 000 section 3, for the generalized Nyquist diagram:
+/// K_B (bearing input) almost diagonal and real — diagonal factors in [gain_lower, gain_upper],
+/// a phase error up to ±phase, and x–y cross-coupling within each bearing up to
+/// cross_coupling × the smaller diagonal entry; K_S (sensor output) diagonal with the x and y
+/// channels of one sensor plane sharing a value in [sensor_lower, sensor_upper].
+struct GainUncertainty {
+  double gain_lower = 0.5;   ///< smallest current-stiffness factor [-] (paper: 0.5)
+  double gain_upper = 1.5;   ///< largest [-] (paper: 1.5)
+  double phase_rad = 0.0;    ///< |phase| of the diagonal factors [rad] (paper: ≈ 5° lag)
+  double cross_coupling = 0.0;  ///< ratio of the x–y terms (paper: 0.15, NSNS bearing)
+  double sensor_lower = 0.9;    ///< sensor sensitivity factors [-] (paper: ±10 %)
+  double sensor_upper = 1.1;
+  double structured_min_hz = 800.0;   ///< band where D-scaled regions are used (Figure 4)
+  double structured_max_hz = 1100.0;
+  double performance_radius = 0.5;    ///< radius of the circle around −1 (Figure 4)
+};
+
 /// The whole machine: rotor, bearings (one per column of B_b), sensor gains and controller.
 /// Plain data; use validate_machine() (or the file reader, which calls it) before analysis.
 struct AmbMachine {
@@ -78,6 +95,7 @@ struct AmbMachine {
   CrossCoupledController controller;
   double nominal_speed_rad_s = 0.0;  ///< Ω used when no speed is given
   double max_speed_rad_s = 0.0;      ///< top of the speed range (Campbell sweeps)
+  GainUncertainty uncertainty;       ///< for the generalized Nyquist diagram (issue 5)
 
   int num_inputs() const { return 2 * rotor.num_bearings(); }  ///< bearing current channels
   int num_outputs() const { return 2 * rotor.num_sensors(); }  ///< sensor channels
