@@ -1,0 +1,69 @@
+#pragma once
+
+#include <complex>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "ambra/analysis/machine_frequency.hpp"
+#include "ambra/geometry/gain_set.hpp"
+#include "ambra/models/amb_machine.hpp"
+
+namespace ambra::analysis {
+
+/// Options of the generalized Nyquist diagram of paper 000 (section "NEW GENERALIZED NYQUIST
+/// DIAGRAM", derivations in docs/generalized-nyquist.md).
+struct GeneralizedNyquistOptions {
+  MachineFrequencyOptions frequency;  ///< grid; the break point is always the bearing input
+  int angles = 720;                   ///< support-function angles over [0, 2π)
+  bool structured = false;            ///< D-scaled regions in the machine's structured band
+  std::vector<double> scalings;       ///< d of D = diag(1, d, 1, d); empty: 61 log-spaced in [0.1, 10]
+  std::vector<double> performance_scales = {1.0, 0.7, 1.8};  ///< loop scalings for the circle
+};
+
+/// A gain interval [lower, upper] ∋ 1 of the current-stiffness factors with the frequencies
+/// where each end is limited.
+struct GainInterval {
+  double lower = 1.0;
+  double upper = 1.0;
+  double lower_frequency_hz = 0.0;  ///< where the region first touches the critical set
+  double upper_frequency_hz = 0.0;
+};
+
+/// Penetration of the regions s·W(L0(jω)) into the performance circle |z + 1| < r.
+struct PerformancePenetration {
+  double scale = 1.0;
+  double depth = 0.0;         ///< r − min_ω dist(−1, s·W) (> 0: inside the circle)
+  double frequency_hz = 0.0;  ///< where the regions come closest to −1
+};
+
+struct GeneralizedNyquistResult {
+  std::string machine;
+  double speed_rpm = 0.0;
+  bool nominal_stable = false;  ///< closed-loop eigenvalues (the diagram presumes it)
+  bool nominal_certified = false;  ///< −1 outside φ(K_B)·W at the nominal gain set {1}
+  bool structured = false;
+  std::string gain_set;  ///< which class of K_B was used
+  GainInterval robust_gain;  ///< certified by the regions (independent channel gains)
+  GainInterval exact_gain;   ///< k·I on all channels, from closed-loop eigenvalues
+  double robust_phase_deg = 0.0;  ///< largest ±ψ of a unit-magnitude diagonal K_B certified
+  bool design_covered = false;    ///< robust_gain ⊇ the file's [gain_lower, gain_upper]
+  int sampled_gain_matrices = 0;  ///< K_B sampled in the certified box (vertices + interior)
+  int sampled_unstable = 0;       ///< of those, closed loops with an eigenvalue in Re ≥ 0 (must be 0)
+  std::vector<PerformancePenetration> performance;
+  std::vector<double> frequency_hz;
+};
+
+/// h_W(θ) = λ_max((e^{−iθ}A + e^{iθ}Aᴴ)/2), the support function of the numerical range of a
+/// square complex A (Johnson 1978). For A = [[P, Q], [−Q, P]] (an isotropic rotor loop) it is
+/// max(h_{W(P+iQ)}, h_{W(P−iQ)}), with 2×2 closed forms.
+double numerical_range_support(const Eigen::MatrixXcd& a, double theta);
+
+/// The generalized Nyquist diagram's margins for one machine at one speed.
+GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& machine,
+                                                     double speed_rad_s,
+                                                     const GeneralizedNyquistOptions& options = {});
+
+nlohmann::json to_json(const GeneralizedNyquistResult& result);
+
+}  // namespace ambra::analysis
