@@ -98,15 +98,22 @@ SupportTable build_table(const models::AmbMachine& machine, double speed,
   return t;
 }
 
-// −1 outside φ·W at every frequency (a separating angle at each); otherwise the first failing
-// frequency in *where.
+// −1 outside φ·W at every frequency: a separating angle for the hull of each pair of
+// neighbouring grid regions, W(ω_k) ∪ W(ω_{k+1}). Testing the grid points alone is not enough
+// when −V is thin (a real segment): a region that passes the negative real axis between two
+// grid points, above it at one and below at the next, would never be seen to touch it. The
+// hull of neighbours covers the sweep as far as the region moves convexly between samples,
+// which the pole-aware grid makes so; otherwise the first failing frequency goes to *where.
 bool certified(const SupportTable& t, const geometry::InverseGainSet& v, int angles,
                double* where) {
   std::vector<double> hv(angles);
   for (int j = 0; j < angles; ++j) hv[j] = v.support(kTwoPi * j / angles);
   for (std::size_t f = 0; f < t.omega.size(); ++f) {
+    const std::size_t g = std::min(f + 1, t.omega.size() - 1);
     bool separated = false;
-    for (int j = 0; j < angles && !separated; ++j) separated = t.h[f][j] + hv[j] < 0.0;
+    for (int j = 0; j < angles && !separated; ++j) {
+      separated = std::max(t.h[f][j], t.h[g][j]) + hv[j] < 0.0;
+    }
     if (!separated) {
       if (where != nullptr) *where = t.omega[f] / kTwoPi;
       return false;
