@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's first command: set up, build, and run ambra's main job on the bundled examples:
 # the nominal analysis of the compressor of paper 000 (poles and Nyquist at standstill and top
-# speed, Campbell sweep, characteristic loci, sensitivity and ISO zone), the achievable-robustness
+# speed, Campbell sweep, generalized Nyquist diagram with certified margins, characteristic
+# loci, sensitivity and ISO zone), the achievable-robustness
 # limits of the MBC500 bearing (paper 003) and the LTI analyses of the example loops. Prints the summaries and writes reports (JSON, SVG figures, CSV) to out/quickstart/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,6 +19,9 @@ for rpm in 0 50000; do
 done
 echo "=== ambra campbell $compressor ==="
 "$ambra" campbell "$compressor" --out "$out/compressor-campbell" | head -n 6
+echo
+echo "=== ambra nyquist $compressor --speed 0 --speed 50000 --structured ==="
+"$ambra" nyquist "$compressor" --speed 0 --speed 50000 --structured --out "$out/compressor-nyquist"
 echo
 for command in loci sensitivity; do
   echo "=== ambra $command $compressor ==="

@@ -61,5 +61,6 @@ std::function<int()> add_poles_command(CLI::App& app);
 std::function<int()> add_campbell_command(CLI::App& app);
 std::function<int()> add_loci_command(CLI::App& app);
 std::function<int()> add_sensitivity_command(CLI::App& app);
+std::function<int()> add_nyquist_command(CLI::App& app);
 
 }  // namespace ambra::cli

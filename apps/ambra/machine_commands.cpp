@@ -1,11 +1,13 @@
 // The rotor–bearing–controller commands (paper 000 machines): poles, campbell, loci,
 // sensitivity. Each reads a machine file, runs one analysis and delivers summary/JSON/files.
 #include <cmath>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "ambra/analysis/generalized_nyquist.hpp"
 #include "ambra/analysis/machine_frequency.hpp"
 #include "ambra/analysis/machine_poles.hpp"
 #include "ambra/analysis/machine_stability.hpp"
@@ -191,6 +193,53 @@ std::function<int()> add_sensitivity_command(CLI::App& app) {
       return deliver(make_output(io::format_sensitivity_summary(r), analysis::to_json(r),
                                  m.file.source, io::render_sensitivity_figures(r)),
                      args->out_dir, "sensitivity.json", args->json);
+    });
+  };
+}
+
+std::function<int()> add_nyquist_command(CLI::App& app) {
+  auto args = std::make_shared<MachineArguments>();
+  auto speeds = std::make_shared<std::vector<double>>();
+  auto structured = std::make_shared<bool>(false);
+  auto f = std::make_shared<FrequencyArguments>();
+  CLI::App* command = app.add_subcommand(
+      "nyquist",
+      "Generalized Nyquist diagram of paper 000: eigenvalue regions of L0 (with the sensor "
+      "corners, D-scaled in the structured band) times the gain set of K_B; certified gain and "
+      "phase intervals against the exact k*I limits, performance circle, Figure 4.");
+  add_machine_arguments(*command, *args, false);
+  command->add_option("--speed", *speeds, "Spin speed [1/min], repeatable (default: machine.speed_rpm)")
+      ->type_name("RPM");
+  command->add_flag("--structured", *structured,
+                    "Use D-scaled (structured) regions in [uncertainty] structured_band_hz");
+  add_frequency_arguments(*command, *f);
+  return [args, speeds, structured, f] {
+    return run_reporting_input_errors([&] {
+      const LoadedMachine m = load_machine(*args);
+      std::vector<double> rpms = *speeds;
+      if (rpms.empty()) rpms.push_back(models::rad_s_to_rpm(m.speed_rad_s));
+      analysis::GeneralizedNyquistOptions options;
+      options.frequency = frequency_options(*f, models::LoopBreakPoint::kBearingInput);
+      options.structured = *structured;
+      if (!args->out_dir.empty() || args->json) {
+        options.region_frequencies_hz = analysis::figure4_frequencies_hz();
+      }
+      std::vector<analysis::GeneralizedNyquistResult> results;
+      nlohmann::json list = nlohmann::json::array();
+      for (double rpm : rpms) {
+        if (!(rpm >= 0.0) || !std::isfinite(rpm)) {
+          throw UsageError("--speed " + std::to_string(rpm) + ": expected a finite speed >= 0 [1/min]");
+        }
+        std::cerr << "ambra nyquist: " << rpm << " 1/min\n";
+        results.push_back(analysis::analyze_generalized_nyquist(
+            m.file.machine, models::rpm_to_rad_s(rpm), options));
+        list.push_back(analysis::to_json(results.back()));
+      }
+      nlohmann::json json = list.size() == 1 ? list.front() : nlohmann::json{{"speeds", list}};
+      const auto& u = m.file.machine.uncertainty;
+      return deliver(make_output(io::format_generalized_nyquist_summary(results, u), json,
+                                 m.file.source, io::render_generalized_nyquist_figures(results, u)),
+                     args->out_dir, "nyquist.json", args->json);
     });
   };
 }

@@ -33,6 +33,7 @@ int run(int argc, char** argv) {
   const auto run_campbell = ambra::cli::add_campbell_command(app);
   const auto run_loci = ambra::cli::add_loci_command(app);
   const auto run_sensitivity = ambra::cli::add_sensitivity_command(app);
+  const auto run_nyquist = ambra::cli::add_nyquist_command(app);
 
   try {
     app.parse(argc, argv);
@@ -64,6 +65,7 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("campbell")) return run_campbell();
   if (app.got_subcommand("loci")) return run_loci();
   if (app.got_subcommand("sensitivity")) return run_sensitivity();
+  if (app.got_subcommand("nyquist")) return run_nyquist();
   ambra::cli::report_error("no command given (see ambra --help)");
   return ambra::cli::kExitBadInput;
 }

@@ -150,11 +150,59 @@ double bisect(double good, double bad, F ok) {
   return good;
 }
 
+// The polygon {z : cos θ_j x + sin θ_j y ≤ h_j}: a bounding box clipped by every half-plane
+// (Sutherland–Hodgman against one convex edge at a time).
+std::vector<cd> half_plane_polygon(const std::vector<double>& h) {
+  const int a = static_cast<int>(h.size());
+  auto support_at = [&](double theta) {
+    const int j = static_cast<int>(std::lround(theta / kTwoPi * a)) % a;
+    return h[j];
+  };
+  const double xmax = support_at(0.0), ymax = support_at(0.25 * kTwoPi);
+  const double xmin = -support_at(0.5 * kTwoPi), ymin = -support_at(0.75 * kTwoPi);
+  std::vector<cd> poly{{xmin, ymin}, {xmax, ymin}, {xmax, ymax}, {xmin, ymax}};
+  for (int j = 0; j < a && !poly.empty(); ++j) {
+    const cd e = std::polar(1.0, -kTwoPi * j / a);
+    auto value = [&](cd z) { return (e * z).real() - h[j]; };
+    std::vector<cd> next;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const cd p = poly[i], q = poly[(i + 1) % poly.size()];
+      const double vp = value(p), vq = value(q);
+      if (vp <= 0.0) next.push_back(p);
+      if ((vp < 0.0) != (vq < 0.0) && vp != vq) next.push_back(p + (q - p) * (vp / (vp - vq)));
+    }
+    poly = std::move(next);
+  }
+  // Drop vertices that sit within 1e-5 of the region's size from the chord of their
+  // neighbours: far below what a plot or a reader resolves, and it keeps the JSON small.
+  double size = 0.0;
+  for (const cd& z : poly) size = std::max(size, std::abs(z - poly.front()));
+  std::vector<cd> kept;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const cd prev = kept.empty() ? poly.back() : kept.back();
+    const cd next = poly[(i + 1) % poly.size()];
+    const cd chord = next - prev;
+    const double off = std::abs(chord) > 0.0
+                           ? std::abs((std::conj(chord) * (poly[i] - prev)).imag()) / std::abs(chord)
+                           : std::abs(poly[i] - prev);
+    if (off > 1e-5 * size || poly.size() <= 3) kept.push_back(poly[i]);
+  }
+  return kept;
+}
+
 bool stable_with(const models::AmbMachine& m, double speed, const Eigen::MatrixXd& k) {
   return lti::is_stable(models::closed_loop_state_space(m, speed, k));
 }
 
 }  // namespace
+
+std::vector<double> figure4_frequencies_hz() {
+  std::vector<double> f{5, 10, 20};
+  for (int hz = 40; hz <= 200; hz += 20) f.push_back(hz);
+  for (int hz = 250; hz <= 800; hz += 50) f.push_back(hz);
+  for (int hz = 801; hz <= 1100; ++hz) f.push_back(hz);
+  return f;
+}
 
 double numerical_range_support(const Eigen::MatrixXcd& a, double theta) {
   if (is_isotropic_4x4(a)) {
@@ -183,7 +231,7 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
 
   std::vector<double> scalings = options.scalings;
   if (scalings.empty()) {
-    for (int i = 0; i <= 60; ++i) scalings.push_back(std::pow(10.0, -1.0 + 2.0 * i / 60));
+    for (int i = 0; i <= 40; ++i) scalings.push_back(std::pow(10.0, -1.0 + 2.0 * i / 40));
   }
   MachineFrequencyOptions fo = options.frequency;
   fo.break_point = models::LoopBreakPoint::kBearingInput;
@@ -285,6 +333,21 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
     p.depth = machine.uncertainty.performance_radius - closest;
     r.performance.push_back(p);
   }
+
+  if (!options.region_frequencies_hz.empty()) {
+    std::vector<double> region_omega;
+    for (double hz : options.region_frequencies_hz) region_omega.push_back(kTwoPi * hz);
+    GeneralizedNyquistOptions drawing = options;
+    drawing.angles = std::min(options.angles, 360);  // 1° faces: finer than any plot
+    const SupportTable regions = build_table(machine, speed_rad_s, region_omega, drawing, scalings);
+    for (std::size_t f = 0; f < regions.omega.size(); ++f) {
+      const double hz = regions.omega[f] / kTwoPi;
+      r.regions.push_back({hz,
+                           options.structured && hz >= machine.uncertainty.structured_min_hz &&
+                               hz <= machine.uncertainty.structured_max_hz,
+                           half_plane_polygon(regions.h[f])});
+    }
+  }
   return r;
 }
 
@@ -312,7 +375,20 @@ nlohmann::json to_json(const GeneralizedNyquistResult& r) {
           {"design_covered", r.design_covered},
           {"sampled_gain_matrices", r.sampled_gain_matrices},
           {"sampled_unstable", r.sampled_unstable},
-          {"performance", perf}};
+          {"performance", perf},
+          {"regions", [&] {
+             nlohmann::json regions = nlohmann::json::array();
+             for (const RegionPolygon& p : r.regions) {
+               nlohmann::json vertices = nlohmann::json::array();
+               for (const cd& z : p.vertices) {
+                 vertices.push_back({json_number(z.real()), json_number(z.imag())});
+               }
+               regions.push_back({{"frequency_hz", json_number(p.frequency_hz)},
+                                  {"structured", p.structured},
+                                  {"vertices", vertices}});
+             }
+             return regions;
+           }()}};
 }
 
 }  // namespace ambra::analysis

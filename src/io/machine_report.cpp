@@ -371,3 +371,115 @@ std::vector<ReportFile> render_sensitivity_figures(const analysis::MachineSensit
 }
 
 }  // namespace ambra::io
+
+namespace ambra::io {
+
+std::string format_generalized_nyquist_summary(
+    const std::vector<analysis::GeneralizedNyquistResult>& results,
+    const models::GainUncertainty& u) {
+  std::ostringstream s;
+  const auto& first = results.front();
+  s << "Generalized Nyquist diagram (eigenvalue regions x gain sets, paper 000): " << first.machine
+    << "\n\n";
+  s << row("gain set of K_B", first.gain_set);
+  s << row("sensor sensitivity K_S", "[" + fixed(u.sensor_lower) + ", " + fixed(u.sensor_upper) +
+                                         "], x and y of a plane equal (4 corners)");
+  s << row("structured regions", first.structured ? fixed(u.structured_min_hz) + " .. " +
+                                                       fixed(u.structured_max_hz) + " Hz, D = diag(1, d, 1, d)"
+                                                 : std::string("no (--structured)"));
+  for (const auto& r : results) {
+    s << "\nAt " << fixed(r.speed_rpm, 5) << " 1/min\n";
+    s << row("nominal closed loop", r.nominal_stable ? "stable" : "UNSTABLE (margins meaningless)");
+    if (!r.nominal_certified) {
+      s << row("certified gain interval", "none: -1 is inside the nominal regions");
+    } else {
+      s << row("certified gain interval",
+               "[" + fixed(r.robust_gain.lower) + ", " + fixed(r.robust_gain.upper) +
+                   "]  (limited at " + fixed(r.robust_gain.lower_frequency_hz) + " and " +
+                   fixed(r.robust_gain.upper_frequency_hz) + " Hz)");
+    }
+    s << row("exact, common factor k*I",
+             "[" + fixed(r.exact_gain.lower) + ", " + fixed(r.exact_gain.upper) + "]  (eigenvalues)");
+    s << row("design [" + fixed(u.gain_lower, 3) + ", " + fixed(u.gain_upper, 3) + "]",
+             r.design_covered ? "covered" : "NOT covered by the certificate");
+    s << row("certified phase, unit gains", "+-" + fixed(r.robust_phase_deg) + " deg");
+    s << row("sampled K_B in certified box", std::to_string(r.sampled_gain_matrices) + ", " +
+                                                 std::to_string(r.sampled_unstable) + " unstable");
+    for (const auto& p : r.performance) {
+      s << row("circle r=" + fixed(u.performance_radius, 2) + ", loop x" + fixed(p.scale, 3),
+               (p.depth > 0 ? "penetrates by " : "clear by ") + fixed(std::abs(p.depth)) + " at " +
+                   fixed(p.frequency_hz) + " Hz");
+    }
+  }
+  return s.str();
+}
+
+std::vector<ReportFile> render_generalized_nyquist_figures(
+    const std::vector<analysis::GeneralizedNyquistResult>& results,
+    const models::GainUncertainty& u) {
+  std::vector<ReportFile> files;
+  for (const auto& r : results) {
+    std::vector<PlotSeries> low, bending;
+    for (const auto& region : r.regions) {
+      PlotSeries s;
+      for (const auto& z : region.vertices) {
+        s.x.push_back(z.real());
+        s.y.push_back(z.imag());
+      }
+      if (!s.x.empty()) {  // close the outline
+        s.x.push_back(s.x.front());
+        s.y.push_back(s.y.front());
+      }
+      const double hz = region.frequency_hz;
+      const bool hundred = std::fmod(hz, 100.0) == 0.0;
+      if (hz <= 800.0) {
+        s.color = hundred ? "#000000" : "#0072B2";
+        s.fill = hundred;
+        low.push_back(std::move(s));
+      }
+      if (hz >= 800.0) {
+        s.color = region.structured ? "#D55E00" : "#0072B2";
+        bending.push_back(std::move(s));
+      }
+    }
+    PlotSeries circle{"performance circle", {}, {}, false};
+    for (int i = 0; i <= 200; ++i) {
+      circle.x.push_back(-1.0 + u.performance_radius * std::cos(kTwoPi * i / 200));
+      circle.y.push_back(u.performance_radius * std::sin(kTwoPi * i / 200));
+    }
+    circle.color = "#009E73";
+    PlotSeries critical{"-1", {-1.0}, {0.0}, true, false};
+    critical.color = "#CC0000";
+    const std::string rpm = fixed(r.speed_rpm, 5);
+    for (auto* list : {&low, &bending}) {
+      if (!list->empty()) list->front().label = "regions (hundreds filled)";
+      list->push_back(circle);
+      list->push_back(critical);
+    }
+    PlotOptions o;
+    o.title = "Generalized Nyquist diagram, 5-800 Hz, " + rpm + " 1/min - " + r.machine;
+    o.x_label = "Re";
+    o.y_label = "Im";
+    o.x_min = -3.0;
+    o.x_max = 1.0;
+    o.y_min = -2.5;
+    o.y_max = 1.0;
+    o.width_px = 720;
+    o.height_px = 560;
+    PlotOptions b = o;
+    b.title = "Bending view, 800-1100 Hz in 1 Hz steps, " + rpm + " 1/min" +
+              (r.structured ? " (structured)" : "");
+    b.x_min = -2.0;
+    b.x_max = 1.0;
+    b.y_min = -1.5;
+    b.y_max = 1.5;
+    const std::string tag = std::to_string(static_cast<long>(std::lround(r.speed_rpm)));
+    if (low.size() > 2) files.push_back({"nyquist_" + tag + "rpm.svg", render_line_plot(low, o)});
+    if (bending.size() > 2) {
+      files.push_back({"nyquist_bending_" + tag + "rpm.svg", render_line_plot(bending, b)});
+    }
+  }
+  return files;
+}
+
+}  // namespace ambra::io

@@ -189,7 +189,7 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
   }
   for (std::size_t k = 0; k < series.size(); ++k) {
     const auto& s = series[k];
-    const char* color = kPalette[k % kPalette.size()];
+    const std::string color = s.color.empty() ? kPalette[k % kPalette.size()] : s.color;
     std::ostringstream path;
     path.precision(6);
     bool pen_down = false;
@@ -205,16 +205,23 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
             << "\" r=\"2.5\" fill=\"" << color << "\"/>\n";
       }
     }
-    if (s.line) {
+    if (s.fill) {
+      svg << "<path d=\"" << path.str() << " Z\" fill=\"" << color
+          << "\" fill-opacity=\"0.6\" stroke=\"" << color << "\" stroke-width=\"0.8\"/>\n";
+    } else if (s.line) {
       svg << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << color
           << "\" stroke-width=\"1.6\"/>\n";
     }
   }
   svg << "</g>\n";
+  int legend_row = 0;
   for (std::size_t k = 0; k < series.size(); ++k) {
-    const double ly = top + 10 + 18.0 * static_cast<double>(k);
+    if (series[k].label.empty()) continue;
+    const double ly = top + 10 + 18.0 * static_cast<double>(legend_row++);
+    const std::string color =
+        series[k].color.empty() ? kPalette[k % kPalette.size()] : series[k].color;
     svg << "<line x1=\"" << x.px_hi + 12 << "\" y1=\"" << ly << "\" x2=\"" << x.px_hi + 36
-        << "\" y2=\"" << ly << "\" stroke=\"" << kPalette[k % kPalette.size()]
+        << "\" y2=\"" << ly << "\" stroke=\"" << color
         << "\" stroke-width=\"2\"/>\n<text x=\"" << x.px_hi + 42 << "\" y=\"" << ly + 4 << "\">"
         << escape(series[k].label) << "</text>\n";
   }

@@ -81,6 +81,30 @@ TEST(CliMachine, SensitivityReportsIsoZonePerChannel) {
   }
 }
 
+TEST(CliMachine, NyquistJsonCarriesTheCertifiedAndExactIntervals) {
+  const fs::path dir = ambra::testing::scratch_dir() / "machine_nyquist";
+  const auto run = run_cli({"nyquist", kExample, "--speed", "0", "--speed", "50000", "--points",
+                            "100", "--json", "--out", dir.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  ASSERT_EQ(j["speeds"].size(), 2u);
+  for (const auto& s : j["speeds"]) {
+    EXPECT_TRUE(s["nominal_stable"].get<bool>());
+    const double lo = s["robust_gain"]["lower"], hi = s["robust_gain"]["upper"];
+    EXPECT_LT(lo, 1.0);
+    EXPECT_GT(hi, 1.0);
+    // The certificate never claims more than the exact common-factor limits.
+    EXPECT_GE(lo, s["exact_gain"]["lower"].get<double>());
+    EXPECT_LE(hi, s["exact_gain"]["upper"].get<double>());
+    EXPECT_EQ(s["sampled_unstable"].get<int>(), 0);
+    EXPECT_FALSE(s["regions"].empty());
+  }
+  for (const char* f : {"nyquist.json", "summary.txt", "nyquist_0rpm.svg",
+                        "nyquist_bending_50000rpm.svg"}) {
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  }
+}
+
 TEST(CliMachine, BadInputExitsTwoWithOneLine) {
   for (const auto& args : std::vector<std::vector<std::string>>{
            {"poles", kExample, "--set", "rotor.M=[[1.0, 2.0], [2.0, 1.0]]"},
@@ -89,6 +113,8 @@ TEST(CliMachine, BadInputExitsTwoWithOneLine) {
            {"loci", kExample, "--fmin", "100", "--fmax", "10"},
            {"campbell", kExample, "--speeds", "1"},
            {"sensitivity", kExample, "--break", "middle"},
+           {"nyquist", kExample, "--set", "uncertainty.bearing_gain=[1.5, 0.5]"},
+           {"nyquist", kExample, "--speed", "-1"},
            {"poles", std::string(AMBRA_SOURCE_DIR) + "/examples/nonexistent.toml"}}) {
     const auto run = run_cli(args);
     EXPECT_EQ(run.exit_code, 2) << args.back();

@@ -15,10 +15,24 @@ namespace ambra::analysis {
 /// DIAGRAM", derivations in docs/generalized-nyquist.md).
 struct GeneralizedNyquistOptions {
   MachineFrequencyOptions frequency;  ///< grid; the break point is always the bearing input
-  int angles = 720;                   ///< support-function angles over [0, 2π)
+  int angles = 360;                   ///< support-function angles over [0, 2π) (1° steps)
   bool structured = false;            ///< D-scaled regions in the machine's structured band
-  std::vector<double> scalings;       ///< d of D = diag(1, d, 1, d); empty: 61 log-spaced in [0.1, 10]
+  std::vector<double> scalings;       ///< d of D = diag(1, d, 1, d); empty: 41 log-spaced in [0.1, 10]
   std::vector<double> performance_scales = {1.0, 0.7, 1.8};  ///< loop scalings for the circle
+  /// Frequencies [Hz] whose regions are returned as polygons (Figure 4); empty: none.
+  std::vector<double> region_frequencies_hz;
+};
+
+/// Figure 4's frequencies: 5, 10, 20, 40, 60, …, 200, 250, 300, …, 800 Hz, then 800–1100 Hz in
+/// steps of 1 Hz (the bending view).
+std::vector<double> figure4_frequencies_hz();
+
+/// One eigenvalue region as drawn: the outer polygon of the half-planes
+/// Re(e^{−iθ_j} z) ≤ h(θ_j) (sensor-corner hull, D-scaled when structured), counter-clockwise.
+struct RegionPolygon {
+  double frequency_hz = 0.0;
+  bool structured = false;
+  std::vector<std::complex<double>> vertices;
 };
 
 /// A gain interval [lower, upper] ∋ 1 of the current-stiffness factors with the frequencies
@@ -52,6 +66,7 @@ struct GeneralizedNyquistResult {
   int sampled_unstable = 0;       ///< of those, closed loops with an eigenvalue in Re ≥ 0 (must be 0)
   std::vector<PerformancePenetration> performance;
   std::vector<double> frequency_hz;
+  std::vector<RegionPolygon> regions;  ///< at options.region_frequencies_hz
 };
 
 /// h_W(θ) = λ_max((e^{−iθ}A + e^{iθ}Aᴴ)/2), the support function of the numerical range of a

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "ambra/analysis/generalized_nyquist.hpp"
 #include "ambra/analysis/machine_frequency.hpp"
 #include "ambra/analysis/machine_poles.hpp"
 #include "ambra/analysis/machine_stability.hpp"
@@ -40,5 +41,17 @@ std::string format_sensitivity_summary(const analysis::MachineSensitivity& resul
 /// sensitivity.svg (σ̄(S), σ̄(T) at input and output), channel_sensitivity.svg (|S_ii| with the
 /// ISO 14839-3 zone limits) and sensitivity.csv.
 std::vector<ReportFile> render_sensitivity_figures(const analysis::MachineSensitivity& result);
+
+/// Summary of `ambra nyquist`: certified gain and phase intervals against the exact k·I limits
+/// and the sampled truth, and the performance-circle penetrations, per speed.
+std::string format_generalized_nyquist_summary(
+    const std::vector<analysis::GeneralizedNyquistResult>& results,
+    const models::GainUncertainty& uncertainty);
+
+/// Figure 4 of paper 000 per speed: nyquist_<rpm>rpm.svg (regions at 5 … 800 Hz, exact hundreds
+/// filled, with the performance circle) and nyquist_bending_<rpm>rpm.svg (800–1100 Hz).
+std::vector<ReportFile> render_generalized_nyquist_figures(
+    const std::vector<analysis::GeneralizedNyquistResult>& results,
+    const models::GainUncertainty& uncertainty);
 
 }  // namespace ambra::io

@@ -14,6 +14,9 @@ struct PlotSeries {
   std::vector<double> y;
   bool markers = false;  ///< draw a dot at every point as well
   bool line = true;      ///< join the points (false: markers only)
+  bool fill = false;     ///< close the path and fill it (polygons: regions of a Nyquist diagram)
+  std::string color{};   ///< CSS colour; empty: the palette colour of the series' position
+  // A series with an empty label is drawn but left out of the legend.
 };
 
 /// A horizontal reference line with a label (e.g. an ISO 14839-3 zone limit).
