@@ -208,7 +208,9 @@ std::function<int()> add_nyquist_command(CLI::App& app) {
       "corners, D-scaled in the structured band) times the gain set of K_B; certified gain and "
       "phase intervals against the exact k*I limits, performance circle, Figure 4.");
   add_machine_arguments(*command, *args, false);
-  command->add_option("--speed", *speeds, "Spin speed [1/min], repeatable (default: machine.speed_rpm)")
+  command
+      ->add_option("--speed", *speeds,
+                   "Spin speed [1/min], repeatable (default: machine.speed_rpm)")
       ->type_name("RPM");
   command->add_flag("--structured", *structured,
                     "Use D-scaled (structured) regions in [uncertainty] structured_band_hz");
@@ -228,7 +230,8 @@ std::function<int()> add_nyquist_command(CLI::App& app) {
       nlohmann::json list = nlohmann::json::array();
       for (double rpm : rpms) {
         if (!(rpm >= 0.0) || !std::isfinite(rpm)) {
-          throw UsageError("--speed " + std::to_string(rpm) + ": expected a finite speed >= 0 [1/min]");
+          throw UsageError("--speed " + std::to_string(rpm) +
+                           ": expected a finite speed >= 0 [1/min]");
         }
         std::cerr << "ambra nyquist: " << rpm << " 1/min\n";
         results.push_back(analysis::analyze_generalized_nyquist(

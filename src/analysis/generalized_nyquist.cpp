@@ -47,7 +47,7 @@ std::vector<models::AmbMachine> sensor_corners(const models::AmbMachine& m) {
     models::AmbMachine c = m;
     for (int j = 0; j < ns; ++j) {
       const double g = (mask >> j) & 1 ? m.uncertainty.sensor_upper : m.uncertainty.sensor_lower;
-      c.sensor_gains[j] = m.sensor_gains[j] * g;       // x of plane j
+      c.sensor_gains[j] = m.sensor_gains[j] * g;            // x of plane j
       c.sensor_gains[ns + j] = m.sensor_gains[ns + j] * g;  // y of plane j: k11 = k33, k22 = k44
     }
     out.push_back(std::move(c));
@@ -67,7 +67,8 @@ SupportTable build_table(const models::AmbMachine& machine, double speed,
     bool ok = true;
     for (const auto& loop : loops) {
       lti::ResponseStatus status;
-      corner_loops.push_back(loop.open_loop(cd(0, w), models::LoopBreakPoint::kBearingInput, &status));
+      corner_loops.push_back(
+          loop.open_loop(cd(0, w), models::LoopBreakPoint::kBearingInput, &status));
       ok = ok && status == lti::ResponseStatus::kOk;
     }
     if (!ok) continue;
@@ -127,7 +128,8 @@ geometry::InverseGainSet bearing_set(const models::AmbMachine& m, double lower, 
   const auto& u = m.uncertainty;
   std::vector<geometry::InverseGainSet> blocks;
   if (u.cross_coupling > 0.0) {
-    if (name) *name = "real 2x2 blocks per bearing, cross-coupling " + std::to_string(u.cross_coupling);
+    if (name)
+      *name = "real 2x2 blocks per bearing, cross-coupling " + std::to_string(u.cross_coupling);
     blocks.push_back(geometry::InverseGainSet::real_coupled_block(lower, upper, u.cross_coupling));
   } else if (u.phase_rad > 0.0) {
     if (name) *name = "diagonal with phase error";
@@ -182,9 +184,10 @@ std::vector<cd> half_plane_polygon(const std::vector<double>& h) {
     const cd prev = kept.empty() ? poly.back() : kept.back();
     const cd next = poly[(i + 1) % poly.size()];
     const cd chord = next - prev;
-    const double off = std::abs(chord) > 0.0
-                           ? std::abs((std::conj(chord) * (poly[i] - prev)).imag()) / std::abs(chord)
-                           : std::abs(poly[i] - prev);
+    const double off =
+        std::abs(chord) > 0.0
+            ? std::abs((std::conj(chord) * (poly[i] - prev)).imag()) / std::abs(chord)
+            : std::abs(poly[i] - prev);
     if (off > 1e-5 * size || poly.size() <= 3) kept.push_back(poly[i]);
   }
   return kept;
@@ -267,27 +270,24 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
     r.robust_gain.upper = std::pow(r.robust_gain.upper, shrink);
     r.design_covered = r.robust_gain.lower <= machine.uncertainty.gain_lower &&
                        r.robust_gain.upper >= machine.uncertainty.gain_upper;
-    r.robust_phase_deg =
-        bisect(1e-6, 89.0, [&](double deg) {
-          const double psi = deg * std::numbers::pi / 180.0;
-          return certified(
-              table,
-              geometry::InverseGainSet::block_diagonal(std::vector<geometry::InverseGainSet>{
-                  geometry::InverseGainSet::diagonal_with_phase(1.0, 1.0, -psi, psi)}),
-              a, nullptr);
-        });
+    r.robust_phase_deg = bisect(1e-6, 89.0, [&](double deg) {
+      const double psi = deg * std::numbers::pi / 180.0;
+      return certified(
+          table,
+          geometry::InverseGainSet::block_diagonal(std::vector<geometry::InverseGainSet>{
+              geometry::InverseGainSet::diagonal_with_phase(1.0, 1.0, -psi, psi)}),
+          a, nullptr);
+    });
   }
 
   // Exact answer for a common factor k on every channel: closed-loop eigenvalues.
   const int n = machine.num_inputs();
   const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(n, n);
   if (r.nominal_stable) {
-    r.exact_gain.upper = bisect(1.0, 50.0, [&](double k) {
-      return stable_with(machine, speed_rad_s, k * eye);
-    });
-    r.exact_gain.lower = bisect(1.0, 0.01, [&](double k) {
-      return stable_with(machine, speed_rad_s, k * eye);
-    });
+    r.exact_gain.upper =
+        bisect(1.0, 50.0, [&](double k) { return stable_with(machine, speed_rad_s, k * eye); });
+    r.exact_gain.lower =
+        bisect(1.0, 0.01, [&](double k) { return stable_with(machine, speed_rad_s, k * eye); });
   }
 
   // The truth for independent gains, sampled: every K_B of the certified box must be stable.
@@ -358,37 +358,38 @@ nlohmann::json to_json(const GeneralizedNyquistResult& r) {
                     {"penetration", json_number(p.depth)},
                     {"frequency_hz", json_number(p.frequency_hz)}});
   }
-  return {{"machine", r.machine},
-          {"speed_rpm", json_number(r.speed_rpm)},
-          {"nominal_stable", r.nominal_stable},
-          {"nominal_certified", r.nominal_certified},
-          {"structured", r.structured},
-          {"gain_set", r.gain_set},
-          {"robust_gain",
-           {{"lower", json_number(r.robust_gain.lower)},
-            {"upper", json_number(r.robust_gain.upper)},
-            {"lower_frequency_hz", json_number(r.robust_gain.lower_frequency_hz)},
-            {"upper_frequency_hz", json_number(r.robust_gain.upper_frequency_hz)}}},
-          {"exact_gain",
-           {{"lower", json_number(r.exact_gain.lower)}, {"upper", json_number(r.exact_gain.upper)}}},
-          {"robust_phase_deg", json_number(r.robust_phase_deg)},
-          {"design_covered", r.design_covered},
-          {"sampled_gain_matrices", r.sampled_gain_matrices},
-          {"sampled_unstable", r.sampled_unstable},
-          {"performance", perf},
-          {"regions", [&] {
-             nlohmann::json regions = nlohmann::json::array();
-             for (const RegionPolygon& p : r.regions) {
-               nlohmann::json vertices = nlohmann::json::array();
-               for (const cd& z : p.vertices) {
-                 vertices.push_back({json_number(z.real()), json_number(z.imag())});
-               }
-               regions.push_back({{"frequency_hz", json_number(p.frequency_hz)},
-                                  {"structured", p.structured},
-                                  {"vertices", vertices}});
-             }
-             return regions;
-           }()}};
+  return {
+      {"machine", r.machine},
+      {"speed_rpm", json_number(r.speed_rpm)},
+      {"nominal_stable", r.nominal_stable},
+      {"nominal_certified", r.nominal_certified},
+      {"structured", r.structured},
+      {"gain_set", r.gain_set},
+      {"robust_gain",
+       {{"lower", json_number(r.robust_gain.lower)},
+        {"upper", json_number(r.robust_gain.upper)},
+        {"lower_frequency_hz", json_number(r.robust_gain.lower_frequency_hz)},
+        {"upper_frequency_hz", json_number(r.robust_gain.upper_frequency_hz)}}},
+      {"exact_gain",
+       {{"lower", json_number(r.exact_gain.lower)}, {"upper", json_number(r.exact_gain.upper)}}},
+      {"robust_phase_deg", json_number(r.robust_phase_deg)},
+      {"design_covered", r.design_covered},
+      {"sampled_gain_matrices", r.sampled_gain_matrices},
+      {"sampled_unstable", r.sampled_unstable},
+      {"performance", perf},
+      {"regions", [&] {
+         nlohmann::json regions = nlohmann::json::array();
+         for (const RegionPolygon& p : r.regions) {
+           nlohmann::json vertices = nlohmann::json::array();
+           for (const cd& z : p.vertices) {
+             vertices.push_back({json_number(z.real()), json_number(z.imag())});
+           }
+           regions.push_back({{"frequency_hz", json_number(p.frequency_hz)},
+                              {"structured", p.structured},
+                              {"vertices", vertices}});
+         }
+         return regions;
+       }()}};
 }
 
 }  // namespace ambra::analysis

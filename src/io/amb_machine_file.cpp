@@ -87,8 +87,8 @@ void read_uncertainty(const TableReader& t, models::GainUncertainty& u) {
   read_pair(t, "bearing_gain", "-", u.gain_lower, u.gain_upper);
   u.phase_rad = t.number_or("bearing_phase_deg", 0.0, "deg", NumberRange::NonNegative()) *
                 3.14159265358979323846 / 180.0;
-  u.cross_coupling = t.number_or("bearing_cross_coupling", u.cross_coupling, "-",
-                                 NumberRange::NonNegative());
+  u.cross_coupling =
+      t.number_or("bearing_cross_coupling", u.cross_coupling, "-", NumberRange::NonNegative());
   read_pair(t, "sensor_gain", "-", u.sensor_lower, u.sensor_upper);
   read_pair(t, "structured_band_hz", "Hz", u.structured_min_hz, u.structured_max_hz);
   u.performance_radius =

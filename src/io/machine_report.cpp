@@ -181,6 +181,31 @@ PlotOptions log_frequency_plot(std::string title, std::string y_label,
   return o;
 }
 
+// A complex-plane view (Re, Im) with fixed limits, for loci and eigenvalue regions.
+PlotOptions complex_plane_plot(std::string title, double re_min, double re_max, double im_min,
+                               double im_max) {
+  PlotOptions o;
+  o.title = std::move(title);
+  o.x_label = "Re";
+  o.y_label = "Im";
+  o.x_min = re_min;
+  o.x_max = re_max;
+  o.y_min = im_min;
+  o.y_max = im_max;
+  o.width_px = 720;
+  o.height_px = 560;
+  return o;
+}
+
+PlotSeries circle_series(std::string label, std::complex<double> centre, double radius) {
+  PlotSeries c{std::move(label), {}, {}, false};
+  for (int i = 0; i <= 200; ++i) {
+    c.x.push_back(centre.real() + radius * std::cos(kTwoPi * i / 200));
+    c.y.push_back(centre.imag() + radius * std::sin(kTwoPi * i / 200));
+  }
+  return c;
+}
+
 std::string peak_text(const analysis::GridPeak& p) {
   if (p.status == analysis::GridPeak::Status::kUnbounded)
     return "unbounded (closed-loop pole on the axis)";
@@ -236,23 +261,11 @@ std::vector<ReportFile> render_loci_figures(const analysis::MachineLoci& r) {
     }
     branches.push_back(std::move(s));
   }
-  PlotSeries circle{"unit circle", {}, {}, false};
-  for (int i = 0; i <= 200; ++i) {
-    circle.x.push_back(std::cos(kTwoPi * i / 200));
-    circle.y.push_back(std::sin(kTwoPi * i / 200));
-  }
-  branches.push_back(circle);
+  branches.push_back(circle_series("unit circle", 0.0, 1.0));
   branches.push_back({"-1", {-1.0}, {0.0}, true, false});
-  PlotOptions lo;
-  lo.title = "Characteristic loci at " + fixed(r.speed_rpm, 5) + " 1/min - " + r.machine;
-  lo.x_label = "Re";
-  lo.y_label = "Im";
-  lo.x_min = -4.0;
-  lo.x_max = 2.0;
-  lo.y_min = -3.0;
-  lo.y_max = 3.0;
-  lo.width_px = 720;
-  lo.height_px = 560;
+  const PlotOptions lo = complex_plane_plot(
+      "Characteristic loci at " + fixed(r.speed_rpm, 5) + " 1/min - " + r.machine, -4.0, 2.0, -3.0,
+      3.0);
 
   std::vector<PlotSeries> gains, dominance;
   const int n = r.analysis.size;
@@ -384,22 +397,23 @@ std::string format_generalized_nyquist_summary(
   s << row("gain set of K_B", first.gain_set);
   s << row("sensor sensitivity K_S", "[" + fixed(u.sensor_lower) + ", " + fixed(u.sensor_upper) +
                                          "], x and y of a plane equal (4 corners)");
-  s << row("structured regions", first.structured ? fixed(u.structured_min_hz) + " .. " +
-                                                       fixed(u.structured_max_hz) + " Hz, D = diag(1, d, 1, d)"
-                                                 : std::string("no (--structured)"));
+  s << row("structured regions", first.structured
+                                     ? fixed(u.structured_min_hz) + " .. " +
+                                           fixed(u.structured_max_hz) + " Hz, D = diag(1, d, 1, d)"
+                                     : std::string("no (--structured)"));
   for (const auto& r : results) {
     s << "\nAt " << fixed(r.speed_rpm, 5) << " 1/min\n";
     s << row("nominal closed loop", r.nominal_stable ? "stable" : "UNSTABLE (margins meaningless)");
     if (!r.nominal_certified) {
       s << row("certified gain interval", "none: -1 is inside the nominal regions");
     } else {
-      s << row("certified gain interval",
-               "[" + fixed(r.robust_gain.lower) + ", " + fixed(r.robust_gain.upper) +
-                   "]  (limited at " + fixed(r.robust_gain.lower_frequency_hz) + " and " +
-                   fixed(r.robust_gain.upper_frequency_hz) + " Hz)");
+      s << row("certified gain interval", "[" + fixed(r.robust_gain.lower) + ", " +
+                                              fixed(r.robust_gain.upper) + "]  (limited at " +
+                                              fixed(r.robust_gain.lower_frequency_hz) + " and " +
+                                              fixed(r.robust_gain.upper_frequency_hz) + " Hz)");
     }
-    s << row("exact, common factor k*I",
-             "[" + fixed(r.exact_gain.lower) + ", " + fixed(r.exact_gain.upper) + "]  (eigenvalues)");
+    s << row("exact, common factor k*I", "[" + fixed(r.exact_gain.lower) + ", " +
+                                             fixed(r.exact_gain.upper) + "]  (eigenvalues)");
     s << row("design [" + fixed(u.gain_lower, 3) + ", " + fixed(u.gain_upper, 3) + "]",
              r.design_covered ? "covered" : "NOT covered by the certificate");
     s << row("certified phase, unit gains", "+-" + fixed(r.robust_phase_deg) + " deg");
@@ -442,11 +456,7 @@ std::vector<ReportFile> render_generalized_nyquist_figures(
         bending.push_back(std::move(s));
       }
     }
-    PlotSeries circle{"performance circle", {}, {}, false};
-    for (int i = 0; i <= 200; ++i) {
-      circle.x.push_back(-1.0 + u.performance_radius * std::cos(kTwoPi * i / 200));
-      circle.y.push_back(u.performance_radius * std::sin(kTwoPi * i / 200));
-    }
+    PlotSeries circle = circle_series("performance circle", -1.0, u.performance_radius);
     circle.color = "#009E73";
     PlotSeries critical{"-1", {-1.0}, {0.0}, true, false};
     critical.color = "#CC0000";
@@ -456,23 +466,12 @@ std::vector<ReportFile> render_generalized_nyquist_figures(
       list->push_back(circle);
       list->push_back(critical);
     }
-    PlotOptions o;
-    o.title = "Generalized Nyquist diagram, 5-800 Hz, " + rpm + " 1/min - " + r.machine;
-    o.x_label = "Re";
-    o.y_label = "Im";
-    o.x_min = -3.0;
-    o.x_max = 1.0;
-    o.y_min = -2.5;
-    o.y_max = 1.0;
-    o.width_px = 720;
-    o.height_px = 560;
-    PlotOptions b = o;
-    b.title = "Bending view, 800-1100 Hz in 1 Hz steps, " + rpm + " 1/min" +
-              (r.structured ? " (structured)" : "");
-    b.x_min = -2.0;
-    b.x_max = 1.0;
-    b.y_min = -1.5;
-    b.y_max = 1.5;
+    const PlotOptions o = complex_plane_plot(
+        "Generalized Nyquist diagram, 5-800 Hz, " + rpm + " 1/min - " + r.machine, -3.0, 1.0, -2.5,
+        1.0);
+    const PlotOptions b = complex_plane_plot("Bending view, 800-1100 Hz in 1 Hz steps, " + rpm +
+                                                 " 1/min" + (r.structured ? " (structured)" : ""),
+                                             -2.0, 1.0, -1.5, 1.5);
     const std::string tag = std::to_string(static_cast<long>(std::lround(r.speed_rpm)));
     if (low.size() > 2) files.push_back({"nyquist_" + tag + "rpm.svg", render_line_plot(low, o)});
     if (bending.size() > 2) {

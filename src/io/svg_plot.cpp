@@ -221,9 +221,8 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
     const std::string color =
         series[k].color.empty() ? kPalette[k % kPalette.size()] : series[k].color;
     svg << "<line x1=\"" << x.px_hi + 12 << "\" y1=\"" << ly << "\" x2=\"" << x.px_hi + 36
-        << "\" y2=\"" << ly << "\" stroke=\"" << color
-        << "\" stroke-width=\"2\"/>\n<text x=\"" << x.px_hi + 42 << "\" y=\"" << ly + 4 << "\">"
-        << escape(series[k].label) << "</text>\n";
+        << "\" y2=\"" << ly << "\" stroke=\"" << color << "\" stroke-width=\"2\"/>\n<text x=\""
+        << x.px_hi + 42 << "\" y=\"" << ly + 4 << "\">" << escape(series[k].label) << "</text>\n";
   }
   svg << "</svg>\n";
   return svg.str();

@@ -99,8 +99,8 @@ TEST(CliMachine, NyquistJsonCarriesTheCertifiedAndExactIntervals) {
     EXPECT_EQ(s["sampled_unstable"].get<int>(), 0);
     EXPECT_FALSE(s["regions"].empty());
   }
-  for (const char* f : {"nyquist.json", "summary.txt", "nyquist_0rpm.svg",
-                        "nyquist_bending_50000rpm.svg"}) {
+  for (const char* f :
+       {"nyquist.json", "summary.txt", "nyquist_0rpm.svg", "nyquist_bending_50000rpm.svg"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
 }

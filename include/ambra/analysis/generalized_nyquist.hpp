@@ -17,7 +17,7 @@ struct GeneralizedNyquistOptions {
   MachineFrequencyOptions frequency;  ///< grid; the break point is always the bearing input
   int angles = 360;                   ///< support-function angles over [0, 2π) (1° steps)
   bool structured = false;            ///< D-scaled regions in the machine's structured band
-  std::vector<double> scalings;       ///< d of D = diag(1, d, 1, d); empty: 41 log-spaced in [0.1, 10]
+  std::vector<double> scalings;  ///< d of D = diag(1, d, 1, d); empty: 41 log-spaced in [0.1, 10]
   std::vector<double> performance_scales = {1.0, 0.7, 1.8};  ///< loop scalings for the circle
   /// Frequencies [Hz] whose regions are returned as polygons (Figure 4); empty: none.
   std::vector<double> region_frequencies_hz;
@@ -54,16 +54,16 @@ struct PerformancePenetration {
 struct GeneralizedNyquistResult {
   std::string machine;
   double speed_rpm = 0.0;
-  bool nominal_stable = false;  ///< closed-loop eigenvalues (the diagram presumes it)
+  bool nominal_stable = false;     ///< closed-loop eigenvalues (the diagram presumes it)
   bool nominal_certified = false;  ///< −1 outside φ(K_B)·W at the nominal gain set {1}
   bool structured = false;
-  std::string gain_set;  ///< which class of K_B was used
-  GainInterval robust_gain;  ///< certified by the regions (independent channel gains)
-  GainInterval exact_gain;   ///< k·I on all channels, from closed-loop eigenvalues
+  std::string gain_set;           ///< which class of K_B was used
+  GainInterval robust_gain;       ///< certified by the regions (independent channel gains)
+  GainInterval exact_gain;        ///< k·I on all channels, from closed-loop eigenvalues
   double robust_phase_deg = 0.0;  ///< largest ±ψ of a unit-magnitude diagonal K_B certified
   bool design_covered = false;    ///< robust_gain ⊇ the file's [gain_lower, gain_upper]
   int sampled_gain_matrices = 0;  ///< K_B sampled in the certified box (vertices + interior)
-  int sampled_unstable = 0;       ///< of those, closed loops with an eigenvalue in Re ≥ 0 (must be 0)
+  int sampled_unstable = 0;  ///< of those, closed loops with an eigenvalue in Re ≥ 0 (must be 0)
   std::vector<PerformancePenetration> performance;
   std::vector<double> frequency_hz;
   std::vector<RegionPolygon> regions;  ///< at options.region_frequencies_hz

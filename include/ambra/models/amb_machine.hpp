@@ -74,15 +74,15 @@ struct CrossCoupledController {
 /// cross_coupling × the smaller diagonal entry; K_S (sensor output) diagonal with the x and y
 /// channels of one sensor plane sharing a value in [sensor_lower, sensor_upper].
 struct GainUncertainty {
-  double gain_lower = 0.5;   ///< smallest current-stiffness factor [-] (paper: 0.5)
-  double gain_upper = 1.5;   ///< largest [-] (paper: 1.5)
-  double phase_rad = 0.0;    ///< |phase| of the diagonal factors [rad] (paper: ≈ 5° lag)
+  double gain_lower = 0.5;      ///< smallest current-stiffness factor [-] (paper: 0.5)
+  double gain_upper = 1.5;      ///< largest [-] (paper: 1.5)
+  double phase_rad = 0.0;       ///< |phase| of the diagonal factors [rad] (paper: ≈ 5° lag)
   double cross_coupling = 0.0;  ///< ratio of the x–y terms (paper: 0.15, NSNS bearing)
   double sensor_lower = 0.9;    ///< sensor sensitivity factors [-] (paper: ±10 %)
   double sensor_upper = 1.1;
-  double structured_min_hz = 800.0;   ///< band where D-scaled regions are used (Figure 4)
+  double structured_min_hz = 800.0;  ///< band where D-scaled regions are used (Figure 4)
   double structured_max_hz = 1100.0;
-  double performance_radius = 0.5;    ///< radius of the circle around −1 (Figure 4)
+  double performance_radius = 0.5;  ///< radius of the circle around −1 (Figure 4)
 };
 
 /// The whole machine: rotor, bearings (one per column of B_b), sensor gains and controller.
