@@ -32,13 +32,11 @@ constexpr double kEigenTolerance = 1e-12;
 constexpr double kSumTolerance = 1e-14;
 
 Eigen::MatrixXcd random_complex(std::mt19937& gen, int n) {
-  return testing::random_gaussian_matrix(gen, n, n).cast<Complex>() +
-         kJ * testing::random_gaussian_matrix(gen, n, n).cast<Complex>();
+  return testing::random_complex_matrix(gen, n);
 }
 
 Eigen::MatrixXcd random_unitary(std::mt19937& gen, int n) {
-  const Eigen::HouseholderQR<Eigen::MatrixXcd> qr(random_complex(gen, n));
-  return qr.householderQ() * Eigen::MatrixXcd::Identity(n, n);
+  return testing::random_unitary_matrix(gen, n);
 }
 
 std::vector<double> linear_grid(double lo, double hi, int count) {

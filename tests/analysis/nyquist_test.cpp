@@ -16,6 +16,7 @@
 #include "ambra/lti/interconnect.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/lti/transfer_function.hpp"
+#include "support/coefficients.hpp"
 #include "support/direct_response.hpp"
 #include "support/random_matrix.hpp"
 
@@ -23,7 +24,7 @@ namespace ambra::analysis {
 namespace {
 
 using Complex = std::complex<double>;
-using Coefficients = std::vector<double>;  // descending powers
+using testing::Coefficients;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -37,18 +38,8 @@ constexpr double kWindingIntegerTolerance = 1e-9;
 // asserted to clear 1e-6 relative; random seeds closer than that are skipped.
 constexpr double kAxisClearance = 1e-6;
 
-Complex polyval(const Coefficients& p, Complex s) {
-  Complex acc = 0.0;
-  for (double c : p) acc = acc * s + c;
-  return acc;
-}
-
-Coefficients conv(const Coefficients& a, const Coefficients& b) {
-  Coefficients c(a.size() + b.size() - 1, 0.0);
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (std::size_t j = 0; j < b.size(); ++j) c[i + j] += a[i] * b[j];
-  return c;
-}
+using testing::conv;
+using testing::polyval;
 
 Eigen::MatrixXcd scalar(Complex v) {
   Eigen::MatrixXcd m(1, 1);

@@ -32,13 +32,11 @@ constexpr double kVertexTolerance = 5e-12;
 constexpr double kFaceTolerance = 2e-12;
 
 Eigen::MatrixXcd random_complex(std::mt19937& gen, int n) {
-  return testing::random_gaussian_matrix(gen, n, n).cast<Complex>() +
-         kI * testing::random_gaussian_matrix(gen, n, n).cast<Complex>();
+  return testing::random_complex_matrix(gen, n);
 }
 
 Eigen::MatrixXcd random_unitary(std::mt19937& gen, int n) {
-  const Eigen::HouseholderQR<Eigen::MatrixXcd> qr(random_complex(gen, n));
-  return qr.householderQ() * Eigen::MatrixXcd::Identity(n, n);
+  return testing::random_unitary_matrix(gen, n);
 }
 
 double along(Complex z, double theta) { return std::real(std::polar(1.0, -theta) * z); }

@@ -11,11 +11,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include "support/coefficients.hpp"
+
 namespace ambra::lti {
 namespace {
 
 using Complex = std::complex<double>;
-using Coefficients = std::vector<double>;  // descending powers
+using testing::Coefficients;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = 180.0 / kPi;
@@ -34,18 +36,8 @@ constexpr double kPhaseToleranceDeg = 1e-9;
 // 2e-10 relative allows the contract plus rounding.
 constexpr double kNormTolerance = 2e-10;
 
-Complex polyval(const Coefficients& p, Complex s) {
-  Complex acc = 0.0;
-  for (double c : p) acc = acc * s + c;
-  return acc;
-}
-
-Coefficients conv(const Coefficients& a, const Coefficients& b) {
-  Coefficients c(a.size() + b.size() - 1, 0.0);
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (std::size_t j = 0; j < b.size(); ++j) c[i + j] += a[i] * b[j];
-  return c;
-}
+using testing::conv;
+using testing::polyval;
 
 struct TestLoop {
   Coefficients num, den;
