@@ -1,6 +1,7 @@
 #include "ambra/analysis/machine_stability.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "ambra/lti/poles_zeros.hpp"
 

@@ -31,14 +31,6 @@ constexpr double kEigenTolerance = 1e-12;
 // Sums of at most n ≤ 8 terms of order one and one division: rounding ≈ 8ε ≈ 2e-15; 1e-14.
 constexpr double kSumTolerance = 1e-14;
 
-Eigen::MatrixXcd random_complex(std::mt19937& gen, int n) {
-  return testing::random_complex_matrix(gen, n);
-}
-
-Eigen::MatrixXcd random_unitary(std::mt19937& gen, int n) {
-  return testing::random_unitary_matrix(gen, n);
-}
-
 std::vector<double> linear_grid(double lo, double hi, int count) {
   std::vector<double> w(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k) w[k] = lo + (hi - lo) * k / (count - 1);
@@ -323,7 +315,7 @@ TEST(MimoGershgorin, DiagonalLoopHasZeroBands) {
 
 TEST(MimoGershgorin, ScaledBandsAreTheBandsOfTheScaledMatrix) {
   std::mt19937 gen(11);
-  const Eigen::MatrixXcd l = random_complex(gen, 4);
+  const Eigen::MatrixXcd l = testing::random_complex_matrix(gen, 4);
   const Eigen::Vector4d d(1.0, 0.2, 5.0, 1.7);
   const Eigen::MatrixXcd scaled = d.asDiagonal() * l * d.cwiseInverse().asDiagonal();
   const GershgorinBands a = gershgorin_bands(l, d);
@@ -340,7 +332,7 @@ TEST(MimoGershgorin, CriticalRatioBelowOneIffEveryDiscExcludesMinusOne) {
   std::mt19937 gen(5);
   int excluded = 0;
   for (int trial = 0; trial < 200; ++trial) {
-    Eigen::MatrixXcd l = 0.3 * random_complex(gen, 3);
+    Eigen::MatrixXcd l = 0.3 * testing::random_complex_matrix(gen, 3);
     l.diagonal() *= 8.0;
     const GershgorinBands b = gershgorin_bands(l);
     bool rows_exclude = true, columns_exclude = true;
@@ -440,7 +432,7 @@ TEST(MimoDominanceScaling, CriticalPointUsesOnePlusTheDiagonal) {
 TEST(MimoDominanceScaling, DenseMatrixAttainsThePerronRootInEveryRowAndColumn) {
   std::mt19937 gen(3);
   for (int trial = 0; trial < 5; ++trial) {
-    Eigen::MatrixXcd l = random_complex(gen, 4);
+    Eigen::MatrixXcd l = testing::random_complex_matrix(gen, 4);
     l.diagonal() *= 3.0;
     for (const bool critical : {false, true}) {
       const DominanceReference ref =
@@ -479,7 +471,7 @@ TEST(MimoDominanceScaling, DenseMatrixAttainsThePerronRootInEveryRowAndColumn) {
 
 TEST(MimoDominanceScaling, ThreeByThreeAgreesWithGridSearch) {
   std::mt19937 gen(17);
-  Eigen::MatrixXcd l = random_complex(gen, 3);
+  Eigen::MatrixXcd l = testing::random_complex_matrix(gen, 3);
   l.diagonal() *= 2.0;
   const DominanceScaling s =
       optimal_dominance_scaling(l, DominanceReference::kOrigin, DominanceSide::kRows);
@@ -607,7 +599,7 @@ TEST(MimoDominanceScaling, CentreOnThePointIsUnbounded) {
 
 TEST(MimoPrincipal, NormalMatrixHasGainsAndPhasesOfItsEigenvalues) {
   std::mt19937 gen(23);
-  const Eigen::MatrixXcd q = random_unitary(gen, 4);
+  const Eigen::MatrixXcd q = testing::random_unitary_matrix(gen, 4);
   const std::vector<Complex> lambda{std::polar(2.0, 0.3), std::polar(0.5, -2.0),
                                     std::polar(1.5, 3.0), std::polar(0.8, -0.7)};
   Eigen::Vector4cd diag;
@@ -634,7 +626,8 @@ TEST(MimoPrincipal, NormalMatrixHasGainsAndPhasesOfItsEigenvalues) {
 
 TEST(MimoPrincipal, GeneralMatrixAgreesWithPolarDecompositionFromLhL) {
   std::mt19937 gen(29);
-  const Eigen::MatrixXcd l = random_complex(gen, 3) + 2.0 * Eigen::MatrixXcd::Identity(3, 3);
+  const Eigen::MatrixXcd l =
+      testing::random_complex_matrix(gen, 3) + 2.0 * Eigen::MatrixXcd::Identity(3, 3);
   // H = (LᴴL)^(1/2) by a Hermitian eigendecomposition, U = L H⁻¹: an independent polar factor.
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eig(l.adjoint() * l);
   const Eigen::VectorXd sigma = eig.eigenvalues().cwiseSqrt();
@@ -658,7 +651,7 @@ TEST(MimoPrincipal, GeneralMatrixAgreesWithPolarDecompositionFromLhL) {
 
 TEST(MimoPrincipal, UnwrappingFollowsPhasesPastPlusMinusPi) {
   std::mt19937 gen(31);
-  const Eigen::MatrixXcd q = random_unitary(gen, 3);
+  const Eigen::MatrixXcd q = testing::random_unitary_matrix(gen, 3);
   const std::vector<double> grid = linear_grid(0.0, 3.0, 301);
   // Same rate: the true phases (sorted, spread 1.2 < 2π) are the unwrapped answer exactly.
   {
@@ -732,7 +725,7 @@ TEST(MimoNormality, JordanBlockHasClosedFormDeparture) {
     const double departure = c / std::sqrt(2.0 * l2 + c * c);
     const double commutator = std::sqrt(2.0) * c * c / (2.0 * l2 + c * c);
     // Unitary similarity leaves both unchanged.
-    const Eigen::MatrixXcd q = random_unitary(gen, 2);
+    const Eigen::MatrixXcd q = testing::random_unitary_matrix(gen, 2);
     for (const Eigen::MatrixXcd& m : {j, Eigen::MatrixXcd(q * j * q.adjoint())}) {
       const NormalityMeasures n = normality_measures(m);
       // The departure comes from the Schur form's off-diagonal, accurate to a few ε relative:
@@ -758,7 +751,7 @@ TEST(MimoNormality, JordanBlockHasClosedFormDeparture) {
 TEST(MimoSensitivity, SPlusTIsIdentityAndSMatchesTheInverse) {
   std::mt19937 gen(41);
   for (int trial = 0; trial < 5; ++trial) {
-    const Eigen::MatrixXcd l = random_complex(gen, 3);
+    const Eigen::MatrixXcd l = testing::random_complex_matrix(gen, 3);
     const LoopSensitivities s = loop_sensitivities(l);
     ASSERT_EQ(s.status, LoopSensitivities::Status::kOk);
     const Eigen::MatrixXcd id = Eigen::MatrixXcd::Identity(3, 3);

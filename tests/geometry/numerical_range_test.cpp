@@ -31,14 +31,6 @@ constexpr double kVertexTolerance = 5e-12;
 // (numerical_range.cpp); 2e-12 covers it.
 constexpr double kFaceTolerance = 2e-12;
 
-Eigen::MatrixXcd random_complex(std::mt19937& gen, int n) {
-  return testing::random_complex_matrix(gen, n);
-}
-
-Eigen::MatrixXcd random_unitary(std::mt19937& gen, int n) {
-  return testing::random_unitary_matrix(gen, n);
-}
-
 double along(Complex z, double theta) { return std::real(std::polar(1.0, -theta) * z); }
 
 // λ_max(H(θ)) computed directly from the definition.
@@ -131,7 +123,7 @@ TEST(NumericalRangeClosedForm, PointAndHermitianSegment) {
 
   std::mt19937 gen(1);
   for (int n = 2; n <= 6; ++n) {
-    const Eigen::MatrixXcd b = random_complex(gen, n);
+    const Eigen::MatrixXcd b = testing::random_complex_matrix(gen, n);
     const Eigen::MatrixXcd h = 0.5 * (b + b.adjoint());
     const NumericalRange r = numerical_range(h);
     EXPECT_EQ(r.method, Method::kHermitian);
@@ -174,7 +166,7 @@ TEST(NumericalRangeClosedForm, NormalMatrixIsTheEigenvalueHull) {
     const int n = static_cast<int>(c.eigenvalues.size());
     Eigen::VectorXcd d(n);
     for (int k = 0; k < n; ++k) d(k) = c.eigenvalues[static_cast<std::size_t>(k)];
-    const Eigen::MatrixXcd u = random_unitary(gen, n);
+    const Eigen::MatrixXcd u = testing::random_unitary_matrix(gen, n);
     const Eigen::MatrixXcd a = u * d.asDiagonal() * u.adjoint();
     const double tol = kEigenTolerance * a.norm();
     const NumericalRange r = numerical_range(a);
@@ -207,7 +199,7 @@ TEST(NumericalRangeClosedForm, TwoByTwoEllipse) {
 
   std::mt19937 gen(3);
   for (int trial = 0; trial < 4; ++trial) {
-    const Eigen::Matrix2cd a = random_complex(gen, 2);
+    const Eigen::Matrix2cd a = testing::random_complex_matrix(gen, 2);
     const Ellipse e = numerical_range_ellipse(a);
     const double norm = a.norm();
     // The ellipse's support function is λ_max(H(θ)) at every θ: it is W(A).
@@ -242,7 +234,7 @@ TEST(NumericalRangeClosedForm, TwoByTwoEllipse) {
   // difference tr(AᴴA) − |λ₁|² − |λ₂|² (which would lose it to ~sqrt(ε) ≈ 1e-8).
   Eigen::Matrix2cd t;
   t << Complex(1.0, 0.0), 1e-9, 0.0, Complex(0.0, 2.0);
-  const Eigen::Matrix2cd q = random_unitary(gen, 2);
+  const Eigen::Matrix2cd q = testing::random_unitary_matrix(gen, 2);
   const Ellipse thin = numerical_range_ellipse(q * t * q.adjoint());
   EXPECT_NEAR(thin.semi_axis_b, 0.5e-9, 1e-14);
 }
@@ -354,7 +346,7 @@ TEST(NumericalRangeAdaptive, FlatPiecesAreExactWithoutSpuriousVertices) {
 
 TEST(NumericalRangeAdaptive, RayleighQuotientsNeverLeaveTheOuterPolygon) {
   std::mt19937 gen(4);
-  const Eigen::MatrixXcd a = random_complex(gen, 4);
+  const Eigen::MatrixXcd a = testing::random_complex_matrix(gen, 4);
   const NumericalRange w = numerical_range(a);
   ASSERT_EQ(w.method, Method::kAdaptive);
   ASSERT_EQ(w.status, Status::kConverged);
@@ -399,7 +391,7 @@ TEST(NumericalRangeAdaptive, RefinementReachesTheToleranceOrReportsNotConverged)
       NumericalRangeOptions options;
       options.refinement.relative_tolerance = tol;
       options.refinement.max_angles = 50000;
-      const Eigen::MatrixXcd a = random_complex(gen, n);
+      const Eigen::MatrixXcd a = testing::random_complex_matrix(gen, n);
       const NumericalRange w = numerical_range(a, options);
       EXPECT_EQ(w.status, Status::kConverged) << "n = " << n << ", tol = " << tol;
       EXPECT_LE(w.gap, w.tolerance);
@@ -413,7 +405,7 @@ TEST(NumericalRangeAdaptive, RefinementReachesTheToleranceOrReportsNotConverged)
   }
   NumericalRangeOptions few;
   few.refinement.max_angles = 24;
-  const Eigen::MatrixXcd a = random_complex(gen, 4);
+  const Eigen::MatrixXcd a = testing::random_complex_matrix(gen, 4);
   const NumericalRange w = numerical_range(a, few);
   EXPECT_EQ(w.status, Status::kNotConverged);
   EXPECT_EQ(w.evaluations, 24);
@@ -435,8 +427,8 @@ Eigen::MatrixXcd isotropic(const Eigen::MatrixXcd& p, const Eigen::MatrixXcd& q)
 TEST(NumericalRangeIsotropic, UnitarySimilarityToTheTwoBlocks) {
   std::mt19937 gen(6);
   for (int m = 1; m <= 3; ++m) {
-    const Eigen::MatrixXcd p = random_complex(gen, m);
-    const Eigen::MatrixXcd q = random_complex(gen, m);
+    const Eigen::MatrixXcd p = testing::random_complex_matrix(gen, m);
+    const Eigen::MatrixXcd q = testing::random_complex_matrix(gen, m);
     const Eigen::MatrixXcd a = isotropic(p, q);
     const Eigen::MatrixXcd id = Eigen::MatrixXcd::Identity(m, m);
     Eigen::MatrixXcd u(2 * m, 2 * m);
@@ -461,7 +453,8 @@ TEST(NumericalRangeIsotropic, SplitEqualsTheGeneralAlgorithm) {
   std::mt19937 gen(7);
   for (int m = 1; m <= 3; ++m) {
     for (int trial = 0; trial < 3; ++trial) {
-      const Eigen::MatrixXcd a = isotropic(random_complex(gen, m), random_complex(gen, m));
+      const Eigen::MatrixXcd a =
+          isotropic(testing::random_complex_matrix(gen, m), testing::random_complex_matrix(gen, m));
       const NumericalRange split = numerical_range_isotropic(a);
       const NumericalRange general = numerical_range(a, adaptive_only());
       EXPECT_EQ(split.method, Method::kIsotropic);
@@ -489,14 +482,15 @@ TEST(NumericalRangeIsotropic, SplitEqualsTheGeneralAlgorithm) {
     }
   }
   std::mt19937 gen2(8);
-  EXPECT_THROW(numerical_range_isotropic(random_complex(gen2, 4)), std::invalid_argument);
+  EXPECT_THROW(numerical_range_isotropic(testing::random_complex_matrix(gen2, 4)),
+               std::invalid_argument);
 }
 
 // ---- The paper's method and bad input -------------------------------------------------------
 
 TEST(NumericalRangeFixedAngles, TwentyAnglesGiveFortyBoundaryPoints) {
   std::mt19937 gen(9);
-  const Eigen::MatrixXcd a = random_complex(gen, 4);
+  const Eigen::MatrixXcd a = testing::random_complex_matrix(gen, 4);
   const NumericalRange f = numerical_range_fixed_angles(a);
   EXPECT_EQ(f.status, Status::kFixedAngles);
   EXPECT_EQ(f.method, Method::kFixedAngles);
