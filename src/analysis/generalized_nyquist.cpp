@@ -1,12 +1,15 @@
 #include "ambra/analysis/generalized_nyquist.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include "ambra/analysis/root.hpp"
+#include "ambra/check.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/models/amb_loop.hpp"
 
@@ -34,12 +37,6 @@ bool is_isotropic_4x4(const Eigen::MatrixXcd& a) {
          (a.topRightCorner(2, 2) + a.bottomLeftCorner(2, 2)).norm() <= tol;
 }
 
-// Per frequency and angle, the support value of the (sensor-corner hull, D-scaled) regions.
-struct SupportTable {
-  std::vector<double> omega;
-  std::vector<std::vector<double>> h;  // h[f][j] at θ_j = 2πj/angles
-};
-
 std::vector<models::AmbMachine> sensor_corners(const models::AmbMachine& m) {
   const int ns = m.rotor.num_sensors();
   std::vector<models::AmbMachine> out;
@@ -55,13 +52,238 @@ std::vector<models::AmbMachine> sensor_corners(const models::AmbMachine& m) {
   return out;
 }
 
+// The D-scaled support of the 2×2 halves M_k (sensor corners × whirl halves) of an isotropic
+// two-bearing loop at one angle θ, as a function of t = ln d. With e = e^{−iθ} and D = diag(1, d),
+// λ_max of the Hermitian part of e·D M D⁻¹ is mean + √(gap² + |b|²) with mean, gap from the
+// diagonal (unchanged by D) and b = (e m₀₁/d + conj(e m₁₀) d)/2, so
+//   h_k(t) = mean_k + √(G_k + A_k e^{−2t} + B_k e^{2t}),
+//   A_k = |m₀₁|²/4, B_k = |m₁₀|²/4, G_k = gap_k² + Re(e² m₀₁ m₁₀)/2.
+// The radicand is convex in t, so each h_k is unimodal, and their maximum φ(t) is quasiconvex (its
+// sublevel sets are intersections of intervals): the minimum over t is found by golden section,
+// after trying the one place where it is known in closed form (the own minimum of the component
+// with the largest own minimum, when that component is the maximum there). Any t gives a valid
+// outer bound, so an inexact minimum is only conservative, never unsafe.
+class ScaledHalves {
+ public:
+  static constexpr std::size_t kMaxHalves = 16;
+
+  ScaledHalves(const std::vector<Eigen::Matrix2cd>& halves, double t_lo, double t_hi)
+      : halves_(halves), t_lo_(t_lo), t_hi_(t_hi) {
+    AMBRA_DEMAND(halves.size() <= kMaxHalves);
+    for (std::size_t k = 0; k < halves.size(); ++k) {
+      a_[k] = 0.25 * std::norm(halves[k](0, 1));
+      b_[k] = 0.25 * std::norm(halves[k](1, 0));
+      // The own minimizers t_k = ln(A_k/B_k)/4 of the radicands do not depend on θ.
+      const double t = a_[k] > 0.0 && b_[k] > 0.0 ? 0.25 * std::log(a_[k] / b_[k])
+                       : a_[k] > 0.0              ? t_hi
+                                                  : t_lo;
+      own_[k].t = std::clamp(t, t_lo, t_hi);
+      own_[k].down = std::exp(-2.0 * own_[k].t);
+      own_[k].up = 1.0 / own_[k].down;
+    }
+  }
+
+  // The support at θ (c = cos θ, s = sin θ): unscaled; or, when structured, the minimum over
+  // the given ln d values, or over t ∈ [t_lo, t_hi] when none are given.
+  double support(double c, double s, bool structured,
+                 const std::vector<double>& log_scalings) const {
+    Angle angle;
+    const cd e2 = cd(c, -s) * cd(c, -s);
+    for (std::size_t k = 0; k < halves_.size(); ++k) {
+      const Eigen::Matrix2cd& m = halves_[k];
+      const double a = c * m(0, 0).real() + s * m(0, 0).imag();
+      const double d = c * m(1, 1).real() + s * m(1, 1).imag();
+      angle.mean[k] = 0.5 * (a + d);
+      angle.g[k] = 0.25 * (a - d) * (a - d) + 0.5 * (e2 * m(0, 1) * m(1, 0)).real();
+    }
+    const double unscaled = at(angle, 1.0, 1.0);
+    if (!structured) return unscaled;
+    double v = unscaled;
+    if (!log_scalings.empty()) {
+      for (double t : log_scalings)
+        v = std::min(v, at(angle, std::exp(-2.0 * t), std::exp(2.0 * t)));
+      return v;
+    }
+    return std::min(v, minimum(angle));
+  }
+
+ private:
+  struct Angle {
+    std::array<double, kMaxHalves> mean, g;
+  };
+  struct Scaling {
+    double t = 0.0, down = 1.0, up = 1.0;  // t = ln d, e^{−2t}, e^{2t}
+  };
+
+  double component(const Angle& angle, std::size_t k, double down, double up) const {
+    return angle.mean[k] + std::sqrt(std::max(0.0, angle.g[k] + a_[k] * down + b_[k] * up));
+  }
+
+  double at(const Angle& angle, double down, double up) const {
+    double v = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < halves_.size(); ++k) v = std::max(v, component(angle, k, down, up));
+    return v;
+  }
+
+  double at(const Angle& angle, double t) const {
+    const double down = std::exp(-2.0 * t);
+    return at(angle, down, 1.0 / down);
+  }
+
+  double minimum(const Angle& angle) const {
+    double best_own = -std::numeric_limits<double>::infinity();
+    std::size_t best_k = 0;
+    for (std::size_t k = 0; k < halves_.size(); ++k) {
+      const double own = component(angle, k, own_[k].down, own_[k].up);
+      if (own > best_own) {
+        best_own = own;
+        best_k = k;
+      }
+    }
+    const double best = at(angle, own_[best_k].down, own_[best_k].up);
+    if (best <= best_own + 1e-14 * std::abs(best_own)) return best;
+    constexpr double kInverseGolden = 0.6180339887498949;
+    double lo = t_lo_, hi = t_hi_;
+    double x1 = hi - kInverseGolden * (hi - lo), x2 = lo + kInverseGolden * (hi - lo);
+    double f1 = at(angle, x1), f2 = at(angle, x2);
+    // To 1e-6 in ln d: at a kink between two branches the value is then within |dφ/dt|·1e-6 of
+    // the minimum (|dφ/dt| is at most the size of the region: 1e-6 relative, the tolerance of the
+    // margins), at a smooth minimum far closer; and any value is a valid bound.
+    while (hi - lo > 1e-6) {
+      if (f1 <= f2) {
+        hi = x2;
+        x2 = x1;
+        f2 = f1;
+        x1 = hi - kInverseGolden * (hi - lo);
+        f1 = at(angle, x1);
+      } else {
+        lo = x1;
+        x1 = x2;
+        f1 = f2;
+        x2 = lo + kInverseGolden * (hi - lo);
+        f2 = at(angle, x2);
+      }
+    }
+    return std::min({best, f1, f2});
+  }
+
+  std::vector<Eigen::Matrix2cd> halves_;
+  std::array<double, kMaxHalves> a_{}, b_{};
+  std::array<Scaling, kMaxHalves> own_{};
+  double t_lo_, t_hi_;
+};
+
+bool in_structured_band(const models::AmbMachine& machine, const GeneralizedNyquistOptions& o,
+                        double omega) {
+  const double hz = omega / kTwoPi;
+  return o.structured && hz >= machine.uncertainty.structured_min_hz &&
+         hz <= machine.uncertainty.structured_max_hz;
+}
+
+// Per frequency and angle θ_j = 2πj/angles, the support value of the (sensor-corner hull,
+// D-scaled) regions. Rows of the general path are computed when added; rows of isotropic
+// two-bearing loops are computed on demand, angle by angle, and kept: the certificates and the
+// circle distances look at few angles of most frequencies. Not thread-safe (one per analysis).
+class SupportTable {
+ public:
+  SupportTable(int angles, std::vector<double> log_scalings)
+      : angles_(angles), log_scalings_(std::move(log_scalings)) {
+    for (int j = 0; j < angles; ++j) {
+      cos_.push_back(std::cos(kTwoPi * j / angles));
+      sin_.push_back(std::sin(kTwoPi * j / angles));
+    }
+  }
+
+  std::vector<double> omega;
+
+  std::size_t size() const { return omega.size(); }
+  bool structured(std::size_t f) const { return structured_[f]; }
+
+  double h(std::size_t f, int j) const {
+    double& v = rows_[f][static_cast<std::size_t>(j)];
+    if (std::isnan(v)) {
+      v = halves_[f]->support(cos_[static_cast<std::size_t>(j)], sin_[static_cast<std::size_t>(j)],
+                              structured_[f], log_scalings_);
+    }
+    return v;
+  }
+
+  const std::vector<double>& row(std::size_t f) const {
+    for (int j = 0; j < angles_; ++j) h(f, j);
+    return rows_[f];
+  }
+
+  void add_row(double w, std::vector<double> row) {
+    omega.push_back(w);
+    rows_.push_back(std::move(row));
+    halves_.emplace_back();
+    structured_.push_back(false);
+  }
+
+  void add_halves(double w, ScaledHalves halves, bool structured) {
+    omega.push_back(w);
+    rows_.emplace_back(static_cast<std::size_t>(angles_), std::numeric_limits<double>::quiet_NaN());
+    halves_.emplace_back(std::move(halves));
+    structured_.push_back(structured);
+  }
+
+ private:
+  int angles_;
+  std::vector<double> log_scalings_;
+  std::vector<double> cos_, sin_;
+  mutable std::vector<std::vector<double>> rows_;
+  std::vector<std::optional<ScaledHalves>> halves_;
+  std::vector<bool> structured_;
+};
+
+// Fast path for isotropic two-bearing loops (the compressor): the 2×2 halves of every sensor
+// corner, in closed form. Returns false (table untouched) when the loop is not of that kind.
+bool build_isotropic_table(const std::vector<models::MachineLoop>& loops,
+                           const models::AmbMachine& machine, const std::vector<double>& omega,
+                           const GeneralizedNyquistOptions& o, SupportTable& t) {
+  if (machine.rotor.num_bearings() != 2 || 2 * loops.size() > ScaledHalves::kMaxHalves) {
+    return false;
+  }
+  for (const auto& loop : loops) {
+    if (!loop.is_isotropic()) return false;
+  }
+  const double t_lo = std::log(o.scaling_min), t_hi = std::log(o.scaling_max);
+  Eigen::MatrixXcd plus, minus;
+  std::vector<Eigen::Matrix2cd> halves;
+  for (double w : omega) {
+    halves.clear();
+    bool ok = true;
+    for (const auto& loop : loops) {
+      lti::ResponseStatus status;
+      loop.isotropic_open_loop(cd(0, w), models::LoopBreakPoint::kBearingInput, plus, minus,
+                               &status);
+      if (status != lti::ResponseStatus::kOk) {
+        ok = false;
+        break;
+      }
+      halves.emplace_back(plus);
+      halves.emplace_back(minus);
+    }
+    if (ok) t.add_halves(w, ScaledHalves(halves, t_lo, t_hi), in_structured_band(machine, o, w));
+  }
+  return true;
+}
+
 SupportTable build_table(const models::AmbMachine& machine, double speed,
-                         const std::vector<double>& omega, const GeneralizedNyquistOptions& o,
-                         const std::vector<double>& scalings) {
+                         const std::vector<double>& omega, const GeneralizedNyquistOptions& o) {
   std::vector<models::MachineLoop> loops;
   for (const models::AmbMachine& c : sensor_corners(machine)) loops.emplace_back(c, speed);
+  std::vector<double> log_scalings;
+  for (double d : o.scalings) log_scalings.push_back(std::log(d));
+  SupportTable t(o.angles, log_scalings);
+  if (build_isotropic_table(loops, machine, omega, o, t)) return t;
+  std::vector<double> scalings = o.scalings;
+  if (scalings.empty()) {  // the general path samples the range: 41 log-spaced values
+    for (int i = 0; i <= 40; ++i) {
+      scalings.push_back(o.scaling_min * std::pow(o.scaling_max / o.scaling_min, i / 40.0));
+    }
+  }
   const int nb = machine.rotor.num_bearings();
-  SupportTable t;
   for (double w : omega) {
     std::vector<Eigen::MatrixXcd> corner_loops;
     bool ok = true;
@@ -72,9 +294,7 @@ SupportTable build_table(const models::AmbMachine& machine, double speed,
       ok = ok && status == lti::ResponseStatus::kOk;
     }
     if (!ok) continue;
-    const double hz = w / kTwoPi;
-    const bool structured = o.structured && hz >= machine.uncertainty.structured_min_hz &&
-                            hz <= machine.uncertainty.structured_max_hz;
+    const bool structured = in_structured_band(machine, o, w);
     std::vector<double> row(o.angles, std::numeric_limits<double>::infinity());
     const std::vector<double> unscaled{1.0};
     for (double d : structured ? scalings : unscaled) {
@@ -93,35 +313,50 @@ SupportTable build_table(const models::AmbMachine& machine, double speed,
         row[j] = std::min(row[j], hull);
       }
     }
-    t.omega.push_back(w);
-    t.h.push_back(std::move(row));
+    t.add_row(w, std::move(row));
   }
   return t;
 }
 
-// −1 outside φ·W at every frequency: a separating angle for the hull of each pair of
-// neighbouring grid regions, W(ω_k) ∪ W(ω_{k+1}). Testing the grid points alone is not enough
-// when −V is thin (a real segment): a region that passes the negative real axis between two
-// grid points, above it at one and below at the next, would never be seen to touch it. The
-// hull of neighbours covers the sweep as far as the region moves convexly between samples,
-// which the pole-aware grid makes so; otherwise the first failing frequency goes to *where.
-bool certified(const SupportTable& t, const geometry::InverseGainSet& v, int angles,
-               double* where) {
-  std::vector<double> hv(angles);
-  for (int j = 0; j < angles; ++j) hv[j] = v.support(kTwoPi * j / angles);
-  for (std::size_t f = 0; f < t.omega.size(); ++f) {
-    const std::size_t g = std::min(f + 1, t.omega.size() - 1);
-    bool separated = false;
-    for (int j = 0; j < angles && !separated; ++j) {
-      separated = std::max(t.h[f][j], t.h[g][j]) + hv[j] < 0.0;
+class Certifier {
+ public:
+  Certifier(const SupportTable& t, int angles)
+      : table_(t), angles_(angles), witness_(t.omega.size(), angles / 2) {}
+
+  // Each frequency remembers the angle that separated last time; the search starts there and
+  // moves outwards, and h_V is computed only at the angles looked at. The answer is the same as
+  // scanning every angle: only the order changes.
+  bool operator()(const geometry::InverseGainSet& v, double* where) {
+    hv_.assign(static_cast<std::size_t>(angles_), std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t f = 0; f < table_.omega.size(); ++f) {
+      const std::size_t g = std::min(f + 1, table_.omega.size() - 1);
+      const int start = witness_[f];
+      bool separated = false;
+      for (int step = 0; step < angles_ && !separated; ++step) {
+        // start, start + 1, start − 1, start + 2, …
+        const int offset = (step + 1) / 2 * (step % 2 == 1 ? 1 : -1);
+        const int j = ((start + offset) % angles_ + angles_) % angles_;
+        double& hv = hv_[static_cast<std::size_t>(j)];
+        if (std::isnan(hv)) hv = v.support(kTwoPi * j / angles_);
+        if (std::max(table_.h(f, j), table_.h(g, j)) + hv < 0.0) {
+          separated = true;
+          witness_[f] = j;
+        }
+      }
+      if (!separated) {
+        if (where != nullptr) *where = table_.omega[f] / kTwoPi;
+        return false;
+      }
     }
-    if (!separated) {
-      if (where != nullptr) *where = t.omega[f] / kTwoPi;
-      return false;
-    }
+    return true;
   }
-  return true;
-}
+
+ private:
+  const SupportTable& table_;
+  int angles_;
+  std::vector<int> witness_;
+  std::vector<double> hv_;
+};
 
 geometry::InverseGainSet bearing_set(const models::AmbMachine& m, double lower, double upper,
                                      std::string* name) {
@@ -142,10 +377,11 @@ geometry::InverseGainSet bearing_set(const models::AmbMachine& m, double lower, 
   return geometry::InverseGainSet::block_diagonal(blocks);
 }
 
-// Bisection on one end of the interval; `ok(x)` is monotone (true near 1).
+// Geometric bisection on one end of the interval; `ok(x)` is monotone (true near 1). Stops at a
+// relative bracket of 1e-7, below the 1e-6 the margins are reported to (6 significant digits).
 template <typename F>
 double bisect(double good, double bad, F ok) {
-  for (int i = 0; i < 40; ++i) {
+  while (std::abs(std::log(bad / good)) > 1e-7) {
     const double mid = std::sqrt(good * bad);
     (ok(mid) ? good : bad) = mid;
   }
@@ -175,20 +411,36 @@ std::vector<cd> half_plane_polygon(const std::vector<double>& h) {
     }
     poly = std::move(next);
   }
-  // Drop vertices that sit within 1e-5 of the region's size from the chord of their
-  // neighbours: far below what a plot or a reader resolves, and it keeps the JSON small.
+  // Drop vertices that sit within 1e-5 of the region's size from the chord that replaces them:
+  // far below what a plot or a reader resolves, and it keeps the JSON small. Every vertex dropped
+  // since the last kept one is checked against the new chord, so the drawn polygon stays within
+  // that distance of the exact one (Hausdorff) — a thin region's tip is not cut off.
   double size = 0.0;
   for (const cd& z : poly) size = std::max(size, std::abs(z - poly.front()));
+  auto off_chord = [](cd z, cd from, cd to) {
+    const cd chord = to - from;
+    return std::abs(chord) > 0.0
+               ? std::abs((std::conj(chord) * (z - from)).imag()) / std::abs(chord)
+               : std::abs(z - from);
+  };
   std::vector<cd> kept;
+  std::vector<cd> dropped;
   for (std::size_t i = 0; i < poly.size(); ++i) {
-    const cd prev = kept.empty() ? poly.back() : kept.back();
-    const cd next = poly[(i + 1) % poly.size()];
-    const cd chord = next - prev;
-    const double off =
-        std::abs(chord) > 0.0
-            ? std::abs((std::conj(chord) * (poly[i] - prev)).imag()) / std::abs(chord)
-            : std::abs(poly[i] - prev);
-    if (off > 1e-5 * size || poly.size() <= 3) kept.push_back(poly[i]);
+    if (poly.size() <= 3 || kept.empty() || i + 1 == poly.size()) {
+      kept.push_back(poly[i]);
+      dropped.clear();
+      continue;
+    }
+    const cd prev = kept.back();
+    const cd next = poly[i + 1];
+    bool droppable = off_chord(poly[i], prev, next) <= 1e-5 * size;
+    for (const cd& z : dropped) droppable = droppable && off_chord(z, prev, next) <= 1e-5 * size;
+    if (droppable) {
+      dropped.push_back(poly[i]);
+    } else {
+      kept.push_back(poly[i]);
+      dropped.clear();
+    }
   }
   return kept;
 }
@@ -232,37 +484,43 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
   r.structured = options.structured;
   r.nominal_stable = lti::is_stable(models::closed_loop_state_space(machine, speed_rad_s));
 
-  std::vector<double> scalings = options.scalings;
-  if (scalings.empty()) {
-    for (int i = 0; i <= 40; ++i) scalings.push_back(std::pow(10.0, -1.0 + 2.0 * i / 40));
+  for (double d : options.scalings) {
+    if (!(std::isfinite(d) && d > 0.0)) {
+      throw std::invalid_argument("generalized Nyquist: D-scalings must be positive and finite");
+    }
+  }
+  if (!(options.scaling_min > 0.0 && options.scaling_max >= options.scaling_min &&
+        std::isfinite(options.scaling_max))) {
+    throw std::invalid_argument(
+        "generalized Nyquist: the D-scaling range needs 0 < scaling_min <= scaling_max");
   }
   MachineFrequencyOptions fo = options.frequency;
   fo.break_point = models::LoopBreakPoint::kBearingInput;
   const std::vector<double> omega = machine_frequency_grid(machine, speed_rad_s, fo);
-  const SupportTable table = build_table(machine, speed_rad_s, omega, options, scalings);
+  const SupportTable table = build_table(machine, speed_rad_s, omega, options);
   for (double w : table.omega) r.frequency_hz.push_back(w / kTwoPi);
   const int a = options.angles;
 
-  r.nominal_certified = certified(table, bearing_set(machine, 1.0, 1.0, &r.gain_set), a, nullptr);
+  Certifier certified(table, a);
+  r.nominal_certified = certified(bearing_set(machine, 1.0, 1.0, &r.gain_set), nullptr);
   if (r.nominal_certified) {
     double where = 0.0;
     r.robust_gain.upper = bisect(1.0, 50.0, [&](double d) {
-      return certified(table, bearing_set(machine, 1.0, d, nullptr), a, nullptr);
+      return certified(bearing_set(machine, 1.0, d, nullptr), nullptr);
     });
-    certified(table, bearing_set(machine, 1.0, r.robust_gain.upper * 1.001, nullptr), a, &where);
+    certified(bearing_set(machine, 1.0, r.robust_gain.upper * 1.001, nullptr), &where);
     r.robust_gain.upper_frequency_hz = where;
     r.robust_gain.lower = bisect(1.0, 0.01, [&](double c) {
-      return certified(table, bearing_set(machine, c, 1.0, nullptr), a, nullptr);
+      return certified(bearing_set(machine, c, 1.0, nullptr), nullptr);
     });
-    certified(table, bearing_set(machine, r.robust_gain.lower / 1.001, 1.0, nullptr), a, &where);
+    certified(bearing_set(machine, r.robust_gain.lower / 1.001, 1.0, nullptr), &where);
     r.robust_gain.lower_frequency_hz = where;
     // The hull of the two one-sided sets can be larger than their union: shrink both ends
     // together (in log scale) until the whole interval is certified.
     double shrink = 1.0;
-    while (!certified(table,
-                      bearing_set(machine, std::pow(r.robust_gain.lower, shrink),
+    while (!certified(bearing_set(machine, std::pow(r.robust_gain.lower, shrink),
                                   std::pow(r.robust_gain.upper, shrink), nullptr),
-                      a, nullptr) &&
+                      nullptr) &&
            shrink > 1e-3) {
       shrink *= 0.99;
     }
@@ -273,17 +531,16 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
     r.robust_phase_deg = bisect(1e-6, 89.0, [&](double deg) {
       const double psi = deg * std::numbers::pi / 180.0;
       return certified(
-          table,
           geometry::InverseGainSet::block_diagonal(std::vector<geometry::InverseGainSet>{
               geometry::InverseGainSet::diagonal_with_phase(1.0, 1.0, -psi, psi)}),
-          a, nullptr);
+          nullptr);
     });
   }
 
   // Exact answer for a common factor k on every channel: closed-loop eigenvalues.
   const int n = machine.num_inputs();
   const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(n, n);
-  if (r.nominal_stable) {
+  if (r.nominal_stable && options.compare_with_eigenvalues) {
     r.exact_gain.upper =
         bisect(1.0, 50.0, [&](double k) { return stable_with(machine, speed_rad_s, k * eye); });
     r.exact_gain.lower =
@@ -291,7 +548,7 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
   }
 
   // The truth for independent gains, sampled: every K_B of the certified box must be stable.
-  if (r.nominal_certified) {
+  if (r.nominal_certified && options.compare_with_eigenvalues) {
     std::mt19937 rng(20261213);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const int nb = machine.rotor.num_bearings();
@@ -319,11 +576,39 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
     PerformancePenetration p;
     p.scale = s;
     double closest = std::numeric_limits<double>::infinity();
+    std::vector<double> cosines(a);
+    for (int j = 0; j < a; ++j) cosines[j] = std::cos(kTwoPi * j / a);
+    // Outside the structured band h is the support function of a convex set K (the hull of the
+    // corner regions), and g(θ) = −cos θ − s·h(θ) = −h_{sK+1}(θ) has connected superlevel sets
+    // {g ≥ c}, c > 0: the directions that separate the translated set sK + 1 from the origin by
+    // c form one arc (an intersection of arcs shorter than π). So from an angle with g > 0 a
+    // climb over the grid reaches the maximum over all angles. The D-scaled rows (a minimum of
+    // support functions, not itself one) and g ≤ 0 are scanned in full.
+    int witness = a / 2;  // the best angle of the previous frequency
+    auto g = [&](std::size_t f, int j) {
+      return -cosines[static_cast<std::size_t>(j)] - s * table.h(f, j);
+    };
     for (std::size_t f = 0; f < table.omega.size(); ++f) {
-      double dist = 0.0;
-      for (int j = 0; j < a; ++j) {
-        const double theta = kTwoPi * j / a;
-        dist = std::max(dist, -std::cos(theta) - s * table.h[f][j]);
+      double dist = g(f, witness);
+      if (dist > 0.0 && !table.structured(f)) {
+        for (int direction : {1, -1}) {
+          for (int j = (witness + direction + a) % a;; j = (j + direction + a) % a) {
+            const double v = g(f, j);
+            if (!(v > dist)) break;
+            dist = v;
+            witness = j;
+          }
+        }
+      } else {
+        dist = std::max(dist, 0.0);
+        if (dist >= closest) continue;  // this frequency cannot come closer
+        for (int j = 0; j < a; ++j) {
+          const double v = g(f, j);
+          if (v > dist) {
+            dist = v;
+            witness = j;
+          }
+        }
       }
       if (dist < closest) {
         closest = dist;
@@ -339,13 +624,13 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
     for (double hz : options.region_frequencies_hz) region_omega.push_back(kTwoPi * hz);
     GeneralizedNyquistOptions drawing = options;
     drawing.angles = std::min(options.angles, 360);  // 1° faces: finer than any plot
-    const SupportTable regions = build_table(machine, speed_rad_s, region_omega, drawing, scalings);
+    const SupportTable regions = build_table(machine, speed_rad_s, region_omega, drawing);
     for (std::size_t f = 0; f < regions.omega.size(); ++f) {
       const double hz = regions.omega[f] / kTwoPi;
       r.regions.push_back({hz,
                            options.structured && hz >= machine.uncertainty.structured_min_hz &&
                                hz <= machine.uncertainty.structured_max_hz,
-                           half_plane_polygon(regions.h[f])});
+                           half_plane_polygon(regions.row(f))});
     }
   }
   return r;

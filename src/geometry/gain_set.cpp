@@ -78,7 +78,25 @@ Eigen::MatrixXcd rotated_hermitian_part(const Eigen::MatrixXcd& m, bool hermitia
   return 0.5 * (e * m + std::conj(e) * m.adjoint());
 }
 
-double matrix_support(const Eigen::MatrixXcd& m, bool hermitian, double theta) {
+double matrix_support(const Eigen::MatrixXcd& m, bool hermitian, double theta, double c, double s) {
+  if (m.rows() == 2) {
+    // λ_max of the 2×2 [[a, b], [b̄, d]] in closed form, (a + d)/2 + √(((a − d)/2)² + |b|²),
+    // with e^{−iθ} = c − i·s (a Hermitian M: cos θ·M).
+    double a, d;
+    Complex b;
+    if (hermitian) {
+      a = c * m(0, 0).real();
+      d = c * m(1, 1).real();
+      b = c * m(0, 1);
+    } else {
+      const Complex e(c, -s);
+      a = (e * m(0, 0)).real();
+      d = (e * m(1, 1)).real();
+      b = 0.5 * (e * m(0, 1) + std::conj(e * m(1, 0)));
+    }
+    const double gap = 0.5 * (a - d);
+    return 0.5 * (a + d) + std::sqrt(gap * gap + std::norm(b));
+  }
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> solver(
       rotated_hermitian_part(m, hermitian, theta), Eigen::EigenvaluesOnly);
   if (solver.info() != Eigen::Success) {
@@ -342,7 +360,7 @@ double InverseGainSet::support(double theta) const {
     h = std::max(h, delta <= half ? arc.radius : arc.radius * std::cos(delta - half));
   }
   for (const Inverse& inverse : inverses_) {
-    h = std::max(h, matrix_support(inverse.matrix, inverse.hermitian, theta));
+    h = std::max(h, matrix_support(inverse.matrix, inverse.hermitian, theta, c, s));
   }
   return h;
 }

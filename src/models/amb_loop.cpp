@@ -65,6 +65,11 @@ MachineLoop::MachineLoop(const AmbMachine& machine, double speed_rad_s)
     }
     channel_factors_.push_back(std::move(factors));
   }
+  const int ns = machine_.rotor.num_sensors();
+  isotropic_ = true;
+  for (int j = 0; j < ns; ++j) {
+    isotropic_ = isotropic_ && machine_.sensor_gains[j] == machine_.sensor_gains[ns + j];
+  }
 }
 
 Eigen::MatrixXcd MachineLoop::plant(cd s, lti::ResponseStatus* status) const {
@@ -144,6 +149,126 @@ Eigen::MatrixXcd MachineLoop::open_loop(cd s, LoopBreakPoint at,
   }
   set(status, lti::ResponseStatus::kOk);
   return at == LoopBreakPoint::kBearingInput ? Eigen::MatrixXcd(g * p) : Eigen::MatrixXcd(p * g);
+}
+
+namespace {
+
+// F := Z⁻¹F by Gaussian elimination with partial pivoting (|re| + |im| as the pivot size, as
+// LAPACK's zgetf2 does), in place. Returns the smallest pivot over the largest entry of Z: a
+// cheap reciprocal-condition proxy that is 0 when Z is exactly singular.
+template <typename SquareMatrix, typename RhsMatrix>
+double solve_in_place(SquareMatrix& z, RhsMatrix& f) {
+  const Eigen::Index n = z.rows();
+  const Eigen::Index m = f.cols();
+  auto size = [](cd x) { return std::abs(x.real()) + std::abs(x.imag()); };
+  double largest = 0.0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = 0; i < n; ++i) largest = std::max(largest, size(z(i, j)));
+  }
+  double smallest_pivot = std::numeric_limits<double>::infinity();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Eigen::Index p = k;
+    for (Eigen::Index i = k + 1; i < n; ++i) {
+      if (size(z(i, k)) > size(z(p, k))) p = i;
+    }
+    smallest_pivot = std::min(smallest_pivot, size(z(p, k)));
+    if (size(z(p, k)) == 0.0) return 0.0;
+    if (p != k) {
+      z.row(k).swap(z.row(p));
+      f.row(k).swap(f.row(p));
+    }
+    const cd inverse = std::conj(z(k, k)) / std::norm(z(k, k));
+    for (Eigen::Index i = k + 1; i < n; ++i) {
+      const cd l = z(i, k) * inverse;
+      for (Eigen::Index j = k + 1; j < n; ++j) z(i, j) -= l * z(k, j);
+      for (Eigen::Index j = 0; j < m; ++j) f(i, j) -= l * f(k, j);
+    }
+  }
+  for (Eigen::Index k = n - 1; k >= 0; --k) {
+    const cd inverse = std::conj(z(k, k)) / std::norm(z(k, k));
+    for (Eigen::Index j = 0; j < m; ++j) {
+      cd v = f(k, j);
+      for (Eigen::Index i = k + 1; i < n; ++i) v -= z(k, i) * f(i, j);
+      f(k, j) = v * inverse;
+    }
+  }
+  return largest > 0.0 ? smallest_pivot / largest : 0.0;
+}
+
+// The halves of an isotropic loop in matrices of bounded size (stack storage, no allocation
+// per frequency) where the machine is small enough, Eigen::Dynamic otherwise.
+template <int MaxModes, int MaxChannels>
+void evaluate_halves(const AmbMachine& m, const Eigen::MatrixXd& stiffness,
+                     const std::vector<std::vector<lti::RationalFunction>>& channel_factors,
+                     double speed, cd s, LoopBreakPoint at, Eigen::MatrixXcd& plus,
+                     Eigen::MatrixXcd& minus, lti::ResponseStatus* status) {
+  using Square = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, 0, MaxModes, MaxModes>;
+  using Forcing = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, 0, MaxModes, MaxChannels>;
+  using Small = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, 0, MaxChannels, MaxChannels>;
+  const ModalRotor& r = m.rotor;
+  const int nb = r.num_bearings();
+  const int ns = r.num_sensors();
+  auto fail = [&] {
+    set(status, lti::ResponseStatus::kAtPole);
+    plus.resize(0, 0);
+    minus.resize(0, 0);
+  };
+  Forcing forcing = r.bearing_input.cast<cd>();
+  for (int j = 0; j < nb; ++j) {
+    const RadialBearing& b = m.bearings[j];
+    const cd den = b.dynamic_inductance_h * s + b.current_feedback_v_per_a;
+    if (std::abs(den) <= 1e3 * std::numeric_limits<double>::epsilon() *
+                             (std::abs(b.dynamic_inductance_h * s) + b.current_feedback_v_per_a)) {
+      return fail();
+    }
+    forcing.col(j) *= b.current_stiffness_n_per_a * b.current_feedback_v_per_a / den;
+  }
+  Small controller = m.controller.coupling.cast<cd>();
+  for (int j = 0; j < ns; ++j) {
+    for (const lti::RationalFunction& f : channel_factors[j]) {
+      if (at_pole(f.denominator, s)) return fail();
+      controller.col(j) *= f.evaluate(s);
+    }
+  }
+  const Square diagonal =
+      (s * s) * r.mass.cast<cd>() + s * r.damping.cast<cd>() + stiffness.cast<cd>();
+  Square cross = (s * speed) * r.gyroscopic.cast<cd>();
+  if (r.circulatory_damping) cross += speed * r.damping.cast<cd>();
+  const cd i(0.0, 1.0);
+  for (Eigen::MatrixXcd* out : {&plus, &minus}) {
+    Square z = out == &plus ? Square(diagonal + i * cross) : Square(diagonal - i * cross);
+    Forcing q = forcing;
+    // Z(s) is singular exactly at the rotor's poles: a pivot at rounding level of its largest
+    // entry says s is (numerically) one of them.
+    if (!(solve_in_place(z, q) > 1e2 * std::numeric_limits<double>::epsilon())) return fail();
+    Small p = r.sensor_output.cast<cd>() * q;
+    for (int k = 0; k < ns; ++k) p.row(k) *= m.sensor_gains[k];
+    if (at == LoopBreakPoint::kBearingInput) {
+      *out = controller * p;
+    } else {
+      *out = p * controller;
+    }
+  }
+  set(status, lti::ResponseStatus::kOk);
+}
+
+}  // namespace
+
+void MachineLoop::isotropic_open_loop(cd s, LoopBreakPoint at, Eigen::MatrixXcd& plus,
+                                      Eigen::MatrixXcd& minus, lti::ResponseStatus* status) const {
+  if (!isotropic_) {
+    throw std::logic_error(
+        "MachineLoop::isotropic_open_loop: the sensor gains differ between x and y");
+  }
+  const bool small = machine_.rotor.num_modes() <= 8 && machine_.rotor.num_bearings() <= 4 &&
+                     machine_.rotor.num_sensors() <= 4;
+  if (small) {
+    evaluate_halves<8, 4>(machine_, effective_stiffness_, channel_factors_, speed_rad_s_, s, at,
+                          plus, minus, status);
+  } else {
+    evaluate_halves<Eigen::Dynamic, Eigen::Dynamic>(
+        machine_, effective_stiffness_, channel_factors_, speed_rad_s_, s, at, plus, minus, status);
+  }
 }
 
 lti::StateSpace plant_state_space(const AmbMachine& machine, double speed_rad_s) {

@@ -2,10 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <random>
+#include <stdexcept>
 
 #include "ambra/geometry/numerical_range.hpp"
+#include "ambra/models/amb_loop.hpp"
 #include "support/lantto_compressor.hpp"
 
 namespace ambra::analysis {
@@ -81,6 +86,169 @@ TEST(GeneralizedNyquist, ScaledLoopsPenetrateThePerformanceCircle) {
   ASSERT_EQ(r.performance.size(), 3u);
   for (const PerformancePenetration& p : r.performance) EXPECT_GT(p.depth, 0.0) << p.scale;
   EXPECT_GT(r.performance[2].depth, r.performance[0].depth);  // ×1.8 deeper than nominal
+}
+
+// Support of a polygon: max over its vertices.
+double polygon_support(const std::vector<cd>& vertices, double theta) {
+  double h = -std::numeric_limits<double>::infinity();
+  for (const cd& z : vertices) h = std::max(h, (std::polar(1.0, -theta) * z).real());
+  return h;
+}
+
+TEST(GeneralizedNyquist, StructuredRegionsAgreeWithDenseSamplingOfTheScaling) {
+  // The structured regions minimize over d ∈ [0.1, 10] exactly (golden section on a quasiconvex
+  // function); the same regions with an explicit list of 20 001 log-spaced d must contain them
+  // (a finite list can only do worse) and be no more than a sampling error larger. The minimum
+  // over d can be a kink between two branches, where a list with steps Δt in ln d misses it by
+  // up to |dh/dt|·Δt/2 ≤ size·1.2e-4 (Δt = 2.3e-4, |dh/dt| ≤ the region's size): 2e-4 of the
+  // size is asserted.
+  GeneralizedNyquistOptions exact = quick_options();
+  exact.structured = true;
+  exact.compare_with_eigenvalues = false;
+  exact.region_frequencies_hz = {850.0, 960.0, 975.0, 990.0, 1040.0};
+  GeneralizedNyquistOptions dense = exact;
+  for (int i = 0; i <= 20000; ++i) dense.scalings.push_back(std::pow(10.0, -1.0 + i / 10000.0));
+  const double speed = models::rpm_to_rad_s(50000.0);
+  const GeneralizedNyquistResult a =
+      analyze_generalized_nyquist(testing::lantto_compressor(), speed, exact);
+  const GeneralizedNyquistResult b =
+      analyze_generalized_nyquist(testing::lantto_compressor(), speed, dense);
+  ASSERT_EQ(a.regions.size(), 5u);
+  ASSERT_EQ(b.regions.size(), 5u);
+  // And an unstructured region is never smaller than the structured one (d = 1 is allowed).
+  GeneralizedNyquistOptions plain = exact;
+  plain.structured = false;
+  const GeneralizedNyquistResult c =
+      analyze_generalized_nyquist(testing::lantto_compressor(), speed, plain);
+  for (std::size_t k = 0; k < a.regions.size(); ++k) {
+    ASSERT_TRUE(a.regions[k].structured);
+    double size = 0.0;
+    for (const cd& z : b.regions[k].vertices) size = std::max(size, std::abs(z));
+    for (int j = 0; j < 720; ++j) {
+      const double theta = 2 * std::numbers::pi * j / 720;
+      const double ha = polygon_support(a.regions[k].vertices, theta);
+      const double hb = polygon_support(b.regions[k].vertices, theta);
+      const double hc = polygon_support(c.regions[k].vertices, theta);
+      // The drawn polygons drop vertices within 1e-5 of the region's size from the chord of
+      // their neighbours, which moves a support value by at most that: 2e-5 of the size.
+      EXPECT_LE(ha, hb + 2e-5 * size) << a.regions[k].frequency_hz << " Hz, " << j;
+      EXPECT_GE(ha, hb - 2e-4 * size) << a.regions[k].frequency_hz << " Hz, " << j;
+      EXPECT_LE(ha, hc + 2e-5 * size) << a.regions[k].frequency_hz << " Hz, " << j;
+    }
+  }
+}
+
+TEST(GeneralizedNyquist, InteriorSensorGainsStayInsideTheCornerHull) {
+  // The paper's argument, checked on the compressor: for K_S anywhere in the box (k11 = k33,
+  // k22 = k44 ∈ [0.9, 1.1]) W(L0(K_S)) lies in the hull of the four corner regions, i.e. its
+  // support never exceeds the corners' maximum. 100 random interior K_S at 6 frequencies and 90
+  // angles; tolerance 1e-10 of ‖L0‖ (the rounding of two Z(s) solves).
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> gain(0.9, 1.1);
+  const models::AmbMachine nominal = testing::lantto_compressor();
+  const double speed = models::rpm_to_rad_s(50000.0);
+  std::vector<models::MachineLoop> corners;
+  for (double ga : {0.9, 1.1}) {
+    for (double gb : {0.9, 1.1}) {
+      models::AmbMachine m = nominal;
+      m.sensor_gains = {ga, gb, ga, gb};
+      corners.emplace_back(m, speed);
+    }
+  }
+  int tight = 0;
+  for (int n = 0; n < 100; ++n) {
+    models::AmbMachine m = nominal;
+    const double ga = gain(gen), gb = gain(gen);
+    m.sensor_gains = {ga, gb, ga, gb};
+    const models::MachineLoop loop(m, speed);
+    for (double hz : {3.0, 20.0, 120.0, 215.0, 600.0, 1030.0}) {
+      const cd s(0, 2 * std::numbers::pi * hz);
+      const Eigen::MatrixXcd l = loop.open_loop(s, models::LoopBreakPoint::kBearingInput);
+      for (int j = 0; j < 90; ++j) {
+        const double theta = 2 * std::numbers::pi * j / 90;
+        double hull = -std::numeric_limits<double>::infinity();
+        for (const auto& c : corners) {
+          hull = std::max(hull, numerical_range_support(
+                                    c.open_loop(s, models::LoopBreakPoint::kBearingInput), theta));
+        }
+        const double h = numerical_range_support(l, theta);
+        EXPECT_LE(h, hull + 1e-10 * l.norm()) << hz << " Hz, K_S (" << ga << ", " << gb << ")";
+        if (h > hull - 0.02 * l.norm()) ++tight;
+      }
+    }
+  }
+  EXPECT_GT(tight, 0);  // and the hull is not loose everywhere: interiors come near it
+}
+
+double distance_to_polygon(cd p, const std::vector<cd>& poly) {
+  bool inside = true;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < poly.size(); ++k) {
+    const cd a = poly[k], b = poly[(k + 1) % poly.size()];
+    const cd ab = b - a;
+    if ((std::conj(ab) * (p - a)).imag() < 0.0) inside = false;
+    const double t = std::norm(ab) > 0.0
+                         ? std::clamp((std::conj(ab) * (p - a)).real() / std::norm(ab), 0.0, 1.0)
+                         : 0.0;
+    best = std::min(best, std::abs(p - (a + t * ab)));
+  }
+  return inside ? 0.0 : best;
+}
+
+TEST(GeneralizedNyquist, PerformancePenetrationMatchesThePolygonDistance) {
+  // Independent route: the region polygons at every grid frequency, scaled by s, and the
+  // Euclidean distance from −1 to each (edges and vertices). The diagram's value (a maximum of
+  // supporting-line distances) can only be smaller than the polygon distance, by at most the
+  // gap between a vertex and its supporting lines: with 2° faces, dist·(1 − cos 1°) plus the
+  // 1e-5 polygon simplification, about 2e-4 of the distances here; 1e-3 is asserted.
+  GeneralizedNyquistOptions o = quick_options();
+  o.compare_with_eigenvalues = false;
+  const GeneralizedNyquistResult grid =
+      analyze_generalized_nyquist(testing::lantto_compressor(), 0.0, o);
+  o.region_frequencies_hz = grid.frequency_hz;
+  const GeneralizedNyquistResult r =
+      analyze_generalized_nyquist(testing::lantto_compressor(), 0.0, o);
+  ASSERT_EQ(r.regions.size(), grid.frequency_hz.size());
+  for (const PerformancePenetration& p : r.performance) {
+    double closest = std::numeric_limits<double>::infinity();
+    double where = 0.0;
+    for (const RegionPolygon& region : r.regions) {
+      std::vector<cd> scaled;
+      for (const cd& z : region.vertices) scaled.push_back(p.scale * z);
+      const double d = distance_to_polygon(cd(-1.0, 0.0), scaled);
+      if (d < closest) {
+        closest = d;
+        where = region.frequency_hz;
+      }
+    }
+    const double depth = testing::lantto_compressor().uncertainty.performance_radius - closest;
+    EXPECT_GE(p.depth, depth - 1e-9) << p.scale;
+    EXPECT_LE(p.depth, depth + 1e-3) << p.scale;
+    EXPECT_NEAR(p.frequency_hz, where, 0.05 * where) << p.scale;
+  }
+}
+
+TEST(GeneralizedNyquist, AnisotropicSensorsTakeTheGeneralRouteAndStaySafe) {
+  // x and y sensors of plane A differ by 4 %: no isotropic split, the 4×4 route throughout. The
+  // certificate must still sit inside the exact k·I interval and the sampled K_B be stable.
+  models::AmbMachine m = testing::lantto_compressor();
+  m.sensor_gains[0] = 1.04;
+  const GeneralizedNyquistResult r = analyze_generalized_nyquist(m, 0.0, quick_options());
+  ASSERT_TRUE(r.nominal_certified);
+  EXPECT_GE(r.robust_gain.lower, r.exact_gain.lower);
+  EXPECT_LE(r.robust_gain.upper, r.exact_gain.upper);
+  EXPECT_EQ(r.sampled_unstable, 0);
+}
+
+TEST(GeneralizedNyquist, BadScalingsAreRejected) {
+  GeneralizedNyquistOptions o = quick_options();
+  o.scalings = {1.0, -2.0};
+  EXPECT_THROW(analyze_generalized_nyquist(testing::lantto_compressor(), 0.0, o),
+               std::invalid_argument);
+  o.scalings.clear();
+  o.scaling_min = 0.0;
+  EXPECT_THROW(analyze_generalized_nyquist(testing::lantto_compressor(), 0.0, o),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -152,6 +152,61 @@ TEST(AmbLoop, BlockAndStateSpaceEvaluationsAgree) {
   }
 }
 
+TEST(AmbLoop, IsotropicHalvesAreTheWhirlBlocksOfTheFullLoop) {
+  // Uᴴ L0 U = blockdiag(L₊, L₋) with U = [[I, I], [iI, −iI]]/√2, computed independently here
+  // from the 4×4 block path. Both paths solve systems with Z(s) (condition up to ~1e6 near the
+  // rigid-body poles, norm ~4e7): 1e-10 relative to ‖L0‖ is far above their rounding and far
+  // below any modelling difference.
+  constexpr double kAgreement = 1e-10;
+  const AmbMachine m = testing::lantto_compressor();
+  const Eigen::Index nb = m.rotor.num_bearings();
+  Eigen::MatrixXcd u(2 * nb, 2 * nb);
+  const Eigen::MatrixXcd eye = Eigen::MatrixXcd::Identity(nb, nb);
+  const cd i(0, 1);
+  u << eye, eye, i * eye, -i * eye;
+  u /= std::sqrt(2.0);
+  for (double rpm : {0.0, 50000.0}) {
+    const MachineLoop loop(m, rpm_to_rad_s(rpm));
+    ASSERT_TRUE(loop.is_isotropic());
+    for (LoopBreakPoint at : {LoopBreakPoint::kBearingInput, LoopBreakPoint::kSensorOutput}) {
+      for (double hz : {1.0, 40.0, 61.0, 250.0, 979.0, 1500.0}) {
+        const cd s(0, 2 * kPi * hz);
+        const Eigen::MatrixXcd full = loop.open_loop(s, at);
+        Eigen::MatrixXcd plus, minus;
+        lti::ResponseStatus status = lti::ResponseStatus::kAtPole;
+        loop.isotropic_open_loop(s, at, plus, minus, &status);
+        ASSERT_EQ(status, lti::ResponseStatus::kOk);
+        const Eigen::MatrixXcd split = u.adjoint() * full * u;
+        Eigen::MatrixXcd expected = Eigen::MatrixXcd::Zero(2 * nb, 2 * nb);
+        expected.topLeftCorner(nb, nb) = plus;
+        expected.bottomRightCorner(nb, nb) = minus;
+        EXPECT_LT((split - expected).norm(), kAgreement * full.norm()) << rpm << " " << hz;
+      }
+    }
+  }
+}
+
+TEST(AmbLoop, UnequalSensorGainsBreakIsotropy) {
+  AmbMachine m = testing::lantto_compressor();
+  m.sensor_gains[0] = 1.05;  // x of plane A only
+  const MachineLoop loop(m, 0.0);
+  EXPECT_FALSE(loop.is_isotropic());
+  Eigen::MatrixXcd plus, minus;
+  EXPECT_THROW(loop.isotropic_open_loop(cd(0, 10.0), LoopBreakPoint::kBearingInput, plus, minus),
+               std::logic_error);
+}
+
+TEST(AmbLoop, IsotropicHalvesReportTheControllerIntegratorPole) {
+  // s = 0 is the PID's integrator pole: both halves empty, status kAtPole, as open_loop().
+  const MachineLoop loop(testing::lantto_compressor(), 0.0);
+  Eigen::MatrixXcd plus(2, 2), minus(2, 2);
+  lti::ResponseStatus status = lti::ResponseStatus::kOk;
+  loop.isotropic_open_loop(cd(0, 0), LoopBreakPoint::kBearingInput, plus, minus, &status);
+  EXPECT_EQ(status, lti::ResponseStatus::kAtPole);
+  EXPECT_EQ(plus.size(), 0);
+  EXPECT_EQ(minus.size(), 0);
+}
+
 TEST(AmbLoop, ClosedLoopStateSpaceMatchesBlockFeedbackFormula) {
   const AmbMachine m = testing::lantto_compressor();
   const double speed = rpm_to_rad_s(50000.0);

@@ -17,10 +17,20 @@ struct GeneralizedNyquistOptions {
   MachineFrequencyOptions frequency;  ///< grid; the break point is always the bearing input
   int angles = 360;                   ///< support-function angles over [0, 2π) (1° steps)
   bool structured = false;            ///< D-scaled regions in the machine's structured band
-  std::vector<double> scalings;  ///< d of D = diag(1, d, 1, d); empty: 41 log-spaced in [0.1, 10]
+  /// d of D = diag(1, d, 1, d): the support of the structured region is the minimum over these
+  /// values per angle. Empty (default): over the whole range [scaling_min, scaling_max] — exactly
+  /// (golden section on a quasiconvex function, docs/generalized-nyquist.md) for isotropic
+  /// two-bearing loops, on 41 log-spaced values otherwise.
+  std::vector<double> scalings;
+  double scaling_min = 0.1;                                  ///< the paper's D range, lower end [-]
+  double scaling_max = 10.0;                                 ///< upper end [-]
   std::vector<double> performance_scales = {1.0, 0.7, 1.8};  ///< loop scalings for the circle
   /// Frequencies [Hz] whose regions are returned as polygons (Figure 4); empty: none.
   std::vector<double> region_frequencies_hz;
+  /// Also compute the answers the certificate is judged by: the exact k·I interval (closed-loop
+  /// eigenvalue bisection) and the sampled K_B of the certified box. False leaves exact_gain at
+  /// [1, 1] and sampled_gain_matrices at 0 (benchmarks of the certificate alone).
+  bool compare_with_eigenvalues = true;
 };
 
 /// Figure 4's frequencies: 5, 10, 20, 40, 60, …, 200, 250, 300, …, 800 Hz, then 800–1100 Hz in

@@ -42,11 +42,28 @@ class MachineLoop {
   Eigen::MatrixXcd open_loop(std::complex<double> s, LoopBreakPoint at,
                              lti::ResponseStatus* status = nullptr) const;
 
+  /// Whether L0 has the isotropic form [[L₁₁, L₁₂], [−L₁₂, L₁₁]] exactly: every sensor gain of
+  /// plane j is the same in x and y (the rotor, the bearings and the controller are built alike
+  /// in both directions by the model).
+  bool is_isotropic() const { return isotropic_; }
+
+  /// The two halves L₊, L₋ (n_b×n_b at the bearing input, n_s×n_s at the sensor output) of an
+  /// isotropic loop: with U = [[I, I], [iI, −iI]]/√2, Uᴴ L0 U = blockdiag(L₊, L₋), because U
+  /// turns Z(s) = [[Z_d, Z_c], [−Z_c, Z_d]] of A2 into blockdiag(Z_d + iZ_c, Z_d − iZ_c) and
+  /// commutes with every block-diagonal factor blockdiag(X, X). L₊ = L₁₁ + iL₁₂ and L₋ = L₁₁ −
+  /// iL₁₂, so W(L0) = hull(W(L₊) ∪ W(L₋)) and eig(L0) = eig(L₊) ∪ eig(L₋). Each evaluation
+  /// solves two n×n systems instead of one 2n×2n, without heap allocation for n ≤ 8 modes and
+  /// ≤ 4 bearings and sensors. Throws std::logic_error when !is_isotropic(); status as
+  /// open_loop() (both halves are then empty).
+  void isotropic_open_loop(std::complex<double> s, LoopBreakPoint at, Eigen::MatrixXcd& plus,
+                           Eigen::MatrixXcd& minus, lti::ResponseStatus* status = nullptr) const;
+
  private:
   AmbMachine machine_;
   double speed_rad_s_;
   Eigen::MatrixXd effective_stiffness_;                              // K − B_b diag(k_p) B_bᵀ
   std::vector<std::vector<lti::RationalFunction>> channel_factors_;  // c_j(s) as factors
+  bool isotropic_ = false;
 };
 
 /// State space of the plant P = K_S G_R G_B at speed Ω: states [q_x, q_y, q̇_x, q̇_y, i_x, i_y]

@@ -1,0 +1,81 @@
+// Workload W1 of /work/shared/bench/workload.md (../shared/bench in a checkout beside shared/):
+// the paper's fixed 20-angle eigenvalue regions of the compressor at 2 speeds × 2 000
+// log-spaced frequencies (1 Hz – 2 kHz) with the real-axis cut of each boundary polygon; and the
+// certified diagram (adaptive grid, sensor corners, structured regions over the bending band,
+// margins) at the same two speeds. bench/w1_compare.sh runs it beside the numpy and Octave
+// baselines on one core (see docs/benchmarks.md).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "ambra/analysis/generalized_nyquist.hpp"
+#include "ambra/analysis/region_sweep.hpp"
+#include "ambra/io/amb_machine_file.hpp"
+#include "ambra/models/amb_machine.hpp"
+
+namespace {
+
+using namespace ambra;
+
+const models::AmbMachine& compressor() {
+  static const models::AmbMachine m =
+      io::read_amb_machine_file(std::string(AMBRA_SOURCE_DIR) + "/examples/lantto-compressor.toml")
+          .machine;
+  return m;
+}
+
+// numpy.logspace(0, log10(2000), 2000) in rad/s, as the baselines.
+const std::vector<double>& w1_grid() {
+  static const std::vector<double> g = [] {
+    std::vector<double> w(2000);
+    for (int i = 0; i < 2000; ++i) {
+      w[static_cast<std::size_t>(i)] =
+          2.0 * std::numbers::pi * std::pow(10.0, std::log10(2000.0) * i / 1999.0);
+    }
+    return w;
+  }();
+  return g;
+}
+
+const double kSpeeds[] = {0.0, models::rpm_to_rad_s(50000.0)};
+
+void run_w1(benchmark::State& state, bool exploit_isotropy) {
+  analysis::RegionSweepOptions o;
+  o.exploit_isotropy = exploit_isotropy;
+  for (auto _ : state) {
+    for (double speed : kSpeeds) {
+      benchmark::DoNotOptimize(
+          analysis::sweep_fixed_angle_regions(compressor(), speed, w1_grid(), o));
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * 2 * static_cast<long>(w1_grid().size()));
+}
+
+// ambra's W1: the isotropic split, two 2×2 closed-form eigenproblems per direction.
+void BM_W1FixedAngleRegions(benchmark::State& state) { run_w1(state, true); }
+BENCHMARK(BM_W1FixedAngleRegions)->Unit(benchmark::kMillisecond);
+
+// The same in the direct way: one 4×4 Hermitian eigenproblem per direction and frequency.
+void BM_W1FixedAngleRegions4x4Eigen(benchmark::State& state) { run_w1(state, false); }
+BENCHMARK(BM_W1FixedAngleRegions4x4Eigen)->Unit(benchmark::kMillisecond);
+
+// The certified diagram the CLI computes with --structured, without the comparisons against
+// closed-loop eigenvalues (exact k·I limits, sampled K_B) and without drawing polygons.
+void BM_CertifiedDiagram(benchmark::State& state) {
+  analysis::GeneralizedNyquistOptions o;
+  o.structured = true;
+  o.compare_with_eigenvalues = false;
+  for (auto _ : state) {
+    for (double speed : kSpeeds) {
+      benchmark::DoNotOptimize(analysis::analyze_generalized_nyquist(compressor(), speed, o));
+    }
+  }
+}
+BENCHMARK(BM_CertifiedDiagram)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
