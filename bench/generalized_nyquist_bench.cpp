@@ -7,6 +7,8 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -78,4 +80,23 @@ BENCHMARK(BM_CertifiedDiagram)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// --w1-json=FILE writes ambra's W1 answer (the real-axis cut of every region at both speeds) for
+// the cross-check of bench/w1_compare.sh against the numpy baseline, then exits.
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--w1-json=", 0) == 0) {
+      nlohmann::json out = nlohmann::json::array();
+      for (double speed : kSpeeds) {
+        out.push_back(
+            analysis::to_json(analysis::sweep_fixed_angle_regions(compressor(), speed, w1_grid())));
+      }
+      std::ofstream(arg.substr(10)) << out.dump() << "\n";
+      return 0;
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

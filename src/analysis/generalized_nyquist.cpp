@@ -238,45 +238,49 @@ class SupportTable {
 
 // Fast path for isotropic two-bearing loops (the compressor): the 2×2 halves of every sensor
 // corner, in closed form. Returns false (table untouched) when the loop is not of that kind.
-bool build_isotropic_table(const std::vector<models::MachineLoop>& loops,
-                           const models::AmbMachine& machine, const std::vector<double>& omega,
-                           const GeneralizedNyquistOptions& o, SupportTable& t) {
-  if (machine.rotor.num_bearings() != 2 || 2 * loops.size() > ScaledHalves::kMaxHalves) {
+bool build_isotropic_table(const models::AmbMachine& machine, double speed,
+                           const std::vector<double>& omega, const GeneralizedNyquistOptions& o,
+                           SupportTable& t) {
+  const std::vector<models::AmbMachine> corners = sensor_corners(machine);
+  if (machine.rotor.num_bearings() != 2 || 2 * corners.size() > ScaledHalves::kMaxHalves) {
     return false;
   }
-  for (const auto& loop : loops) {
-    if (!loop.is_isotropic()) return false;
+  const models::MachineLoop loop(machine, speed);
+  if (!loop.is_isotropic()) return false;
+  // The corners differ from the nominal machine only in the sensor gains, i.e. in the rows of
+  // the plant halves: one evaluation per frequency serves them all.
+  const int ns = machine.rotor.num_sensors();
+  std::vector<Eigen::VectorXd> row_scales;
+  for (const models::AmbMachine& c : corners) {
+    Eigen::VectorXd g(ns);
+    for (int j = 0; j < ns; ++j) g(j) = c.sensor_gains[j] / machine.sensor_gains[j];
+    row_scales.push_back(g);
   }
   const double t_lo = std::log(o.scaling_min), t_hi = std::log(o.scaling_max);
-  Eigen::MatrixXcd plus, minus;
+  Eigen::MatrixXcd plus, minus, controller_block;
   std::vector<Eigen::Matrix2cd> halves;
   for (double w : omega) {
+    lti::ResponseStatus status;
+    loop.isotropic_plant_and_controller(cd(0, w), plus, minus, controller_block, &status);
+    if (status != lti::ResponseStatus::kOk) continue;
     halves.clear();
-    bool ok = true;
-    for (const auto& loop : loops) {
-      lti::ResponseStatus status;
-      loop.isotropic_open_loop(cd(0, w), models::LoopBreakPoint::kBearingInput, plus, minus,
-                               &status);
-      if (status != lti::ResponseStatus::kOk) {
-        ok = false;
-        break;
-      }
-      halves.emplace_back(plus);
-      halves.emplace_back(minus);
+    for (const Eigen::VectorXd& g : row_scales) {
+      halves.emplace_back(controller_block.lazyProduct(g.asDiagonal() * plus));
+      halves.emplace_back(controller_block.lazyProduct(g.asDiagonal() * minus));
     }
-    if (ok) t.add_halves(w, ScaledHalves(halves, t_lo, t_hi), in_structured_band(machine, o, w));
+    t.add_halves(w, ScaledHalves(halves, t_lo, t_hi), in_structured_band(machine, o, w));
   }
   return true;
 }
 
 SupportTable build_table(const models::AmbMachine& machine, double speed,
                          const std::vector<double>& omega, const GeneralizedNyquistOptions& o) {
-  std::vector<models::MachineLoop> loops;
-  for (const models::AmbMachine& c : sensor_corners(machine)) loops.emplace_back(c, speed);
   std::vector<double> log_scalings;
   for (double d : o.scalings) log_scalings.push_back(std::log(d));
   SupportTable t(o.angles, log_scalings);
-  if (build_isotropic_table(loops, machine, omega, o, t)) return t;
+  if (build_isotropic_table(machine, speed, omega, o, t)) return t;
+  std::vector<models::MachineLoop> loops;
+  for (const models::AmbMachine& c : sensor_corners(machine)) loops.emplace_back(c, speed);
   std::vector<double> scalings = o.scalings;
   if (scalings.empty()) {  // the general path samples the range: 41 log-spaced values
     for (int i = 0; i <= 40; ++i) {
@@ -333,9 +337,11 @@ class Certifier {
       const int start = witness_[f];
       bool separated = false;
       for (int step = 0; step < angles_ && !separated; ++step) {
-        // start, start + 1, start − 1, start + 2, …
-        const int offset = (step + 1) / 2 * (step % 2 == 1 ? 1 : -1);
-        const int j = ((start + offset) % angles_ + angles_) % angles_;
+        // start, start + 1, start − 1, start + 2, … (wrapped without integer division)
+        const int offset = (step & 1) != 0 ? (step + 1) / 2 : -(step / 2);
+        int j = start + offset;
+        if (j >= angles_) j -= angles_;
+        if (j < 0) j += angles_;
         double& hv = hv_[static_cast<std::size_t>(j)];
         if (std::isnan(hv)) hv = v.support(kTwoPi * j / angles_);
         if (std::max(table_.h(f, j), table_.h(g, j)) + hv < 0.0) {

@@ -200,8 +200,8 @@ double solve_in_place(SquareMatrix& z, RhsMatrix& f) {
 template <int MaxModes, int MaxChannels>
 void evaluate_halves(const AmbMachine& m, const Eigen::MatrixXd& stiffness,
                      const std::vector<std::vector<lti::RationalFunction>>& channel_factors,
-                     double speed, cd s, LoopBreakPoint at, Eigen::MatrixXcd& plus,
-                     Eigen::MatrixXcd& minus, lti::ResponseStatus* status) {
+                     double speed, cd s, Eigen::MatrixXcd& plus, Eigen::MatrixXcd& minus,
+                     Eigen::MatrixXcd& controller_block, lti::ResponseStatus* status) {
   using Square = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, 0, MaxModes, MaxModes>;
   using Forcing = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, 0, MaxModes, MaxChannels>;
   using Small = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, 0, MaxChannels, MaxChannels>;
@@ -212,6 +212,7 @@ void evaluate_halves(const AmbMachine& m, const Eigen::MatrixXd& stiffness,
     set(status, lti::ResponseStatus::kAtPole);
     plus.resize(0, 0);
     minus.resize(0, 0);
+    controller_block.resize(0, 0);
   };
   Forcing forcing = r.bearing_input.cast<cd>();
   for (int j = 0; j < nb; ++j) {
@@ -241,21 +242,22 @@ void evaluate_halves(const AmbMachine& m, const Eigen::MatrixXd& stiffness,
     // Z(s) is singular exactly at the rotor's poles: a pivot at rounding level of its largest
     // entry says s is (numerically) one of them.
     if (!(solve_in_place(z, q) > 1e2 * std::numeric_limits<double>::epsilon())) return fail();
-    Small p = r.sensor_output.cast<cd>() * q;
+    // Coefficient-wise products: these matrices are a few entries, where the blocked GEMM path
+    // costs more than the arithmetic.
+    Small p = r.sensor_output.cast<cd>().lazyProduct(q);
     for (int k = 0; k < ns; ++k) p.row(k) *= m.sensor_gains[k];
-    if (at == LoopBreakPoint::kBearingInput) {
-      *out = controller * p;
-    } else {
-      *out = p * controller;
-    }
+    *out = p;
   }
+  controller_block = controller;
   set(status, lti::ResponseStatus::kOk);
 }
 
 }  // namespace
 
-void MachineLoop::isotropic_open_loop(cd s, LoopBreakPoint at, Eigen::MatrixXcd& plus,
-                                      Eigen::MatrixXcd& minus, lti::ResponseStatus* status) const {
+void MachineLoop::isotropic_plant_and_controller(cd s, Eigen::MatrixXcd& plant_plus,
+                                                 Eigen::MatrixXcd& plant_minus,
+                                                 Eigen::MatrixXcd& controller_block,
+                                                 lti::ResponseStatus* status) const {
   if (!isotropic_) {
     throw std::logic_error(
         "MachineLoop::isotropic_open_loop: the sensor gains differ between x and y");
@@ -263,11 +265,32 @@ void MachineLoop::isotropic_open_loop(cd s, LoopBreakPoint at, Eigen::MatrixXcd&
   const bool small = machine_.rotor.num_modes() <= 8 && machine_.rotor.num_bearings() <= 4 &&
                      machine_.rotor.num_sensors() <= 4;
   if (small) {
-    evaluate_halves<8, 4>(machine_, effective_stiffness_, channel_factors_, speed_rad_s_, s, at,
-                          plus, minus, status);
+    evaluate_halves<8, 4>(machine_, effective_stiffness_, channel_factors_, speed_rad_s_, s,
+                          plant_plus, plant_minus, controller_block, status);
   } else {
-    evaluate_halves<Eigen::Dynamic, Eigen::Dynamic>(
-        machine_, effective_stiffness_, channel_factors_, speed_rad_s_, s, at, plus, minus, status);
+    evaluate_halves<Eigen::Dynamic, Eigen::Dynamic>(machine_, effective_stiffness_,
+                                                    channel_factors_, speed_rad_s_, s, plant_plus,
+                                                    plant_minus, controller_block, status);
+  }
+}
+
+void MachineLoop::isotropic_open_loop(cd s, LoopBreakPoint at, Eigen::MatrixXcd& plus,
+                                      Eigen::MatrixXcd& minus, lti::ResponseStatus* status) const {
+  Eigen::MatrixXcd p_plus, p_minus, controller_block;
+  lti::ResponseStatus inner = lti::ResponseStatus::kOk;
+  isotropic_plant_and_controller(s, p_plus, p_minus, controller_block, &inner);
+  set(status, inner);
+  if (inner != lti::ResponseStatus::kOk) {
+    plus.resize(0, 0);
+    minus.resize(0, 0);
+    return;
+  }
+  if (at == LoopBreakPoint::kBearingInput) {
+    plus.noalias() = controller_block.lazyProduct(p_plus);
+    minus.noalias() = controller_block.lazyProduct(p_minus);
+  } else {
+    plus.noalias() = p_plus.lazyProduct(controller_block);
+    minus.noalias() = p_minus.lazyProduct(controller_block);
   }
 }
 

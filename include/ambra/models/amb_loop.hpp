@@ -58,6 +58,16 @@ class MachineLoop {
   void isotropic_open_loop(std::complex<double> s, LoopBreakPoint at, Eigen::MatrixXcd& plus,
                            Eigen::MatrixXcd& minus, lti::ResponseStatus* status = nullptr) const;
 
+  /// What isotropic_open_loop() multiplies: the plant halves P± = K_S₁ C (Z_d ± iZ_c)⁻¹ B G_B
+  /// (n_s×n_b [m/A], K_S₁ the sensor gains of one direction) and the controller's one-direction
+  /// block G_C₁ = coupling·diag(c_j(s)) (n_b×n_s [A/m]): L± = G_C₁ P± at the bearing input,
+  /// P± G_C₁ at the sensor output. A sweep over sensor gains scales the rows of P± and reuses
+  /// one evaluation. Throws and reports as isotropic_open_loop().
+  void isotropic_plant_and_controller(std::complex<double> s, Eigen::MatrixXcd& plant_plus,
+                                      Eigen::MatrixXcd& plant_minus,
+                                      Eigen::MatrixXcd& controller_block,
+                                      lti::ResponseStatus* status = nullptr) const;
+
  private:
   AmbMachine machine_;
   double speed_rad_s_;
