@@ -52,6 +52,34 @@ std::vector<models::AmbMachine> sensor_corners(const models::AmbMachine& m) {
   return out;
 }
 
+// Golden-section search for the minimum of f on [lo, hi], exact for a quasiconvex f, to a bracket
+// of tol; stops as soon as a value below `enough` is seen. Returns {argument, value} of the
+// smallest value seen (any value seen is a true value of f, so a caller that only needs an upper
+// bound of the minimum is safe whatever f is).
+template <typename F>
+std::pair<double, double> golden_minimum(F f, double lo, double hi, double tol,
+                                         double enough = -std::numeric_limits<double>::infinity()) {
+  constexpr double kInverseGolden = 0.6180339887498949;
+  double x1 = hi - kInverseGolden * (hi - lo), x2 = lo + kInverseGolden * (hi - lo);
+  double f1 = f(x1), f2 = f(x2);
+  while (hi - lo > tol && std::min(f1, f2) >= enough) {
+    if (f1 <= f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - kInverseGolden * (hi - lo);
+      f1 = f(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + kInverseGolden * (hi - lo);
+      f2 = f(x2);
+    }
+  }
+  return f1 <= f2 ? std::pair{x1, f1} : std::pair{x2, f2};
+}
+
 // The D-scaled support of the 2×2 halves M_k (sensor corners × whirl halves) of an isotropic
 // two-bearing loop at one angle θ, as a function of t = ln d. With e = e^{−iθ} and D = diag(1, d),
 // λ_max of the Hermitian part of e·D M D⁻¹ is mean + √(gap² + |b|²) with mean, gap from the
@@ -142,29 +170,12 @@ class ScaledHalves {
     }
     const double best = at(angle, own_[best_k].down, own_[best_k].up);
     if (best <= best_own + 1e-14 * std::abs(best_own)) return best;
-    constexpr double kInverseGolden = 0.6180339887498949;
-    double lo = t_lo_, hi = t_hi_;
-    double x1 = hi - kInverseGolden * (hi - lo), x2 = lo + kInverseGolden * (hi - lo);
-    double f1 = at(angle, x1), f2 = at(angle, x2);
     // To 1e-6 in ln d: at a kink between two branches the value is then within |dφ/dt|·1e-6 of
     // the minimum (|dφ/dt| is at most the size of the region: 1e-6 relative, the tolerance of the
     // margins), at a smooth minimum far closer; and any value is a valid bound.
-    while (hi - lo > 1e-6) {
-      if (f1 <= f2) {
-        hi = x2;
-        x2 = x1;
-        f2 = f1;
-        x1 = hi - kInverseGolden * (hi - lo);
-        f1 = at(angle, x1);
-      } else {
-        lo = x1;
-        x1 = x2;
-        f1 = f2;
-        x2 = lo + kInverseGolden * (hi - lo);
-        f2 = at(angle, x2);
-      }
-    }
-    return std::min({best, f1, f2});
+    const auto [t, value] =
+        golden_minimum([&](double x) { return at(angle, x); }, t_lo_, t_hi_, 1e-6);
+    return std::min(best, value);
   }
 
   std::vector<Eigen::Matrix2cd> halves_;
@@ -207,6 +218,15 @@ class SupportTable {
     }
     return v;
   }
+
+  // The support at any angle where the row is computed on demand (isotropic two-bearing loops);
+  // NaN for rows of the general path, which exist only at the grid angles.
+  double support_at(std::size_t f, double theta) const {
+    if (!halves_[f]) return std::numeric_limits<double>::quiet_NaN();
+    return halves_[f]->support(std::cos(theta), std::sin(theta), structured_[f], log_scalings_);
+  }
+
+  int angles() const { return angles_; }
 
   const std::vector<double>& row(std::size_t f) const {
     for (int j = 0; j < angles_; ++j) h(f, j);
@@ -349,7 +369,7 @@ class Certifier {
           witness_[f] = j;
         }
       }
-      if (!separated) {
+      if (!separated && !refine(f, g, v)) {
         if (where != nullptr) *where = table_.omega[f] / kTwoPi;
         return false;
       }
@@ -358,6 +378,31 @@ class Certifier {
   }
 
  private:
+  // No grid angle separates: search between the grid angles around the best one, where the
+  // separating arc, if there is one, may be narrower than the grid step. v(θ) = h_{hull}(θ) +
+  // h_V(θ) is the support function of hull(W_f ∪ W_g) + V, whose sublevel sets below 0 are arcs,
+  // so golden section finds a negative value where there is one (and any negative value found is
+  // a certificate whatever the shape). To 1e-9 rad: the margins then move by far less than their
+  // 1e-6 tolerance (docs/generalized-nyquist.md shows the convergence).
+  bool refine(std::size_t f, std::size_t g, const geometry::InverseGainSet& v) {
+    if (std::isnan(table_.support_at(f, 0.0))) return false;
+    int best = 0;
+    double best_value = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < angles_; ++j) {
+      const double x = std::max(table_.h(f, j), table_.h(g, j)) + hv_[static_cast<std::size_t>(j)];
+      if (x < best_value) {
+        best_value = x;
+        best = j;
+      }
+    }
+    const double step = kTwoPi / angles_;
+    auto value = [&](double theta) {
+      return std::max(table_.support_at(f, theta), table_.support_at(g, theta)) + v.support(theta);
+    };
+    const double centre = best * step;
+    return golden_minimum(value, centre - step, centre + step, 1e-9, 0.0).second < 0.0;
+  }
+
   const SupportTable& table_;
   int angles_;
   std::vector<int> witness_;
@@ -594,6 +639,9 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
     auto g = [&](std::size_t f, int j) {
       return -cosines[static_cast<std::size_t>(j)] - s * table.h(f, j);
     };
+    // Per frequency the grid value (a lower bound of the distance; for skipped frequencies a
+    // lower bound of that) and its angle, for the refinement below.
+    std::vector<std::pair<double, int>> grid_value(table.omega.size());
     for (std::size_t f = 0; f < table.omega.size(); ++f) {
       double dist = g(f, witness);
       if (dist > 0.0 && !table.structured(f)) {
@@ -607,14 +655,39 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
         }
       } else {
         dist = std::max(dist, 0.0);
-        if (dist >= closest) continue;  // this frequency cannot come closer
-        for (int j = 0; j < a; ++j) {
-          const double v = g(f, j);
-          if (v > dist) {
-            dist = v;
-            witness = j;
+        if (dist < closest) {  // otherwise this frequency cannot come closer
+          for (int j = 0; j < a; ++j) {
+            const double v = g(f, j);
+            if (v > dist) {
+              dist = v;
+              witness = j;
+            }
           }
         }
+      }
+      grid_value[f] = {dist, witness};
+      closest = std::min(closest, dist);
+    }
+    // Between the grid angles: the best direction of the closest frequencies, by golden section
+    // on −g over the two neighbouring faces (any θ gives a valid lower bound of the distance, so
+    // this only removes the grid's conservatism, ~(1 − cos(Δθ/2))·dist). Frequencies are taken
+    // in order of their grid value until that exceeds the best refined distance.
+    std::vector<std::size_t> order(table.omega.size());
+    for (std::size_t f = 0; f < order.size(); ++f) order[f] = f;
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      return grid_value[x].first < grid_value[y].first;
+    });
+    closest = std::numeric_limits<double>::infinity();
+    const double step = kTwoPi / a;
+    for (std::size_t f : order) {
+      if (grid_value[f].first >= closest) break;
+      double dist = grid_value[f].first;
+      if (!std::isnan(table.support_at(f, 0.0)) && dist > 0.0) {
+        const double centre = grid_value[f].second * step;
+        const auto [theta, value] =
+            golden_minimum([&](double t) { return std::cos(t) + s * table.support_at(f, t); },
+                           centre - step, centre + step, 1e-9);
+        dist = std::max(dist, -value);
       }
       if (dist < closest) {
         closest = dist;

@@ -197,10 +197,12 @@ double distance_to_polygon(cd p, const std::vector<cd>& poly) {
 
 TEST(GeneralizedNyquist, PerformancePenetrationMatchesThePolygonDistance) {
   // Independent route: the region polygons at every grid frequency, scaled by s, and the
-  // Euclidean distance from −1 to each (edges and vertices). The diagram's value (a maximum of
-  // supporting-line distances) can only be smaller than the polygon distance, by at most the
-  // gap between a vertex and its supporting lines: with 2° faces, dist·(1 − cos 1°) plus the
-  // 1e-5 polygon simplification, about 2e-4 of the distances here; 1e-3 is asserted.
+  // Euclidean distance from −1 to each (edges and vertices). The drawn polygon is the outer one
+  // (half-planes at the 2° grid angles), so its distance is at most the true one, which the
+  // diagram reports (refined between the grid angles): the diagram's depth is at most the
+  // polygon's, up to the 1e-5·size polygon simplification (sizes ≤ 2 here: 1e-4 allowed), and at
+  // least the polygon's minus the overshoot of its vertices beyond the region, ≤ size·(1/cos 1° −
+  // 1) ≈ 3e-4: 1e-3 is asserted.
   GeneralizedNyquistOptions o = quick_options();
   o.compare_with_eigenvalues = false;
   const GeneralizedNyquistResult grid =
@@ -222,8 +224,8 @@ TEST(GeneralizedNyquist, PerformancePenetrationMatchesThePolygonDistance) {
       }
     }
     const double depth = testing::lantto_compressor().uncertainty.performance_radius - closest;
-    EXPECT_GE(p.depth, depth - 1e-9) << p.scale;
-    EXPECT_LE(p.depth, depth + 1e-3) << p.scale;
+    EXPECT_LE(p.depth, depth + 1e-4) << p.scale;
+    EXPECT_GE(p.depth, depth - 1e-3) << p.scale;
     EXPECT_NEAR(p.frequency_hz, where, 0.05 * where) << p.scale;
   }
 }
@@ -238,6 +240,30 @@ TEST(GeneralizedNyquist, AnisotropicSensorsTakeTheGeneralRouteAndStaySafe) {
   EXPECT_GE(r.robust_gain.lower, r.exact_gain.lower);
   EXPECT_LE(r.robust_gain.upper, r.exact_gain.upper);
   EXPECT_EQ(r.sampled_unstable, 0);
+}
+
+TEST(GeneralizedNyquist, MarginsAreConvergedInTheAngleGrid) {
+  // Certificates and circle distances are refined between the grid angles, so the margins do
+  // not depend on the grid: 360 and 5 760 angles agree to the margins' 1e-6 relative tolerance
+  // (the bisections stop at 1e-7; a grid-only certificate moved by 2e-4 between the two).
+  GeneralizedNyquistOptions coarse = quick_options();
+  coarse.angles = 360;
+  coarse.structured = true;
+  coarse.compare_with_eigenvalues = false;
+  GeneralizedNyquistOptions fine = coarse;
+  fine.angles = 5760;
+  const double speed = models::rpm_to_rad_s(50000.0);
+  const GeneralizedNyquistResult a =
+      analyze_generalized_nyquist(testing::lantto_compressor(), speed, coarse);
+  const GeneralizedNyquistResult b =
+      analyze_generalized_nyquist(testing::lantto_compressor(), speed, fine);
+  EXPECT_NEAR(a.robust_gain.lower, b.robust_gain.lower, 1e-6 * b.robust_gain.lower);
+  EXPECT_NEAR(a.robust_gain.upper, b.robust_gain.upper, 1e-6 * b.robust_gain.upper);
+  EXPECT_NEAR(a.robust_phase_deg, b.robust_phase_deg, 1e-6 * b.robust_phase_deg);
+  ASSERT_EQ(a.performance.size(), b.performance.size());
+  for (std::size_t k = 0; k < a.performance.size(); ++k) {
+    EXPECT_NEAR(a.performance[k].depth, b.performance[k].depth, 1e-6);
+  }
 }
 
 TEST(GeneralizedNyquist, BadScalingsAreRejected) {
