@@ -60,10 +60,6 @@ void run_w1(benchmark::State& state, bool exploit_isotropy) {
 void BM_W1FixedAngleRegions(benchmark::State& state) { run_w1(state, true); }
 BENCHMARK(BM_W1FixedAngleRegions)->Unit(benchmark::kMillisecond);
 
-// The same in the direct way: one 4×4 Hermitian eigenproblem per direction and frequency.
-void BM_W1FixedAngleRegions4x4Eigen(benchmark::State& state) { run_w1(state, false); }
-BENCHMARK(BM_W1FixedAngleRegions4x4Eigen)->Unit(benchmark::kMillisecond);
-
 // The certified diagram the CLI computes with --structured, without the comparisons against
 // closed-loop eigenvalues (exact k·I limits, sampled K_B) and without drawing polygons.
 void BM_CertifiedDiagram(benchmark::State& state) {
@@ -77,6 +73,12 @@ void BM_CertifiedDiagram(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CertifiedDiagram)->Unit(benchmark::kMillisecond);
+
+// The same in the direct way: one 4×4 Hermitian eigenproblem per direction and frequency.
+// Registered last: run before the certified diagram it left that one 30 % slower (heap state
+// after ~10⁶ small allocations), which is not the diagram's cost.
+void BM_W1FixedAngleRegions4x4Eigen(benchmark::State& state) { run_w1(state, false); }
+BENCHMARK(BM_W1FixedAngleRegions4x4Eigen)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -211,10 +211,24 @@ class SupportTable {
   bool structured(std::size_t f) const { return structured_[f]; }
 
   double h(std::size_t f, int j) const {
-    double& v = rows_[f][static_cast<std::size_t>(j)];
-    if (std::isnan(v)) {
-      v = halves_[f]->support(cos_[static_cast<std::size_t>(j)], sin_[static_cast<std::size_t>(j)],
-                              structured_[f], log_scalings_);
+    Row& row = rows_[f];
+    if (!row.full.empty()) {
+      double& v = row.full[static_cast<std::size_t>(j)];
+      if (std::isnan(v)) v = compute(f, j);
+      return v;
+    }
+    for (int k = 0; k < row.count; ++k) {
+      if (row.few[static_cast<std::size_t>(k)].first == j) {
+        return row.few[static_cast<std::size_t>(k)].second;
+      }
+    }
+    const double v = compute(f, j);
+    if (row.count < Row::kFew) {
+      row.few[static_cast<std::size_t>(row.count++)] = {j, v};
+    } else {
+      row.full.assign(static_cast<std::size_t>(angles_), std::numeric_limits<double>::quiet_NaN());
+      for (const auto& [angle, value] : row.few) row.full[static_cast<std::size_t>(angle)] = value;
+      row.full[static_cast<std::size_t>(j)] = v;
     }
     return v;
   }
@@ -228,30 +242,47 @@ class SupportTable {
 
   int angles() const { return angles_; }
 
-  const std::vector<double>& row(std::size_t f) const {
-    for (int j = 0; j < angles_; ++j) h(f, j);
-    return rows_[f];
+  std::vector<double> row(std::size_t f) const {
+    std::vector<double> out(static_cast<std::size_t>(angles_));
+    for (int j = 0; j < angles_; ++j) out[static_cast<std::size_t>(j)] = h(f, j);
+    return out;
   }
 
   void add_row(double w, std::vector<double> row) {
     omega.push_back(w);
-    rows_.push_back(std::move(row));
+    rows_.emplace_back();
+    rows_.back().full = std::move(row);
     halves_.emplace_back();
     structured_.push_back(false);
   }
 
   void add_halves(double w, ScaledHalves halves, bool structured) {
     omega.push_back(w);
-    rows_.emplace_back(static_cast<std::size_t>(angles_), std::numeric_limits<double>::quiet_NaN());
+    rows_.emplace_back();
     halves_.emplace_back(std::move(halves));
     structured_.push_back(structured);
   }
 
  private:
+  // The values of one frequency: the first few angles asked for in a small inline list (most
+  // frequencies never need more: one separating direction, a short climb), then a full row.
+  // Filling a full row for every frequency cost more in fresh memory than in arithmetic.
+  struct Row {
+    static constexpr int kFew = 8;
+    std::array<std::pair<int, double>, kFew> few{};
+    int count = 0;
+    std::vector<double> full;
+  };
+
+  double compute(std::size_t f, int j) const {
+    return halves_[f]->support(cos_[static_cast<std::size_t>(j)], sin_[static_cast<std::size_t>(j)],
+                               structured_[f], log_scalings_);
+  }
+
   int angles_;
   std::vector<double> log_scalings_;
   std::vector<double> cos_, sin_;
-  mutable std::vector<std::vector<double>> rows_;
+  mutable std::vector<Row> rows_;
   std::vector<std::optional<ScaledHalves>> halves_;
   std::vector<bool> structured_;
 };
@@ -533,7 +564,10 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
   r.machine = machine.name;
   r.speed_rpm = models::rad_s_to_rpm(speed_rad_s);
   r.structured = options.structured;
-  r.nominal_stable = lti::is_stable(models::closed_loop_state_space(machine, speed_rad_s));
+  const std::vector<cd> closed_poles =
+      lti::poles(models::closed_loop_state_space(machine, speed_rad_s));
+  r.nominal_stable = std::all_of(closed_poles.begin(), closed_poles.end(),
+                                 [](cd p) { return p.real() < 0.0; });  // as lti::is_stable
 
   for (double d : options.scalings) {
     if (!(std::isfinite(d) && d > 0.0)) {
@@ -547,7 +581,7 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
   }
   MachineFrequencyOptions fo = options.frequency;
   fo.break_point = models::LoopBreakPoint::kBearingInput;
-  const std::vector<double> omega = machine_frequency_grid(machine, speed_rad_s, fo);
+  const std::vector<double> omega = machine_frequency_grid(machine, speed_rad_s, fo, &closed_poles);
   const SupportTable table = build_table(machine, speed_rad_s, omega, options);
   for (double w : table.omega) r.frequency_hz.push_back(w / kTwoPi);
   const int a = options.angles;
@@ -702,7 +736,7 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
     std::vector<double> region_omega;
     for (double hz : options.region_frequencies_hz) region_omega.push_back(kTwoPi * hz);
     GeneralizedNyquistOptions drawing = options;
-    drawing.angles = std::min(options.angles, 360);  // 1° faces: finer than any plot
+    drawing.angles = 360;  // 1° faces: finer than any plot
     const SupportTable regions = build_table(machine, speed_rad_s, region_omega, drawing);
     for (std::size_t f = 0; f < regions.omega.size(); ++f) {
       const double hz = regions.omega[f] / kTwoPi;

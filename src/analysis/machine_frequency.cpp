@@ -109,11 +109,15 @@ nlohmann::json crossings_json(const std::vector<LocusCrossing>& crossings, const
 }  // namespace
 
 std::vector<double> machine_frequency_grid(const models::AmbMachine& machine, double speed_rad_s,
-                                           const MachineFrequencyOptions& options) {
+                                           const MachineFrequencyOptions& options,
+                                           const std::vector<cd>* closed_loop_poles) {
   check(options);
   std::vector<cd> poles =
       lti::poles(models::open_loop_state_space(machine, speed_rad_s, options.break_point));
-  const std::vector<cd> closed = lti::poles(models::closed_loop_state_space(machine, speed_rad_s));
+  const std::vector<cd> closed =
+      closed_loop_poles != nullptr
+          ? *closed_loop_poles
+          : lti::poles(models::closed_loop_state_space(machine, speed_rad_s));
   poles.insert(poles.end(), closed.begin(), closed.end());
   lti::PoleAwareGridOptions grid;
   grid.base_points = options.base_points;

@@ -244,10 +244,11 @@ TEST(GeneralizedNyquist, AnisotropicSensorsTakeTheGeneralRouteAndStaySafe) {
 
 TEST(GeneralizedNyquist, MarginsAreConvergedInTheAngleGrid) {
   // Certificates and circle distances are refined between the grid angles, so the margins do
-  // not depend on the grid: 360 and 5 760 angles agree to the margins' 1e-6 relative tolerance
-  // (the bisections stop at 1e-7; a grid-only certificate moved by 2e-4 between the two).
+  // not depend on the grid: the default 180 and 5 760 angles agree to the margins' 1e-6
+  // relative tolerance (the bisections stop at 1e-7; a grid-only certificate moved by 2e-4
+  // between 360 and 5 760).
   GeneralizedNyquistOptions coarse = quick_options();
-  coarse.angles = 360;
+  coarse.angles = GeneralizedNyquistOptions{}.angles;
   coarse.structured = true;
   coarse.compare_with_eigenvalues = false;
   GeneralizedNyquistOptions fine = coarse;

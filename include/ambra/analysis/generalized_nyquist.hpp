@@ -15,8 +15,11 @@ namespace ambra::analysis {
 /// DIAGRAM", derivations in docs/generalized-nyquist.md).
 struct GeneralizedNyquistOptions {
   MachineFrequencyOptions frequency;  ///< grid; the break point is always the bearing input
-  int angles = 360;                   ///< support-function angles over [0, 2π) (1° steps)
-  bool structured = false;            ///< D-scaled regions in the machine's structured band
+  /// Grid of support-function angles over [0, 2π) for the certificates and circle distances
+  /// (2° steps); both are refined between the grid angles, so the margins do not depend on it
+  /// (docs/generalized-nyquist.md). The drawn regions always use 360 (1°).
+  int angles = 180;
+  bool structured = false;  ///< D-scaled regions in the machine's structured band
   /// d of D = diag(1, d, 1, d): the support of the structured region is the minimum over these
   /// values per angle. Empty (default): over the whole range [scaling_min, scaling_max] — exactly
   /// (golden section on a quasiconvex function, docs/generalized-nyquist.md) for isotropic

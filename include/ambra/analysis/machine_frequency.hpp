@@ -21,8 +21,12 @@ struct MachineFrequencyOptions {
   models::LoopBreakPoint break_point = models::LoopBreakPoint::kBearingInput;
 };
 
-std::vector<double> machine_frequency_grid(const models::AmbMachine& machine, double speed_rad_s,
-                                           const MachineFrequencyOptions& options);
+/// The pole-aware grid (lti::pole_aware_grid) from the poles of the open loop at the break point
+/// and of the closed loop, over [min_frequency_hz, max_frequency_hz]. closed_loop_poles, when
+/// given, are used instead of computing them again (a caller that needs them anyway).
+std::vector<double> machine_frequency_grid(
+    const models::AmbMachine& machine, double speed_rad_s, const MachineFrequencyOptions& options,
+    const std::vector<std::complex<double>>* closed_loop_poles = nullptr);
 
 /// L0(jω_k) by the block path on a grid (empty matrix where ω_k is a pole).
 std::vector<Eigen::MatrixXcd> evaluate_open_loop(const models::MachineLoop& loop,
