@@ -64,9 +64,10 @@ TEST(GeneralizedNyquist, CertifiedIntervalNeverClaimsMoreThanTheTruth) {
 
 TEST(GeneralizedNyquist, WithoutUncertaintyTheRegionsApproachTheExactScalarLimits) {
   // No coupling, exact sensors, real diagonal gains: the only conservatism left is that the
-  // gains of the four channels may differ, so the certified interval is inside [0.450, 2.556]
-  // (exact k·I at standstill) and, the loop being near normal at the crossovers (Henrici 0.3),
-  // not far inside: within 25 % of each end. (The paper: "highly nonconservative".)
+  // gains of the four channels may differ. The certificate must lie inside the exact k·I
+  // interval [0.450, 2.556] at standstill and, as the paper claims ("highly nonconservative"),
+  // reach it: measured within 0.05 % at both ends (docs/generalized-nyquist.md); 0.5 % is
+  // asserted, which a grid-only certificate or a lost refinement would miss at the upper end.
   models::AmbMachine m = testing::lantto_compressor();
   m.uncertainty.cross_coupling = 0.0;
   m.uncertainty.sensor_lower = m.uncertainty.sensor_upper = 1.0;
@@ -74,8 +75,20 @@ TEST(GeneralizedNyquist, WithoutUncertaintyTheRegionsApproachTheExactScalarLimit
   EXPECT_EQ(r.sampled_unstable, 0);
   EXPECT_GE(r.robust_gain.lower, r.exact_gain.lower);
   EXPECT_LE(r.robust_gain.upper, r.exact_gain.upper);
-  EXPECT_LT(r.robust_gain.lower, 1.25 * r.exact_gain.lower);
-  EXPECT_GT(r.robust_gain.upper, 0.75 * r.exact_gain.upper);
+  EXPECT_LT(r.robust_gain.lower, 1.005 * r.exact_gain.lower);
+  EXPECT_GT(r.robust_gain.upper, 0.995 * r.exact_gain.upper);
+}
+
+TEST(GeneralizedNyquist, PaperUncertaintyReproducesTheFiftyPercentDecrease) {
+  // The paper's set for Figure 4: real diagonal gains, sensors ±10 %. The certified decrease is
+  // the exact k·I limit divided by the worst sensor factor, 0.44996/0.9 = 0.49996: "tolerates a
+  // 50 % decrease (measured: exactly 50 %)". Checked to 0.1 %.
+  models::AmbMachine m = testing::lantto_compressor();
+  m.uncertainty.cross_coupling = 0.0;
+  const GeneralizedNyquistResult r = analyze_generalized_nyquist(m, 0.0, quick_options());
+  EXPECT_NEAR(r.robust_gain.lower, r.exact_gain.lower / 0.9, 1e-3 * r.robust_gain.lower);
+  EXPECT_NEAR(r.robust_gain.lower, 0.5, 1e-3);
+  EXPECT_EQ(r.sampled_unstable, 0);
 }
 
 TEST(GeneralizedNyquist, ScaledLoopsPenetrateThePerformanceCircle) {
