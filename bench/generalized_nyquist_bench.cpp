@@ -15,19 +15,15 @@
 
 #include "ambra/analysis/generalized_nyquist.hpp"
 #include "ambra/analysis/region_sweep.hpp"
-#include "ambra/io/amb_machine_file.hpp"
 #include "ambra/models/amb_machine.hpp"
+#include "compressor.hpp"
 
 namespace {
 
 using namespace ambra;
 
-const models::AmbMachine& compressor() {
-  static const models::AmbMachine m =
-      io::read_amb_machine_file(std::string(AMBRA_SOURCE_DIR) + "/examples/lantto-compressor.toml")
-          .machine;
-  return m;
-}
+using bench::compressor;
+using bench::kSpeeds;
 
 // numpy.logspace(0, log10(2000), 2000) in rad/s, as the baselines.
 const std::vector<double>& w1_grid() {
@@ -41,8 +37,6 @@ const std::vector<double>& w1_grid() {
   }();
   return g;
 }
-
-const double kSpeeds[] = {0.0, models::rpm_to_rad_s(50000.0)};
 
 void run_w1(benchmark::State& state, bool exploit_isotropy) {
   analysis::RegionSweepOptions o;

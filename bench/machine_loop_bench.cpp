@@ -7,30 +7,24 @@
 #include <string>
 #include <vector>
 
-#include "ambra/io/amb_machine_file.hpp"
 #include "ambra/lti/frequency_grid.hpp"
 #include "ambra/lti/frequency_response.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/models/amb_loop.hpp"
+#include "compressor.hpp"
 
 namespace {
 
 using namespace ambra;
 
-const models::AmbMachine& compressor() {
-  static const models::AmbMachine m =
-      io::read_amb_machine_file(std::string(AMBRA_SOURCE_DIR) + "/examples/lantto-compressor.toml")
-          .machine;
-  return m;
-}
+using bench::compressor;
+using bench::kSpeeds;
 
 const std::vector<double>& grid() {
   static const std::vector<double> g =
       lti::log_grid(2 * 3.14159265 * 1.0, 2 * 3.14159265 * 2000.0, 10000);
   return g;
 }
-
-const double kSpeeds[] = {0.0, models::rpm_to_rad_s(50000.0)};
 
 void BM_OpenLoopBlockPath(benchmark::State& state) {
   for (auto _ : state) {

@@ -12,6 +12,7 @@
 #include "ambra/check.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/models/amb_loop.hpp"
+#include "numerics/golden_section.hpp"
 
 namespace ambra::analysis {
 
@@ -50,34 +51,6 @@ std::vector<models::AmbMachine> sensor_corners(const models::AmbMachine& m) {
     out.push_back(std::move(c));
   }
   return out;
-}
-
-// Golden-section search for the minimum of f on [lo, hi], exact for a quasiconvex f, to a bracket
-// of tol; stops as soon as a value below `enough` is seen. Returns {argument, value} of the
-// smallest value seen (any value seen is a true value of f, so a caller that only needs an upper
-// bound of the minimum is safe whatever f is).
-template <typename F>
-std::pair<double, double> golden_minimum(F f, double lo, double hi, double tol,
-                                         double enough = -std::numeric_limits<double>::infinity()) {
-  constexpr double kInverseGolden = 0.6180339887498949;
-  double x1 = hi - kInverseGolden * (hi - lo), x2 = lo + kInverseGolden * (hi - lo);
-  double f1 = f(x1), f2 = f(x2);
-  while (hi - lo > tol && std::min(f1, f2) >= enough) {
-    if (f1 <= f2) {
-      hi = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = hi - kInverseGolden * (hi - lo);
-      f1 = f(x1);
-    } else {
-      lo = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = lo + kInverseGolden * (hi - lo);
-      f2 = f(x2);
-    }
-  }
-  return f1 <= f2 ? std::pair{x1, f1} : std::pair{x2, f2};
 }
 
 // The D-scaled support of the 2×2 halves M_k (sensor corners × whirl halves) of an isotropic
@@ -173,9 +146,8 @@ class ScaledHalves {
     // To 1e-6 in ln d: at a kink between two branches the value is then within |dφ/dt|·1e-6 of
     // the minimum (|dφ/dt| is at most the size of the region: 1e-6 relative, the tolerance of the
     // margins), at a smooth minimum far closer; and any value is a valid bound.
-    const auto [t, value] =
-        golden_minimum([&](double x) { return at(angle, x); }, t_lo_, t_hi_, 1e-6);
-    return std::min(best, value);
+    const auto at_t = [&](double x) { return at(angle, x); };
+    return std::min(best, numerics::golden_section_minimum(at_t, t_lo_, t_hi_, 1e-6, 200).value);
   }
 
   std::vector<Eigen::Matrix2cd> halves_;
@@ -431,7 +403,8 @@ class Certifier {
       return std::max(table_.support_at(f, theta), table_.support_at(g, theta)) + v.support(theta);
     };
     const double centre = best * step;
-    return golden_minimum(value, centre - step, centre + step, 1e-9, 0.0).second < 0.0;
+    return numerics::golden_section_minimum(value, centre - step, centre + step, 1e-9, 200, 0.0)
+               .value < 0.0;
   }
 
   const SupportTable& table_;
@@ -718,10 +691,10 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
       double dist = grid_value[f].first;
       if (!std::isnan(table.support_at(f, 0.0)) && dist > 0.0) {
         const double centre = grid_value[f].second * step;
-        const auto [theta, value] =
-            golden_minimum([&](double t) { return std::cos(t) + s * table.support_at(f, t); },
-                           centre - step, centre + step, 1e-9);
-        dist = std::max(dist, -value);
+        const auto minus_g = [&](double t) { return std::cos(t) + s * table.support_at(f, t); };
+        dist = std::max(dist, -numerics::golden_section_minimum(minus_g, centre - step,
+                                                                centre + step, 1e-9, 200)
+                                   .value);
       }
       if (dist < closest) {
         closest = dist;

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "numerics/golden_section.hpp"
+
 namespace ambra::geometry {
 
 namespace {
@@ -121,35 +123,6 @@ struct Extremum {
   double angle = 0.0;
 };
 
-// Golden-section minimization of f on [a, b] (the bracket around the best scanned angle);
-// returns the best value seen, which is an attained value of f.
-template <class F>
-Extremum golden_minimum(const F& f, double a, double b, Extremum best) {
-  const double r = (std::sqrt(5.0) - 1.0) / 2.0;
-  double x1 = b - r * (b - a), x2 = a + r * (b - a);
-  double f1 = f(x1), f2 = f(x2);
-  for (int step = 0; step < kGoldenSteps; ++step) {
-    if (f1 < best.value) best = {f1, x1};
-    if (f2 < best.value) best = {f2, x2};
-    if (f1 <= f2) {
-      b = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = b - r * (b - a);
-      f1 = f(x1);
-    } else {
-      a = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = a + r * (b - a);
-      f2 = f(x2);
-    }
-  }
-  if (f1 < best.value) best = {f1, x1};
-  if (f2 < best.value) best = {f2, x2};
-  return best;
-}
-
 // min_θ f(θ) over the circle: a scan of kReportScanAngles angles, then golden-section search
 // in the two steps around the best one.
 template <class F>
@@ -161,7 +134,9 @@ Extremum circle_minimum(const F& f) {
     if (value < best.value) best = {value, theta};
   }
   const double step = kTwoPi / kReportScanAngles;
-  return golden_minimum(f, best.angle - step, best.angle + step, best);
+  const numerics::GoldenMinimum g =
+      numerics::golden_section_minimum(f, best.angle - step, best.angle + step, 0.0, kGoldenSteps);
+  return g.value < best.value ? Extremum{g.value, g.argument} : best;
 }
 
 // The zero of f in [lo, hi] where f(lo) and f(hi) have opposite signs (f(lo) < 0 iff
