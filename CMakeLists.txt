@@ -20,6 +20,10 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 # Boost.Math for adaptive quadrature (header-only, used inside src/ only).
 find_package(Boost 1.74 REQUIRED)
+# DSDP 5.8 (libdsdp-dev) solves the LMIs of the structured singular value; Debian ships no CMake
+# config for it, so header and library are located directly.
+find_path(DSDP_INCLUDE_DIR dsdp5.h PATH_SUFFIXES dsdp REQUIRED)
+find_library(DSDP_LIBRARY dsdp REQUIRED)
 
 # Warnings as errors on our own targets only; third-party headers are included as SYSTEM.
 add_library(ambra_warnings INTERFACE)

@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev     # JSON output
   libcli11-dev           # command line
   libboost-dev           # Boost.Math quadrature (Bode and Poisson integrals)
+  libdsdp-dev            # semidefinite programs (LMIs of the structured singular value)
   libgtest-dev           # tests (GoogleTest)
   libbenchmark-dev       # benchmarks (Google Benchmark)
 )

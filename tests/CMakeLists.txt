@@ -5,7 +5,8 @@ include(GoogleTest)
 file(GLOB_RECURSE AMBRA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER AMBRA_TEST_SOURCES EXCLUDE REGEX "/install/")
 add_executable(ambra_tests ${AMBRA_TEST_SOURCES})
-target_include_directories(ambra_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# src/ too: internal modules (numerics/, lti/balancing) are tested where they live.
+target_include_directories(ambra_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ambra_tests PRIVATE ambra::ambra GTest::gtest GTest::gtest_main Boost::headers
                                           ambra_warnings)
 target_compile_definitions(

@@ -1,0 +1,530 @@
+#include "ambra/analysis/structured_singular_value.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include "numerics/semidefinite_program.hpp"
+
+namespace ambra::analysis {
+
+using cd = std::complex<double>;
+
+namespace {
+
+constexpr cd kJ{0.0, 1.0};
+
+struct PlacedBlock {
+  UncertaintyBlock block;
+  Eigen::Index offset = 0;
+  bool is_real() const { return block.kind == UncertaintyBlock::Kind::kRepeatedReal; }
+  bool is_full() const { return block.kind == UncertaintyBlock::Kind::kFullComplex; }
+};
+
+std::vector<PlacedBlock> place_blocks(const BlockStructure& structure, Eigen::Index n) {
+  if (structure.empty()) {
+    throw std::invalid_argument("structured singular value: the block structure is empty");
+  }
+  std::vector<PlacedBlock> placed;
+  Eigen::Index offset = 0;
+  for (const UncertaintyBlock& b : structure) {
+    if (b.size < 1) {
+      throw std::invalid_argument(
+          "structured singular value: every uncertainty block needs a size of at least 1");
+    }
+    placed.push_back({b, offset});
+    offset += b.size;
+  }
+  if (offset != n) {
+    throw std::invalid_argument("structured singular value: the block sizes add up to " +
+                                std::to_string(offset) + " but M is " + std::to_string(n) + "×" +
+                                std::to_string(n));
+  }
+  return placed;
+}
+
+// Hermitian r×r basis placed at (offset, offset): E_ii, E_ij + E_ji, i(E_ij − E_ji).
+void append_hermitian_basis(std::vector<Eigen::MatrixXcd>& basis, Eigen::Index n,
+                            Eigen::Index offset, Eigen::Index r) {
+  for (Eigen::Index i = 0; i < r; ++i) {
+    for (Eigen::Index j = i; j < r; ++j) {
+      Eigen::MatrixXcd e = Eigen::MatrixXcd::Zero(n, n);
+      e(offset + i, offset + j) = 1.0;
+      e(offset + j, offset + i) = 1.0;
+      basis.push_back(e);
+      if (j == i) continue;
+      e.setZero();
+      e(offset + i, offset + j) = kJ;
+      e(offset + j, offset + i) = -kJ;
+      basis.push_back(e);
+    }
+  }
+}
+
+// D commutes with every Δ of the structure: a full Hermitian block for a repeated scalar, d·I
+// for a full block. G is Hermitian on the real blocks and zero elsewhere.
+std::vector<Eigen::MatrixXcd> d_scaling_basis(const std::vector<PlacedBlock>& blocks,
+                                              Eigen::Index n) {
+  std::vector<Eigen::MatrixXcd> basis;
+  for (const PlacedBlock& b : blocks) {
+    if (b.is_full()) {
+      Eigen::MatrixXcd e = Eigen::MatrixXcd::Zero(n, n);
+      e.block(b.offset, b.offset, b.block.size, b.block.size).setIdentity();
+      basis.push_back(e);
+    } else {
+      append_hermitian_basis(basis, n, b.offset, b.block.size);
+    }
+  }
+  return basis;
+}
+
+std::vector<Eigen::MatrixXcd> g_scaling_basis(const std::vector<PlacedBlock>& blocks,
+                                              Eigen::Index n) {
+  std::vector<Eigen::MatrixXcd> basis;
+  for (const PlacedBlock& b : blocks) {
+    if (b.is_real()) append_hermitian_basis(basis, n, b.offset, b.block.size);
+  }
+  return basis;
+}
+
+// H ⪰ 0 ⇔ [[Re H, −Im H], [Im H, Re H]] ⪰ 0: the real symmetric form DSDP takes.
+Eigen::MatrixXd real_embedding(const Eigen::MatrixXcd& h) {
+  const Eigen::Index n = h.rows();
+  Eigen::MatrixXd out(2 * n, 2 * n);
+  out << h.real(), -h.imag(), h.imag(), h.real();
+  return out;
+}
+
+Eigen::MatrixXcd hermitian_part(const Eigen::MatrixXcd& h) { return 0.5 * (h + h.adjoint()); }
+
+}  // namespace
+
+BlockStructure complexified(const BlockStructure& structure) {
+  BlockStructure out = structure;
+  for (UncertaintyBlock& b : out) {
+    if (b.kind == UncertaintyBlock::Kind::kRepeatedReal) {
+      b.kind = UncertaintyBlock::Kind::kRepeatedComplex;
+    }
+  }
+  return out;
+}
+
+bool has_real_blocks(const BlockStructure& structure) {
+  return std::any_of(structure.begin(), structure.end(), [](const UncertaintyBlock& b) {
+    return b.kind == UncertaintyBlock::Kind::kRepeatedReal;
+  });
+}
+
+double certified_mu_upper_bound(const Eigen::MatrixXcd& m, const Eigen::MatrixXcd& d,
+                                const Eigen::MatrixXcd& g) {
+  if (d.rows() != m.rows() || d.cols() != m.cols()) return std::numeric_limits<double>::infinity();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(hermitian_part(d));
+  if (es.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
+  const Eigen::VectorXd lambda = es.eigenvalues();
+  // A D this close to singular gives no usable certificate (the bound would be rounding noise).
+  if (!(lambda(0) > 1e-12 * std::max(1.0, lambda(lambda.size() - 1)))) {
+    return std::numeric_limits<double>::infinity();
+  }
+  const Eigen::MatrixXcd d_inv_sqrt = es.eigenvectors() *
+                                      lambda.cwiseSqrt().cwiseInverse().asDiagonal() *
+                                      es.eigenvectors().adjoint();
+  Eigen::MatrixXcd h = m.adjoint() * d * m;
+  if (g.size() != 0) h += kJ * (g * m - m.adjoint() * g);
+  const Eigen::MatrixXcd x = hermitian_part(d_inv_sqrt * h * d_inv_sqrt);
+  const double top = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(x, Eigen::EigenvaluesOnly)
+                         .eigenvalues()
+                         .maxCoeff();
+  return top > 0.0 ? std::sqrt(top) : 0.0;
+}
+
+namespace {
+
+struct LmiCertificate {
+  bool feasible = false;
+  Eigen::MatrixXcd d;
+  Eigen::MatrixXcd g;
+};
+
+// maximize t  s.t.  β²D − MᴴDM − j(GM − MᴴG) − tI ⪰ 0,  I ⪯ D ⪯ κI,  −κI ⪯ G ⪯ κI.
+// Homogeneous in (D, G, t), so D ⪰ I only fixes the scale; t > 0 means the LMI holds strictly.
+LmiCertificate solve_scaling_lmi(const Eigen::MatrixXcd& m, double beta,
+                                 const std::vector<Eigen::MatrixXcd>& d_basis,
+                                 const std::vector<Eigen::MatrixXcd>& g_basis, double kappa) {
+  const Eigen::Index n = m.rows();
+  const std::size_t nd = d_basis.size(), ng = g_basis.size();
+  const std::size_t nv = nd + ng + 1;
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(2 * n, 2 * n);
+  // DSDP's form C − Σ y_i A_i ⪰ 0: A_i is minus the coefficient of y_i.
+  numerics::SdpBlock lmi{zero, std::vector<Eigen::MatrixXd>(nv, zero)};
+  numerics::SdpBlock d_lower{-identity, std::vector<Eigen::MatrixXd>(nv)};
+  numerics::SdpBlock d_upper{kappa * identity, std::vector<Eigen::MatrixXd>(nv)};
+  for (std::size_t i = 0; i < nd; ++i) {
+    const Eigen::MatrixXcd& e = d_basis[i];
+    lmi.a[i] = -real_embedding(hermitian_part(beta * beta * e - m.adjoint() * e * m));
+    d_lower.a[i] = -real_embedding(e);
+    d_upper.a[i] = real_embedding(e);
+  }
+  std::vector<numerics::SdpBlock> blocks;
+  numerics::SdpBlock g_upper{kappa * identity, std::vector<Eigen::MatrixXd>(nv)};
+  numerics::SdpBlock g_lower{kappa * identity, std::vector<Eigen::MatrixXd>(nv)};
+  for (std::size_t j = 0; j < ng; ++j) {
+    const Eigen::MatrixXcd& f = g_basis[j];
+    lmi.a[nd + j] = real_embedding(hermitian_part(kJ * (f * m - m.adjoint() * f)));
+    g_upper.a[nd + j] = real_embedding(f);
+    g_lower.a[nd + j] = -real_embedding(f);
+  }
+  lmi.a[nv - 1] = identity;
+  blocks.push_back(std::move(lmi));
+  blocks.push_back(std::move(d_lower));
+  blocks.push_back(std::move(d_upper));
+  if (ng > 0) {
+    blocks.push_back(std::move(g_upper));
+    blocks.push_back(std::move(g_lower));
+  }
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nv));
+  b(b.size() - 1) = 1.0;
+  const numerics::SdpResult r = numerics::solve_semidefinite_program(b, blocks);
+  LmiCertificate out;
+  out.d = Eigen::MatrixXcd::Zero(n, n);
+  out.g = Eigen::MatrixXcd::Zero(n, n);
+  for (std::size_t i = 0; i < nd; ++i) out.d += r.y(static_cast<Eigen::Index>(i)) * d_basis[i];
+  for (std::size_t j = 0; j < ng; ++j) {
+    out.g += r.y(static_cast<Eigen::Index>(nd + j)) * g_basis[j];
+  }
+  // Whatever DSDP's status, the caller re-checks (D, G) exactly; t > 0 only says it is worth it.
+  out.feasible = r.y(r.y.size() - 1) > 0.0 && std::isfinite(r.y(r.y.size() - 1));
+  return out;
+}
+
+// ---- lower bounds -----------------------------------------------------------------------------
+
+double spectral_norm(const Eigen::MatrixXcd& a) {
+  if (a.size() == 0) return 0.0;
+  return Eigen::JacobiSVD<Eigen::MatrixXcd>(a).singularValues()(0);
+}
+
+double smallest_singular_value(const Eigen::MatrixXcd& a) {
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXcd>(a).singularValues();
+  return s(s.size() - 1);
+}
+
+// The dominant eigenvalue of A with its right and left eigenvectors (Ax = λx, yᴴA = λyᴴ).
+struct EigenTriple {
+  cd lambda;
+  Eigen::VectorXcd right;
+  Eigen::VectorXcd left;
+};
+
+EigenTriple dominant_eigen(const Eigen::MatrixXcd& a) {
+  const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> right(a);
+  Eigen::Index k = 0;
+  right.eigenvalues().cwiseAbs().maxCoeff(&k);
+  const cd lambda = right.eigenvalues()(k);
+  const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> left(a.adjoint());
+  Eigen::Index kl = 0;
+  (left.eigenvalues().array() - std::conj(lambda)).abs().minCoeff(&kl);
+  return {lambda, right.eigenvectors().col(k), left.eigenvectors().col(kl)};
+}
+
+// Δ's block k maximizing Re(c·aₖᴴ Δₖ xₖ) over the unit ball of its kind: the step of the
+// alignment (power) iteration, which moves Δ to where the first-order gain of |λ(MΔ)| is largest.
+void align_block(const PlacedBlock& b, cd c, const Eigen::VectorXcd& a, const Eigen::VectorXcd& x,
+                 Eigen::MatrixXcd& delta) {
+  const Eigen::Index o = b.offset, r = b.block.size;
+  const Eigen::VectorXcd ak = a.segment(o, r), xk = x.segment(o, r);
+  auto blk = delta.block(o, o, r, r);
+  if (b.is_full()) {
+    const double na = ak.norm(), nx = xk.norm();
+    if (na == 0.0 || nx == 0.0) return;
+    blk = std::exp(-kJ * std::arg(c)) * ak * xk.adjoint() / (na * nx);
+    return;
+  }
+  const cd inner = c * ak.dot(xk);  // c·aₖᴴxₖ
+  if (std::abs(inner) == 0.0) return;
+  if (b.is_real()) {
+    blk = (inner.real() >= 0.0 ? 1.0 : -1.0) * Eigen::MatrixXcd::Identity(r, r);
+  } else {
+    blk = std::exp(-kJ * std::arg(inner)) * Eigen::MatrixXcd::Identity(r, r);
+  }
+}
+
+// Alignment iteration from Δ (every block on the unit sphere of its kind); returns the best Δ
+// and |λ| seen. Real blocks are kept at ±1 here; the mixed lower bound starts from this Δ.
+double align(const Eigen::MatrixXcd& m, const std::vector<PlacedBlock>& blocks,
+             Eigen::MatrixXcd& delta, int iterations) {
+  Eigen::MatrixXcd best = delta;
+  double best_value = 0.0;
+  int stalled = 0;
+  for (int it = 0; it < iterations && stalled < 8; ++it) {
+    const EigenTriple e = dominant_eigen(m * delta);
+    const double value = std::abs(e.lambda);
+    if (value > best_value * (1.0 + 1e-12)) {
+      best_value = value;
+      best = delta;
+      stalled = 0;
+    } else {
+      ++stalled;
+    }
+    const cd yx = e.left.dot(e.right);
+    if (value == 0.0 || std::abs(yx) == 0.0) break;
+    const cd c = std::conj(e.lambda) / yx;
+    const Eigen::VectorXcd a = m.adjoint() * e.left;
+    Eigen::MatrixXcd next = delta;
+    for (const PlacedBlock& b : blocks) align_block(b, c, a, e.right, next);
+    if ((next - delta).norm() < 1e-13) break;
+    delta = next;
+  }
+  delta = best;
+  return best_value;
+}
+
+Eigen::MatrixXcd random_unit_delta(const std::vector<PlacedBlock>& blocks, Eigen::Index n,
+                                   std::mt19937& gen) {
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> phase(0.0, 2.0 * std::numbers::pi);
+  Eigen::MatrixXcd delta = Eigen::MatrixXcd::Zero(n, n);
+  for (const PlacedBlock& b : blocks) {
+    const Eigen::Index o = b.offset, r = b.block.size;
+    if (b.is_real()) {
+      delta.block(o, o, r, r).setIdentity();
+      if (normal(gen) < 0.0) delta.block(o, o, r, r) *= -1.0;
+    } else if (b.is_full()) {
+      Eigen::VectorXcd u(r), v(r);
+      for (Eigen::Index i = 0; i < r; ++i) {
+        u(i) = cd(normal(gen), normal(gen));
+        v(i) = cd(normal(gen), normal(gen));
+      }
+      delta.block(o, o, r, r) = u * v.adjoint() / (u.norm() * v.norm());
+    } else {
+      delta.block(o, o, r, r) = std::exp(kJ * phase(gen)) * Eigen::MatrixXcd::Identity(r, r);
+    }
+  }
+  return delta;
+}
+
+// One free coordinate of Δ for the mixed lower bound: a real block's value s ∈ [−1, 1] or a
+// complex block's phase s ∈ [0, 2π) (multiplying the aligned block).
+struct FreeCoordinate {
+  std::size_t block = 0;
+  bool phase = false;
+  double lo = -1.0, hi = 1.0;
+};
+
+Eigen::MatrixXcd with_coordinate(const Eigen::MatrixXcd& base, const PlacedBlock& b,
+                                 const FreeCoordinate& f, double s) {
+  Eigen::MatrixXcd delta = base;
+  auto blk = delta.block(b.offset, b.offset, b.block.size, b.block.size);
+  if (f.phase) {
+    blk = std::exp(kJ * s) * base.block(b.offset, b.offset, b.block.size, b.block.size);
+  } else {
+    blk = s * Eigen::MatrixXcd::Identity(b.block.size, b.block.size);
+  }
+  return delta;
+}
+
+Eigen::VectorXcd eigenvalues_of(const Eigen::MatrixXcd& a) {
+  return Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(a, false).eigenvalues();
+}
+
+// Eigenvalue of A nearest to z.
+cd nearest_eigenvalue(const Eigen::MatrixXcd& a, cd z) {
+  const Eigen::VectorXcd ev = eigenvalues_of(a);
+  Eigen::Index k = 0;
+  (ev.array() - z).abs().minCoeff(&k);
+  return ev(k);
+}
+
+// With every block of Δ(s) in its unit ball, a real eigenvalue λ of MΔ(s) gives the
+// destabilizing Δ(s)/λ (real blocks stay real, σ̄ = 1/|λ|), so μ ≥ |λ|. Along the sweep of one
+// free coordinate the eigenvalues are followed by nearest matching between grid points; where
+// the imaginary part of one changes sign it is bisected to a real eigenvalue.
+void sweep_for_real_eigenvalues(const Eigen::MatrixXcd& m, const std::vector<PlacedBlock>& blocks,
+                                const Eigen::MatrixXcd& base, const FreeCoordinate& f, int points,
+                                MuBounds& best) {
+  const PlacedBlock& b = blocks[f.block];
+  auto at = [&](double s) { return Eigen::MatrixXcd(m * with_coordinate(base, b, f, s)); };
+  double s_prev = f.lo;
+  Eigen::VectorXcd prev = eigenvalues_of(at(s_prev));
+  for (int k = 1; k <= points; ++k) {
+    const double s = f.lo + (f.hi - f.lo) * k / points;
+    const Eigen::VectorXcd raw = eigenvalues_of(at(s));
+    // Match each previous eigenvalue to its nearest unused current one.
+    Eigen::VectorXcd cur(prev.size());
+    std::vector<bool> used(static_cast<std::size_t>(raw.size()), false);
+    for (Eigen::Index i = 0; i < prev.size(); ++i) {
+      Eigen::Index pick = -1;
+      double dist = std::numeric_limits<double>::infinity();
+      for (Eigen::Index j = 0; j < raw.size(); ++j) {
+        if (used[static_cast<std::size_t>(j)]) continue;
+        const double dj = std::abs(raw(j) - prev(i));
+        if (dj < dist) {
+          dist = dj;
+          pick = j;
+        }
+      }
+      used[static_cast<std::size_t>(pick)] = true;
+      cur(i) = raw(pick);
+    }
+    for (Eigen::Index i = 0; i < prev.size(); ++i) {
+      const cd p = prev(i), q = cur(i);
+      if ((p.imag() > 0.0) == (q.imag() > 0.0) && p.imag() != 0.0) continue;
+      if (std::max(std::abs(p.real()), std::abs(q.real())) <= best.lower) continue;
+      double lo = s_prev, hi = s;
+      cd z_lo = p;
+      cd z = q;
+      for (int it = 0; it < 60 && hi - lo > 1e-15 * std::max(1.0, std::abs(hi)); ++it) {
+        const double mid = 0.5 * (lo + hi);
+        z = nearest_eigenvalue(at(mid), 0.5 * (z_lo + z));
+        if ((z.imag() > 0.0) == (z_lo.imag() > 0.0)) {
+          lo = mid;
+          z_lo = z;
+        } else {
+          hi = mid;
+        }
+      }
+      const double s_root = 0.5 * (lo + hi);
+      const cd root = nearest_eigenvalue(at(s_root), z);
+      if (root.real() == 0.0) continue;
+      // A true sign change of a continuous branch ends on a real eigenvalue; a jump between
+      // branches (|Im| stays large) does not.
+      if (std::abs(root.imag()) > 1e-8 * std::abs(root)) continue;
+      const double value = std::abs(root.real());
+      if (value <= best.lower) continue;
+      const Eigen::MatrixXcd delta = with_coordinate(base, b, f, s_root) / root.real();
+      const Eigen::Index n = m.rows();
+      best.lower = value;
+      best.perturbation = delta;
+      best.singularity = smallest_singular_value(Eigen::MatrixXcd::Identity(n, n) - m * delta);
+    }
+    prev = cur;
+    s_prev = s;
+  }
+}
+
+void complex_lower_bound(const Eigen::MatrixXcd& m, const std::vector<PlacedBlock>& blocks,
+                         const MuOptions& options, MuBounds& out) {
+  const Eigen::Index n = m.rows();
+  std::mt19937 gen(20260613);
+  for (int start = 0; start <= options.lower_starts; ++start) {
+    Eigen::MatrixXcd delta = start == 0 ? Eigen::MatrixXcd(Eigen::MatrixXcd::Identity(n, n))
+                                        : random_unit_delta(blocks, n, gen);
+    if (start == 0) {
+      // Full blocks start from the identity's scaled form, σ̄ = 1.
+      for (const PlacedBlock& b : blocks) {
+        if (b.is_full()) delta.block(b.offset, b.offset, b.block.size, b.block.size).setIdentity();
+      }
+    }
+    const double value = align(m, blocks, delta, options.lower_iterations);
+    if (value <= out.lower) continue;
+    const cd lambda = dominant_eigen(m * delta).lambda;
+    const Eigen::MatrixXcd destabilizing = delta / lambda;  // every block is complex here
+    out.lower = std::abs(lambda);
+    out.perturbation = destabilizing;
+    out.singularity = smallest_singular_value(Eigen::MatrixXcd::Identity(n, n) - m * destabilizing);
+  }
+}
+
+void mixed_lower_bound(const Eigen::MatrixXcd& m, const std::vector<PlacedBlock>& blocks,
+                       const MuOptions& options, MuBounds& out) {
+  const Eigen::Index n = m.rows();
+  std::vector<std::size_t> real_blocks;
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    if (blocks[k].is_real()) real_blocks.push_back(k);
+  }
+  // Starting directions: the alignment iteration's Δ (real blocks at the sign it prefers) from
+  // several starts, then every sign pattern of the other real blocks up to an overall sign
+  // (−Δ only negates the eigenvalues) while one coordinate is swept.
+  std::mt19937 gen(20260613);
+  std::vector<Eigen::MatrixXcd> bases;
+  for (int start = 0; start <= options.lower_starts; ++start) {
+    Eigen::MatrixXcd delta = random_unit_delta(blocks, n, gen);
+    align(m, blocks, delta, options.lower_iterations);
+    bases.push_back(delta);
+  }
+  const std::size_t p = real_blocks.size();
+  if (p <= 10) {
+    const Eigen::MatrixXcd aligned = bases.front();
+    for (unsigned pattern = 0; pattern < (1u << (p > 0 ? p - 1 : 0)); ++pattern) {
+      Eigen::MatrixXcd delta = aligned;
+      for (std::size_t i = 0; i < p; ++i) {
+        const PlacedBlock& b = blocks[real_blocks[i]];
+        const double sign = (i > 0 && ((pattern >> (i - 1)) & 1u)) ? -1.0 : 1.0;
+        delta.block(b.offset, b.offset, b.block.size, b.block.size) =
+            sign * Eigen::MatrixXcd::Identity(b.block.size, b.block.size);
+      }
+      bases.push_back(delta);
+    }
+  }
+  for (const Eigen::MatrixXcd& base : bases) {
+    for (std::size_t k = 0; k < blocks.size(); ++k) {
+      FreeCoordinate f;
+      f.block = k;
+      if (!blocks[k].is_real()) {
+        f.phase = true;
+        f.lo = 0.0;
+        f.hi = 2.0 * std::numbers::pi;
+      }
+      sweep_for_real_eigenvalues(m, blocks, base, f, options.sweep_points, out);
+    }
+  }
+}
+
+}  // namespace
+
+MuBounds structured_singular_value(const Eigen::MatrixXcd& m, const BlockStructure& structure,
+                                   const MuOptions& options) {
+  if (m.rows() != m.cols()) {
+    throw std::invalid_argument("structured singular value: M must be square, it is " +
+                                std::to_string(m.rows()) + "×" + std::to_string(m.cols()));
+  }
+  if (!m.allFinite()) {
+    throw std::invalid_argument("structured singular value: M has a non-finite entry");
+  }
+  const Eigen::Index n = m.rows();
+  const std::vector<PlacedBlock> blocks = place_blocks(structure, n);
+  const bool mixed = has_real_blocks(structure);
+  MuBounds out;
+  out.d_scaling = Eigen::MatrixXcd::Identity(n, n);
+  out.g_scaling = Eigen::MatrixXcd::Zero(n, n);
+  const double norm = spectral_norm(m);
+  out.upper = norm;  // D = I, G = 0
+  if (norm == 0.0) return out;
+  // μ(M) = ‖M‖·μ(M/‖M‖): the LMI is solved for the normalized matrix, whose bound is ≤ 1.
+  const Eigen::MatrixXcd mn = m / norm;
+
+  if (mixed) {
+    mixed_lower_bound(m, blocks, options, out);
+  } else {
+    complex_lower_bound(m, blocks, options, out);
+  }
+
+  const std::vector<Eigen::MatrixXcd> d_basis = d_scaling_basis(blocks, n);
+  const std::vector<Eigen::MatrixXcd> g_basis =
+      mixed ? g_scaling_basis(blocks, n) : std::vector<Eigen::MatrixXcd>{};
+  double hi = 1.0;               // certified, normalized
+  double lo = out.lower / norm;  // μ ≥ lo, so no β below it can be certified
+  while ((hi - lo) > options.relative_tolerance * hi && out.lmi_solves < options.max_lmi_solves) {
+    const double beta = 0.5 * (lo + hi);
+    const LmiCertificate c = solve_scaling_lmi(mn, beta, d_basis, g_basis, options.scaling_bound);
+    ++out.lmi_solves;
+    const double certified = c.feasible ? certified_mu_upper_bound(mn, c.d, c.g) : hi;
+    if (certified < hi) {
+      hi = certified;
+      out.d_scaling = c.d;
+      out.g_scaling = c.g * norm;  // ×‖M‖²: the LMI in M = ‖M‖·M̂ holds with ‖M‖·G
+      lo = std::min(lo, hi);
+      if (certified > beta) lo = std::max(lo, beta);  // feasible at β only up to rounding
+    } else {
+      lo = beta;
+    }
+  }
+  // The certificate in M's own scale, so that it reproduces the reported bound exactly.
+  out.upper = std::max(hi * norm, certified_mu_upper_bound(m, out.d_scaling, out.g_scaling));
+  return out;
+}
+
+}  // namespace ambra::analysis
