@@ -62,5 +62,7 @@ std::function<int()> add_campbell_command(CLI::App& app);
 std::function<int()> add_loci_command(CLI::App& app);
 std::function<int()> add_sensitivity_command(CLI::App& app);
 std::function<int()> add_nyquist_command(CLI::App& app);
+/// `robustness`: the comparison of methods for real gain uncertainty (issue 6).
+std::function<int()> add_robustness_command(CLI::App& app);
 
 }  // namespace ambra::cli

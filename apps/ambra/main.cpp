@@ -34,6 +34,7 @@ int run(int argc, char** argv) {
   const auto run_loci = ambra::cli::add_loci_command(app);
   const auto run_sensitivity = ambra::cli::add_sensitivity_command(app);
   const auto run_nyquist = ambra::cli::add_nyquist_command(app);
+  const auto run_robustness = ambra::cli::add_robustness_command(app);
 
   try {
     app.parse(argc, argv);
@@ -66,6 +67,7 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("loci")) return run_loci();
   if (app.got_subcommand("sensitivity")) return run_sensitivity();
   if (app.got_subcommand("nyquist")) return run_nyquist();
+  if (app.got_subcommand("robustness")) return run_robustness();
   ambra::cli::report_error("no command given (see ambra --help)");
   return ambra::cli::kExitBadInput;
 }

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -150,38 +151,82 @@ struct LmiCertificate {
 
 // maximize t  s.t.  β²D − MᴴDM − j(GM − MᴴG) − tI ⪰ 0,  I ⪯ D ⪯ κI,  −κI ⪯ G ⪯ κI.
 // Homogeneous in (D, G, t), so D ⪰ I only fixes the scale; t > 0 means the LMI holds strictly.
+// The part of a block-local basis matrix on uncertainty block b, in the real form DSDP takes:
+// 1×1 for a scalar (a 1×1 Hermitian block, or d·I of a full block), the 2r×2r embedding else.
+Eigen::MatrixXd local_embedding(const Eigen::MatrixXcd& e, const PlacedBlock& b) {
+  const Eigen::Index o = b.offset, r = b.block.size;
+  if (r == 1 || b.is_full()) return Eigen::MatrixXd::Constant(1, 1, e(o, o).real());
+  return real_embedding(e.block(o, o, r, r));
+}
+
+Eigen::Index local_size(const PlacedBlock& b) {
+  return (b.block.size == 1 || b.is_full()) ? 1 : 2 * b.block.size;
+}
+
+// Which uncertainty block a block-local basis matrix lives on.
+std::size_t owner_block(const Eigen::MatrixXcd& e, const std::vector<PlacedBlock>& blocks) {
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    const PlacedBlock& b = blocks[k];
+    if (e.block(b.offset, b.offset, b.block.size, b.block.size).cwiseAbs().maxCoeff() > 0.0) {
+      return k;
+    }
+  }
+  std::abort();  // every basis matrix is nonzero on exactly one block
+}
+
 LmiCertificate solve_scaling_lmi(const Eigen::MatrixXcd& m, double beta,
+                                 const std::vector<PlacedBlock>& structure,
                                  const std::vector<Eigen::MatrixXcd>& d_basis,
-                                 const std::vector<Eigen::MatrixXcd>& g_basis, double kappa) {
+                                 const std::vector<Eigen::MatrixXcd>& g_basis, double kappa,
+                                 double gamma) {
   const Eigen::Index n = m.rows();
   const std::size_t nd = d_basis.size(), ng = g_basis.size();
   const std::size_t nv = nd + ng + 1;
   const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(2 * n, 2 * n);
   // DSDP's form C − Σ y_i A_i ⪰ 0: A_i is minus the coefficient of y_i.
-  numerics::SdpBlock lmi{zero, std::vector<Eigen::MatrixXd>(nv, zero)};
-  numerics::SdpBlock d_lower{-identity, std::vector<Eigen::MatrixXd>(nv)};
-  numerics::SdpBlock d_upper{kappa * identity, std::vector<Eigen::MatrixXd>(nv)};
+  numerics::SdpBlock lmi{zero, std::vector<Eigen::MatrixXd>(nv)};
   for (std::size_t i = 0; i < nd; ++i) {
     const Eigen::MatrixXcd& e = d_basis[i];
     lmi.a[i] = -real_embedding(hermitian_part(beta * beta * e - m.adjoint() * e * m));
-    d_lower.a[i] = -real_embedding(e);
-    d_upper.a[i] = real_embedding(e);
   }
-  std::vector<numerics::SdpBlock> blocks;
-  numerics::SdpBlock g_upper{kappa * identity, std::vector<Eigen::MatrixXd>(nv)};
-  numerics::SdpBlock g_lower{kappa * identity, std::vector<Eigen::MatrixXd>(nv)};
   for (std::size_t j = 0; j < ng; ++j) {
     const Eigen::MatrixXcd& f = g_basis[j];
     lmi.a[nd + j] = real_embedding(hermitian_part(kJ * (f * m - m.adjoint() * f)));
-    g_upper.a[nd + j] = real_embedding(f);
-    g_lower.a[nd + j] = -real_embedding(f);
   }
-  lmi.a[nv - 1] = identity;
+  lmi.a[nv - 1] = Eigen::MatrixXd::Identity(2 * n, 2 * n);
+  std::vector<numerics::SdpBlock> blocks;
   blocks.push_back(std::move(lmi));
-  blocks.push_back(std::move(d_lower));
-  blocks.push_back(std::move(d_upper));
-  if (ng > 0) {
+  // The bounds are block diagonal: one small constraint per uncertainty block, so DSDP factors
+  // 1×1 and 4×4 matrices instead of 2n×2n ones. I ⪯ D_k ⪯ κI; |G_k| ⪯ κI, or ⪯ γD_k if γ > 0.
+  for (std::size_t k = 0; k < structure.size(); ++k) {
+    const PlacedBlock& b = structure[k];
+    const Eigen::Index q = local_size(b);
+    const Eigen::MatrixXd id = Eigen::MatrixXd::Identity(q, q);
+    numerics::SdpBlock d_lower{-id, std::vector<Eigen::MatrixXd>(nv)};
+    numerics::SdpBlock d_upper{kappa * id, std::vector<Eigen::MatrixXd>(nv)};
+    const Eigen::MatrixXd g_offset =
+        gamma > 0.0 ? Eigen::MatrixXd(Eigen::MatrixXd::Zero(q, q)) : Eigen::MatrixXd(kappa * id);
+    numerics::SdpBlock g_upper{g_offset, std::vector<Eigen::MatrixXd>(nv)};
+    numerics::SdpBlock g_lower{g_offset, std::vector<Eigen::MatrixXd>(nv)};
+    for (std::size_t i = 0; i < nd; ++i) {
+      if (owner_block(d_basis[i], structure) != k) continue;
+      const Eigen::MatrixXd e = local_embedding(d_basis[i], b);
+      d_lower.a[i] = -e;
+      d_upper.a[i] = e;
+      if (gamma > 0.0) {
+        g_upper.a[i] = -gamma * e;
+        g_lower.a[i] = -gamma * e;
+      }
+    }
+    blocks.push_back(std::move(d_lower));
+    blocks.push_back(std::move(d_upper));
+    if (!b.is_real()) continue;
+    for (std::size_t j = 0; j < ng; ++j) {
+      if (owner_block(g_basis[j], structure) != k) continue;
+      const Eigen::MatrixXd f = local_embedding(g_basis[j], b);
+      g_upper.a[nd + j] = f;
+      g_lower.a[nd + j] = -f;
+    }
     blocks.push_back(std::move(g_upper));
     blocks.push_back(std::move(g_lower));
   }
@@ -198,6 +243,36 @@ LmiCertificate solve_scaling_lmi(const Eigen::MatrixXcd& m, double beta,
   // Whatever DSDP's status, the caller re-checks (D, G) exactly; t > 0 only says it is worth it.
   out.feasible = r.y(r.y.size() - 1) > 0.0 && std::isfinite(r.y(r.y.size() - 1));
   return out;
+}
+
+// Osborne's iteration with one factor per block: D₀MD₀⁻¹ with the off-diagonal row and column
+// parts of every block of equal Frobenius norm. Factors of a block without coupling stay 1.
+Eigen::VectorXd balance_blocks(const Eigen::MatrixXcd& m, const std::vector<PlacedBlock>& blocks) {
+  const Eigen::Index n = m.rows();
+  Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
+  Eigen::MatrixXcd work = m;
+  for (int sweep = 0; sweep < 60; ++sweep) {
+    bool moved = false;
+    for (const PlacedBlock& b : blocks) {
+      const Eigen::Index o = b.offset, r = b.block.size;
+      const double diag_rows = work.middleRows(o, r).middleCols(o, r).squaredNorm();
+      const double rows = work.middleRows(o, r).squaredNorm() - diag_rows;
+      const double cols = work.middleCols(o, r).squaredNorm() - diag_rows;
+      if (!(rows > 0.0) || !(cols > 0.0)) continue;
+      const double f = std::pow(cols / rows, 0.25);  // rows ×f, columns ÷f
+      if (std::abs(f - 1.0) < 1e-3) continue;
+      moved = true;
+      work.middleRows(o, r) *= f;
+      work.middleCols(o, r) /= f;
+      d.segment(o, r) *= f;
+    }
+    if (!moved) break;
+  }
+  return d;
+}
+
+Eigen::MatrixXcd balanced(const Eigen::MatrixXcd& m, const Eigen::VectorXd& d) {
+  return d.asDiagonal() * m * d.cwiseInverse().asDiagonal();
 }
 
 // ---- lower bounds -----------------------------------------------------------------------------
@@ -436,8 +511,8 @@ void mixed_lower_bound(const Eigen::MatrixXcd& m, const std::vector<PlacedBlock>
     if (blocks[k].is_real()) real_blocks.push_back(k);
   }
   // Starting directions: the alignment iteration's Δ (real blocks at the sign it prefers) from
-  // several starts, then every sign pattern of the other real blocks up to an overall sign
-  // (−Δ only negates the eigenvalues) while one coordinate is swept.
+  // several starts, the rounded complex alignment, and for up to six real blocks every sign
+  // pattern up to an overall sign (−Δ only negates the eigenvalues), one coordinate swept.
   std::mt19937 gen(20260613);
   std::vector<Eigen::MatrixXcd> bases;
   for (int start = 0; start <= options.lower_starts; ++start) {
@@ -445,8 +520,29 @@ void mixed_lower_bound(const Eigen::MatrixXcd& m, const std::vector<PlacedBlock>
     align(m, blocks, delta, options.lower_iterations);
     bases.push_back(delta);
   }
+  {
+    // The complex alignment of the complexified structure, its real blocks rounded to the sign
+    // of their real part: where the worst complex Δ is nearly real (low frequencies of an AMB
+    // loop), this starts the sweep next to the real worst case.
+    std::vector<PlacedBlock> relaxed = blocks;
+    for (PlacedBlock& b : relaxed) {
+      if (b.is_real()) b.block.kind = UncertaintyBlock::Kind::kRepeatedComplex;
+    }
+    for (int start = 0; start <= std::min(options.lower_starts, 2); ++start) {
+      Eigen::MatrixXcd delta = start == 0 ? Eigen::MatrixXcd(Eigen::MatrixXcd::Identity(n, n))
+                                          : random_unit_delta(relaxed, n, gen);
+      align(m, relaxed, delta, options.lower_iterations);
+      for (const PlacedBlock& b : blocks) {
+        if (!b.is_real()) continue;
+        const double sign = delta(b.offset, b.offset).real() >= 0.0 ? 1.0 : -1.0;
+        delta.block(b.offset, b.offset, b.block.size, b.block.size) =
+            sign * Eigen::MatrixXcd::Identity(b.block.size, b.block.size);
+      }
+      bases.push_back(delta);
+    }
+  }
   const std::size_t p = real_blocks.size();
-  if (p <= 10) {
+  if (p <= 6) {
     const Eigen::MatrixXcd aligned = bases.front();
     for (unsigned pattern = 0; pattern < (1u << (p > 0 ? p - 1 : 0)); ++pattern) {
       Eigen::MatrixXcd delta = aligned;
@@ -475,31 +571,39 @@ void mixed_lower_bound(const Eigen::MatrixXcd& m, const std::vector<PlacedBlock>
 
 }  // namespace
 
-MuBounds structured_singular_value(const Eigen::MatrixXcd& m, const BlockStructure& structure,
+MuBounds structured_singular_value(const Eigen::MatrixXcd& m_in, const BlockStructure& structure,
                                    const MuOptions& options) {
-  if (m.rows() != m.cols()) {
+  if (m_in.rows() != m_in.cols()) {
     throw std::invalid_argument("structured singular value: M must be square, it is " +
-                                std::to_string(m.rows()) + "×" + std::to_string(m.cols()));
+                                std::to_string(m_in.rows()) + "×" + std::to_string(m_in.cols()));
   }
-  if (!m.allFinite()) {
+  if (!m_in.allFinite()) {
     throw std::invalid_argument("structured singular value: M has a non-finite entry");
   }
-  const Eigen::Index n = m.rows();
+  const Eigen::Index n = m_in.rows();
   const std::vector<PlacedBlock> blocks = place_blocks(structure, n);
   const bool mixed = has_real_blocks(structure);
   MuBounds out;
+  out.balance = balance_blocks(m_in, blocks);
+  // Everything below works on the balanced M̃ = D₀MD₀⁻¹: same μ, same Δ (D₀ commutes with it).
+  const Eigen::MatrixXcd m = balanced(m_in, out.balance);
   out.d_scaling = Eigen::MatrixXcd::Identity(n, n);
   out.g_scaling = Eigen::MatrixXcd::Zero(n, n);
   const double norm = spectral_norm(m);
   out.upper = norm;  // D = I, G = 0
   if (norm == 0.0) return out;
-  // μ(M) = ‖M‖·μ(M/‖M‖): the LMI is solved for the normalized matrix, whose bound is ≤ 1.
+  // μ(M̃) = ‖M̃‖·μ(M̃/‖M̃‖): the LMI is solved for the normalized matrix, whose bound is ≤ 1.
   const Eigen::MatrixXcd mn = m / norm;
 
-  if (mixed) {
+  if (!options.compute_lower) {
+  } else if (mixed) {
     mixed_lower_bound(m, blocks, options, out);
   } else {
     complex_lower_bound(m, blocks, options, out);
+  }
+  if (out.perturbation.size() != 0) {
+    out.singularity =
+        smallest_singular_value(Eigen::MatrixXcd::Identity(n, n) - m_in * out.perturbation);
   }
 
   const std::vector<Eigen::MatrixXcd> d_basis = d_scaling_basis(blocks, n);
@@ -509,22 +613,83 @@ MuBounds structured_singular_value(const Eigen::MatrixXcd& m, const BlockStructu
   double lo = out.lower / norm;  // μ ≥ lo, so no β below it can be certified
   while ((hi - lo) > options.relative_tolerance * hi && out.lmi_solves < options.max_lmi_solves) {
     const double beta = 0.5 * (lo + hi);
-    const LmiCertificate c = solve_scaling_lmi(mn, beta, d_basis, g_basis, options.scaling_bound);
+    const LmiCertificate c = solve_scaling_lmi(mn, beta, blocks, d_basis, g_basis,
+                                               options.scaling_bound, options.real_scaling_ratio);
     ++out.lmi_solves;
     const double certified = c.feasible ? certified_mu_upper_bound(mn, c.d, c.g) : hi;
     if (certified < hi) {
       hi = certified;
       out.d_scaling = c.d;
-      out.g_scaling = c.g * norm;  // ×‖M‖²: the LMI in M = ‖M‖·M̂ holds with ‖M‖·G
+      out.g_scaling = c.g * norm;  // ×‖M̃‖²: the LMI in M̃ = ‖M̃‖·M̂ holds with ‖M̃‖·G
       lo = std::min(lo, hi);
       if (certified > beta) lo = std::max(lo, beta);  // feasible at β only up to rounding
     } else {
       lo = beta;
     }
   }
-  // The certificate in M's own scale, so that it reproduces the reported bound exactly.
+  // The certificate in M̃'s own scale, so that it reproduces the reported bound exactly.
   out.upper = std::max(hi * norm, certified_mu_upper_bound(m, out.d_scaling, out.g_scaling));
   return out;
+}
+
+}  // namespace ambra::analysis
+
+namespace ambra::analysis {
+
+MuCertificate certify_mu_below(const Eigen::MatrixXcd& m_in, const BlockStructure& structure,
+                               double beta, const MuCertificate* hint, const MuOptions& options) {
+  if (m_in.rows() != m_in.cols() || !m_in.allFinite()) {
+    throw std::invalid_argument("certify_mu_below: M must be square and finite");
+  }
+  const Eigen::Index n = m_in.rows();
+  const std::vector<PlacedBlock> blocks = place_blocks(structure, n);
+  if (hint != nullptr && hint->certified && hint->balance.size() == n &&
+      certified_mu_upper_bound(balanced(m_in, hint->balance), hint->d_scaling, hint->g_scaling) <
+          beta) {
+    return *hint;
+  }
+  MuCertificate out;
+  out.balance = balance_blocks(m_in, blocks);
+  const Eigen::MatrixXcd m = balanced(m_in, out.balance);
+  const double norm = spectral_norm(m);
+  out.d_scaling = Eigen::MatrixXcd::Identity(n, n);
+  out.g_scaling = Eigen::MatrixXcd::Zero(n, n);
+  if (norm < beta) {
+    out.certified = true;
+    return out;
+  }
+  const bool mixed = has_real_blocks(structure);
+  const LmiCertificate c =
+      solve_scaling_lmi(m / norm, beta / norm, blocks, d_scaling_basis(blocks, n),
+                        mixed ? g_scaling_basis(blocks, n) : std::vector<Eigen::MatrixXcd>{},
+                        options.scaling_bound, options.real_scaling_ratio);
+  if (!c.feasible) return out;
+  out.d_scaling = c.d;
+  out.g_scaling = c.g * norm;
+  out.certified = certified_mu_upper_bound(m, out.d_scaling, out.g_scaling) < beta;
+  return out;
+}
+
+}  // namespace ambra::analysis
+
+namespace ambra::analysis {
+
+double mu_upper_bound_with(const Eigen::MatrixXcd& m, const MuCertificate& c) {
+  if (c.balance.size() != m.rows() || c.d_scaling.rows() != m.rows()) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return certified_mu_upper_bound(balanced(m, c.balance), c.d_scaling, c.g_scaling);
+}
+
+MuCertificate balanced_norm_certificate(const Eigen::MatrixXcd& m,
+                                        const BlockStructure& structure) {
+  const Eigen::Index n = m.rows();
+  MuCertificate c;
+  c.balance = balance_blocks(m, place_blocks(structure, n));
+  c.d_scaling = Eigen::MatrixXcd::Identity(n, n);
+  c.g_scaling = Eigen::MatrixXcd::Zero(n, n);
+  c.certified = true;
+  return c;
 }
 
 }  // namespace ambra::analysis

@@ -29,7 +29,7 @@ struct SdpResult {
 };
 
 struct SdpOptions {
-  double gap_tolerance = 1e-8;  ///< relative duality gap at which DSDP stops
+  double gap_tolerance = 1e-6;  ///< relative duality gap at which DSDP stops
   int max_iterations = 200;
 };
 

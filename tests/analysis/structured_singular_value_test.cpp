@@ -58,7 +58,9 @@ void expect_certificates(const Eigen::MatrixXcd& m, const BlockStructure& struct
   // σ_min(I − MΔ) is rounding-level (‖MΔ‖ ≈ 1 here) when MΔ has the eigenvalue 1 exactly.
   EXPECT_LT(r.singularity, 1e-8);
   EXPECT_LE(r.lower, r.upper * (1.0 + 1e-12));
-  EXPECT_LE(certified_mu_upper_bound(m, r.d_scaling, r.g_scaling), r.upper * (1.0 + 1e-12));
+  const Eigen::MatrixXcd balanced =
+      r.balance.asDiagonal() * m * r.balance.cwiseInverse().asDiagonal();
+  EXPECT_LE(certified_mu_upper_bound(balanced, r.d_scaling, r.g_scaling), r.upper * (1.0 + 1e-12));
 }
 
 TEST(StructuredSingularValue, SingleFullBlockIsTheLargestSingularValue) {

@@ -42,11 +42,19 @@ struct MuOptions {
   /// Bounds on the scalings of the LMI, I ⪯ D ⪯ κI and −γI ⪯ G ⪯ γI: they keep DSDP's problem
   /// bounded; a bound they exclude is only less tight, never wrong.
   double scaling_bound = 1e6;
+  /// γ > 0 bounds the real-block scaling relative to D, −γD ⪯ G ⪯ γD, instead of by
+  /// scaling_bound: the bound stays an upper bound of mixed μ but becomes continuous in
+  /// frequency (real μ of a frequency response is not: it jumps where an eigenvalue of MΔ
+  /// becomes real), with peaks about 1/γ rad of loop phase wide that a frequency grid resolves
+  /// (docs/robustness-methods.md). 0: unbounded (μ of a single matrix).
+  double real_scaling_ratio = 0.0;
   /// Lower bound: alignment (power) iterations per start and random starts after the first.
   int lower_iterations = 100;
-  int lower_starts = 8;
+  int lower_starts = 4;
   /// Mixed lower bound: grid points of each one-coordinate sweep for real eigenvalues of MΔ.
-  int sweep_points = 48;
+  int sweep_points = 32;
+  /// false: skip the lower bound (lower = 0), for sweeps that need it only near the peak.
+  bool compute_lower = true;
   /// Most semidefinite programs per bound (each a DSDP solve); the bound stays certified.
   int max_lmi_solves = 40;
 };
@@ -64,10 +72,14 @@ struct MuBounds {
   Eigen::MatrixXcd perturbation;
   double singularity = 0.0;
   /// D (Hermitian positive definite, commuting with 𝚫) and G (Hermitian, zero outside the real
-  /// blocks) with MᴴDM + j(GM − MᴴG) − upper²·D ⪯ 0, re-checked with Eigen: the Fan–Tits–Doyle
-  /// certificate of the upper bound (M. Fan, A. Tits, J. Doyle, "Robustness in the presence of
-  /// mixed parametric uncertainty and unmodeled dynamics", IEEE TAC 36(1), 1991). G = 0 for
-  /// purely complex structures, where it is the D-scaling bound inf_D σ̄(DMD⁻¹) with D² ↦ D.
+  /// blocks) with M̃ᴴDM̃ + j(GM̃ − M̃ᴴG) − upper²·D ⪯ 0 for the balanced M̃ = D₀MD₀⁻¹, re-checked
+  /// with Eigen: the Fan–Tits–Doyle certificate of the upper bound (M. Fan, A. Tits, J. Doyle,
+  /// "Robustness in the presence of mixed parametric uncertainty and unmodeled dynamics", IEEE
+  /// TAC 36(1), 1991). G = 0 for purely complex structures, where it is the D-scaling bound
+  /// inf_D σ̄(DMD⁻¹) with D² ↦ D. D₀ = diag(balance) is positive and constant on each block
+  /// (so μ(M̃) = μ(M)): Osborne's balancing, which takes the physical units out of M (an AMB
+  /// loop mixes m/A and A/m entries 10⁹ apart) before DSDP sees it.
+  Eigen::VectorXd balance;
   Eigen::MatrixXcd d_scaling;
   Eigen::MatrixXcd g_scaling;
   int lmi_solves = 0;  ///< semidefinite programs solved by the bisection
@@ -84,5 +96,29 @@ struct MuBounds {
 /// square, not finite, or does not match the structure.
 MuBounds structured_singular_value(const Eigen::MatrixXcd& m, const BlockStructure& structure,
                                    const MuOptions& options = {});
+
+/// Scalings that certify μ_𝚫(M) < β (as in MuBounds).
+struct MuCertificate {
+  bool certified = false;
+  Eigen::VectorXd balance;  ///< D₀ as in MuBounds; the scalings are for D₀MD₀⁻¹
+  Eigen::MatrixXcd d_scaling;
+  Eigen::MatrixXcd g_scaling;
+};
+
+/// The upper bound that a certificate (of this or a nearby M) gives for M:
+/// certified_mu_upper_bound(D₀MD₀⁻¹, D, G) with its D₀, D, G; ∞ without scalings.
+double mu_upper_bound_with(const Eigen::MatrixXcd& m, const MuCertificate& certificate);
+
+/// σ̄(D₀MD₀⁻¹) with Osborne's block balancing D₀ (the cheapest D-scaling bound, no SDP) and
+/// that certificate (D = I, G = 0).
+MuCertificate balanced_norm_certificate(const Eigen::MatrixXcd& m, const BlockStructure& structure);
+
+/// The decision μ_𝚫(M) < β by the upper bound, cheapest first: the scalings of `hint` (a
+/// certificate of a nearby M, e.g. the same frequency in a previous box), then D = I, then one
+/// LMI at β solved by DSDP; every acceptance is certified_mu_upper_bound(M, D, G) < β. False
+/// means the upper bound cannot show it (μ itself may still be below β).
+MuCertificate certify_mu_below(const Eigen::MatrixXcd& m, const BlockStructure& structure,
+                               double beta, const MuCertificate* hint = nullptr,
+                               const MuOptions& options = {});
 
 }  // namespace ambra::analysis

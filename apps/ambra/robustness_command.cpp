@@ -1,0 +1,63 @@
+// `ambra robustness`: the comparison of robustness methods of issue 6 for one machine.
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include "ambra/analysis/robustness.hpp"
+#include "ambra/io/robustness_report.hpp"
+#include "commands.hpp"
+#include "machine_arguments.hpp"
+
+namespace ambra::cli {
+
+std::function<int()> add_robustness_command(CLI::App& app) {
+  auto args = std::make_shared<MachineArguments>();
+  auto speeds = std::make_shared<std::vector<double>>();
+  auto options = std::make_shared<analysis::RobustnessOptions>();
+  CLI::App* command = app.add_subcommand(
+      "robustness",
+      "Compare robustness methods for the same real gain uncertainty: Gershgorin bands, "
+      "eigenvalue regions, structured regions, complex mu, mixed mu and the exact worst case "
+      "(certified current-stiffness interval, margin of the file's set, time of each).");
+  add_machine_arguments(*command, *args, false);
+  command
+      ->add_option("--speed", *speeds,
+                   "Spin speed [1/min], repeatable (default: 0 and machine.max_speed_rpm)")
+      ->type_name("RPM");
+  command
+      ->add_option("--real-scaling-ratio", options->mu.real_scaling_ratio,
+                   "Mixed mu: bound on the real-block scaling G relative to D (default 10); "
+                   "smaller is smoother in frequency and more conservative")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--points", options->frequency.base_points,
+                   "Log-spaced frequency points before the pole clusters (default 200)")
+      ->check(CLI::Range(20, 20000));
+  return [args, speeds, options] {
+    return run_reporting_input_errors([&] {
+      const LoadedMachine m = load_machine(*args);
+      std::vector<double> rpms = *speeds;
+      if (rpms.empty()) {
+        rpms = {0.0, models::rad_s_to_rpm(m.file.machine.max_speed_rad_s)};
+      }
+      std::vector<analysis::RobustnessComparison> results;
+      nlohmann::json list = nlohmann::json::array();
+      for (double rpm : rpms) {
+        if (!(rpm >= 0.0) || !std::isfinite(rpm)) {
+          throw UsageError("--speed " + std::to_string(rpm) +
+                           ": expected a finite speed >= 0 [1/min]");
+        }
+        std::cerr << "ambra robustness: " << rpm << " 1/min\n";
+        results.push_back(analysis::compare_robustness_methods(
+            m.file.machine, models::rpm_to_rad_s(rpm), *options));
+        list.push_back(analysis::to_json(results.back()));
+      }
+      nlohmann::json json = list.size() == 1 ? list.front() : nlohmann::json{{"speeds", list}};
+      return deliver(make_output(io::format_robustness_summary(results), json, m.file.source, {}),
+                     args->out_dir, "robustness.json", args->json);
+    });
+  };
+}
+
+}  // namespace ambra::cli
