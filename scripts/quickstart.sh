@@ -2,7 +2,7 @@
 # The README's first command: set up, build, and run ambra's main job on the bundled examples:
 # the nominal analysis of the compressor of paper 000 (poles and Nyquist at standstill and top
 # speed, Campbell sweep, generalized Nyquist diagram with certified margins, characteristic
-# loci, sensitivity and ISO zone), the achievable-robustness
+# loci, sensitivity and ISO zone, the comparison of robustness methods), the achievable-robustness
 # limits of the MBC500 bearing (paper 003) and the LTI analyses of the example loops. Prints the summaries and writes reports (JSON, SVG figures, CSV) to out/quickstart/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,6 +28,10 @@ for command in loci sensitivity; do
   "$ambra" "$command" "$compressor" --out "$out/compressor-$command"
   echo
 done
+
+echo "=== ambra robustness $compressor (standstill and top speed) ==="
+"$ambra" robustness "$compressor" --out "$out/compressor-robustness"
+echo
 
 echo "=== ambra limits examples/mbc500.toml --wc 1000 --rho 0.5 --k 2 ==="
 "$ambra" limits examples/mbc500.toml --wc 1000 --rho 0.5 --k 2 --out "$out/mbc500-limits"
