@@ -275,6 +275,85 @@ Eigen::MatrixXcd balanced(const Eigen::MatrixXcd& m, const Eigen::VectorXd& d) {
   return d.asDiagonal() * m * d.cwiseInverse().asDiagonal();
 }
 
+// Whether every block's D is a scalar (full blocks and 1×1 scalars): then the D-scaling bound is
+// inf over x of σ̄(e^X M e^{−X}), X = diag(x_k I), a convex function of x (Sezginer, Overton,
+// "The largest singular value of e^X A e^{−X} is convex on convex sets of commuting matrices",
+// IEEE TAC 35(2), 1990).
+bool scalar_d_structure(const std::vector<PlacedBlock>& blocks) {
+  return std::all_of(blocks.begin(), blocks.end(),
+                     [](const PlacedBlock& b) { return b.is_full() || b.block.size == 1; });
+}
+
+// σ̄(DMD⁻¹) and its gradient in x = log d: ∂σ̄/∂x_k = σ̄(‖u_k‖² − ‖v_k‖²) with the singular
+// vectors (u, v) of σ̄ restricted to block k.
+double scaled_norm(const Eigen::MatrixXcd& m, const std::vector<PlacedBlock>& blocks,
+                   const Eigen::VectorXd& x, Eigen::VectorXd* gradient) {
+  const Eigen::Index n = m.rows();
+  Eigen::VectorXd d(n);
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    d.segment(blocks[k].offset, blocks[k].block.size)
+        .setConstant(std::exp(x(static_cast<Eigen::Index>(k))));
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(balanced(m, d),
+                                               Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const double sigma = svd.singularValues()(0);
+  if (gradient != nullptr) {
+    gradient->resize(static_cast<Eigen::Index>(blocks.size()));
+    for (std::size_t k = 0; k < blocks.size(); ++k) {
+      const PlacedBlock& b = blocks[k];
+      (*gradient)(static_cast<Eigen::Index>(k)) =
+          sigma * (svd.matrixU().col(0).segment(b.offset, b.block.size).squaredNorm() -
+                   svd.matrixV().col(0).segment(b.offset, b.block.size).squaredNorm());
+    }
+  }
+  return sigma;
+}
+
+// The diagonal d of the best D found by BFGS with a backtracking line search on the convex,
+// nonsmooth σ̄(e^X M e^{−X}) (BFGS handles such functions well in practice: A. Lewis, M. Overton,
+// "Nonsmooth optimization via quasi-Newton methods", Math. Program. 141, 2013). The caller
+// certifies whatever it returns.
+Eigen::VectorXd minimize_scaled_norm(const Eigen::MatrixXcd& m,
+                                     const std::vector<PlacedBlock>& blocks) {
+  const Eigen::Index nb = static_cast<Eigen::Index>(blocks.size());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(nb), g, g_new;
+  double f = scaled_norm(m, blocks, x, &g);
+  Eigen::MatrixXd h = Eigen::MatrixXd::Identity(nb, nb);  // inverse Hessian estimate
+  for (int it = 0; it < 100 && nb > 1; ++it) {
+    Eigen::VectorXd p = -h * g;
+    if (p.dot(g) >= 0.0) {
+      h.setIdentity();
+      p = -g;
+    }
+    double step = 1.0, f_new = f;
+    Eigen::VectorXd x_new = x;
+    for (int ls = 0; ls < 40; ++ls, step *= 0.5) {
+      x_new = x + step * p;
+      f_new = scaled_norm(m, blocks, x_new, &g_new);
+      if (f_new <= f + 1e-4 * step * p.dot(g)) break;
+    }
+    if (!(f_new < f)) break;
+    const Eigen::VectorXd sx = x_new - x, y = g_new - g;
+    const double sy = sx.dot(y);
+    if (sy > 1e-14 * sx.norm() * y.norm()) {
+      const Eigen::MatrixXd i = Eigen::MatrixXd::Identity(nb, nb);
+      h = (i - sx * y.transpose() / sy) * h * (i - y * sx.transpose() / sy) +
+          sx * sx.transpose() / sy;
+    }
+    const bool small = f - f_new <= 1e-12 * f;
+    x = x_new;
+    f = f_new;
+    g = g_new;
+    if (small) break;
+  }
+  Eigen::VectorXd d(m.rows());
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    d.segment(blocks[k].offset, blocks[k].block.size)
+        .setConstant(std::exp(x(static_cast<Eigen::Index>(k))));
+  }
+  return d;
+}
+
 // ---- lower bounds -----------------------------------------------------------------------------
 
 double spectral_norm(const Eigen::MatrixXcd& a) {
@@ -611,8 +690,22 @@ MuBounds structured_singular_value(const Eigen::MatrixXcd& m_in, const BlockStru
       mixed ? g_scaling_basis(blocks, n) : std::vector<Eigen::MatrixXcd>{};
   double hi = 1.0;               // certified, normalized
   double lo = out.lower / norm;  // μ ≥ lo, so no β below it can be certified
+  bool probe_top = false;
+  if (!mixed && scalar_d_structure(blocks)) {
+    // inf over diagonal D of σ̄(DMD⁻¹) directly (convex in log d), then one LMI just below it
+    // shows whether the bisection has anything left to find.
+    const Eigen::VectorXd d = minimize_scaled_norm(mn, blocks);
+    const Eigen::MatrixXcd dd = d.cwiseAbs2().cast<cd>().asDiagonal();  // D of the LMI is d²
+    const double certified = certified_mu_upper_bound(mn, dd, Eigen::MatrixXcd());
+    if (certified < hi) {
+      hi = certified;
+      out.d_scaling = dd;
+      probe_top = true;
+    }
+  }
   while ((hi - lo) > options.relative_tolerance * hi && out.lmi_solves < options.max_lmi_solves) {
-    const double beta = 0.5 * (lo + hi);
+    const double beta = probe_top ? hi * (1.0 - 0.5 * options.relative_tolerance) : 0.5 * (lo + hi);
+    probe_top = false;
     const LmiCertificate c = solve_scaling_lmi(mn, beta, blocks, d_basis, g_basis,
                                                options.scaling_bound, options.real_scaling_ratio);
     ++out.lmi_solves;
@@ -659,6 +752,15 @@ MuCertificate certify_mu_below(const Eigen::MatrixXcd& m_in, const BlockStructur
     return out;
   }
   const bool mixed = has_real_blocks(structure);
+  if (!mixed && scalar_d_structure(blocks)) {
+    const Eigen::VectorXd d = minimize_scaled_norm(m, blocks);
+    const Eigen::MatrixXcd dd = d.cwiseAbs2().cast<cd>().asDiagonal();
+    if (certified_mu_upper_bound(m, dd, Eigen::MatrixXcd()) < beta) {
+      out.d_scaling = dd;
+      out.certified = true;
+      return out;
+    }
+  }
   const LmiCertificate c =
       solve_scaling_lmi(m / norm, beta / norm, blocks, d_scaling_basis(blocks, n),
                         mixed ? g_scaling_basis(blocks, n) : std::vector<Eigen::MatrixXcd>{},

@@ -190,6 +190,12 @@ TEST(StructuredSingularValue, RandomMixedStructuresHaveOrderedCertifiedBounds) {
       EXPECT_LE(mixed.lower, complex.upper * (1.0 + 1e-12)) << trial;
       if (mixed.lower > 0.0) expect_certificates(m, structure, mixed);
       expect_certificates(m, complexified(structure), complex);
+      // Both upper bounds are the LMI's infimum to the bisection tolerance (the complex one
+      // found first by BFGS on σ̄(DMD⁻¹) when every D block is scalar): one LMI 1e-3 below
+      // them must fail.
+      EXPECT_FALSE(certify_mu_below(m, structure, mixed.upper * (1.0 - 1e-3)).certified);
+      EXPECT_FALSE(
+          certify_mu_below(m, complexified(structure), complex.upper * (1.0 - 1e-3)).certified);
     }
   }
 }
