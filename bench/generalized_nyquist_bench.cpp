@@ -27,14 +27,7 @@ using bench::kSpeeds;
 
 // numpy.logspace(0, log10(2000), 2000) in rad/s, as the baselines.
 const std::vector<double>& w1_grid() {
-  static const std::vector<double> g = [] {
-    std::vector<double> w(2000);
-    for (int i = 0; i < 2000; ++i) {
-      w[static_cast<std::size_t>(i)] =
-          2.0 * std::numbers::pi * std::pow(10.0, std::log10(2000.0) * i / 1999.0);
-    }
-    return w;
-  }();
+  static const std::vector<double> g = bench::log_spaced_rad_s(2000);
   return g;
 }
 

@@ -21,14 +21,7 @@ namespace {
 using namespace ambra;
 
 const std::vector<double>& grid_rad_s() {
-  static const std::vector<double> g = [] {
-    std::vector<double> w(1000);
-    for (int i = 0; i < 1000; ++i) {
-      w[static_cast<std::size_t>(i)] =
-          2.0 * std::numbers::pi * std::pow(10.0, std::log10(2000.0) * i / 999.0);
-    }
-    return w;
-  }();
+  static const std::vector<double> g = bench::log_spaced_rad_s(1000);
   return g;
 }
 

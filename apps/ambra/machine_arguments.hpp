@@ -32,6 +32,9 @@ struct LoadedMachine {
 
 void add_machine_arguments(CLI::App& command, MachineArguments& args, bool with_speed);
 
+/// A --speed value [1/min] in rad/s; throws UsageError unless it is finite and ≥ 0.
+double speed_from_rpm_argument(double rpm);
+
 /// Reads the file with the overrides and resolves --speed (rpm at the edge, rad/s inside).
 LoadedMachine load_machine(const MachineArguments& args);
 

@@ -44,19 +44,20 @@ void add_machine_arguments(CLI::App& command, MachineArguments& args, bool with_
       ->type_name("DIR");
 }
 
+double speed_from_rpm_argument(double rpm) {
+  if (!(rpm >= 0.0) || !std::isfinite(rpm)) {
+    throw UsageError("--speed " + std::to_string(rpm) + ": expected a finite speed >= 0 [1/min]");
+  }
+  return models::rpm_to_rad_s(rpm);
+}
+
 LoadedMachine load_machine(const MachineArguments& args) {
   const std::vector<io::Override> overrides = io::parse_overrides(args.assignments);
   LoadedMachine loaded{io::read_amb_machine_file(args.file, overrides), 0.0,
                        args.break_point == "sensor-output" ? models::LoopBreakPoint::kSensorOutput
                                                            : models::LoopBreakPoint::kBearingInput};
   loaded.speed_rad_s = loaded.file.machine.nominal_speed_rad_s;
-  if (args.speed_rpm) {
-    if (!(*args.speed_rpm >= 0.0) || !std::isfinite(*args.speed_rpm)) {
-      throw UsageError("--speed " + std::to_string(*args.speed_rpm) +
-                       ": expected a finite speed >= 0 [1/min]");
-    }
-    loaded.speed_rad_s = models::rpm_to_rad_s(*args.speed_rpm);
-  }
+  if (args.speed_rpm) loaded.speed_rad_s = speed_from_rpm_argument(*args.speed_rpm);
   return loaded;
 }
 
@@ -229,13 +230,9 @@ std::function<int()> add_nyquist_command(CLI::App& app) {
       std::vector<analysis::GeneralizedNyquistResult> results;
       nlohmann::json list = nlohmann::json::array();
       for (double rpm : rpms) {
-        if (!(rpm >= 0.0) || !std::isfinite(rpm)) {
-          throw UsageError("--speed " + std::to_string(rpm) +
-                           ": expected a finite speed >= 0 [1/min]");
-        }
+        const double speed = speed_from_rpm_argument(rpm);
         std::cerr << "ambra nyquist: " << rpm << " 1/min\n";
-        results.push_back(analysis::analyze_generalized_nyquist(
-            m.file.machine, models::rpm_to_rad_s(rpm), options));
+        results.push_back(analysis::analyze_generalized_nyquist(m.file.machine, speed, options));
         list.push_back(analysis::to_json(results.back()));
       }
       nlohmann::json json = list.size() == 1 ? list.front() : nlohmann::json{{"speeds", list}};

@@ -44,13 +44,9 @@ std::function<int()> add_robustness_command(CLI::App& app) {
       std::vector<analysis::RobustnessComparison> results;
       nlohmann::json list = nlohmann::json::array();
       for (double rpm : rpms) {
-        if (!(rpm >= 0.0) || !std::isfinite(rpm)) {
-          throw UsageError("--speed " + std::to_string(rpm) +
-                           ": expected a finite speed >= 0 [1/min]");
-        }
+        const double speed = speed_from_rpm_argument(rpm);
         std::cerr << "ambra robustness: " << rpm << " 1/min\n";
-        results.push_back(analysis::compare_robustness_methods(
-            m.file.machine, models::rpm_to_rad_s(rpm), *options));
+        results.push_back(analysis::compare_robustness_methods(m.file.machine, speed, *options));
         list.push_back(analysis::to_json(results.back()));
       }
       nlohmann::json json = list.size() == 1 ? list.front() : nlohmann::json{{"speeds", list}};
