@@ -13,6 +13,7 @@
 #include "ambra/analysis/generalized_nyquist.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "numerics/golden_section.hpp"
+#include "numerics/real_eigenvalue_crossings.hpp"
 
 namespace ambra::analysis {
 
@@ -344,60 +345,25 @@ CrossingLowerBound crossing_lower_bound(const UncertaintyLft& lft, double f_lo, 
     }
     return d;
   };
-  auto eigenvalues = [&](const Eigen::MatrixXcd& delta, double f) -> Eigen::VectorXcd {
-    const Eigen::MatrixXcd m = lft.evaluate(cd(0.0, 2.0 * std::numbers::pi * f));
-    if (m.size() == 0) return {};
-    return Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(m * delta, false).eigenvalues();
+  auto frequency = [&](int k) {
+    return f_lo * std::pow(f_hi / f_lo, static_cast<double>(k) / samples);
   };
-  auto frequency = [&](int k) { return f_lo * std::pow(f_hi / f_lo, double(k) / samples); };
   for (unsigned pattern = 0; pattern < (1u << (p - 1)); ++pattern) {
     const Eigen::MatrixXcd delta = vertex(pattern);
-    Eigen::VectorXcd prev = eigenvalues(delta, frequency(0));
-    for (int k = 1; k <= samples && prev.size() != 0; ++k) {
-      const Eigen::VectorXcd raw = eigenvalues(delta, frequency(k));
-      if (raw.size() == 0) break;
-      Eigen::VectorXcd cur(prev.size());
-      std::vector<bool> used(static_cast<std::size_t>(raw.size()), false);
-      for (Eigen::Index i = 0; i < prev.size(); ++i) {
-        Eigen::Index pick = 0;
-        double dist = kInf;
-        for (Eigen::Index j = 0; j < raw.size(); ++j) {
-          if (!used[static_cast<std::size_t>(j)] && std::abs(raw(j) - prev(i)) < dist) {
-            dist = std::abs(raw(j) - prev(i));
-            pick = j;
-          }
-        }
-        used[static_cast<std::size_t>(pick)] = true;
-        cur(i) = raw(pick);
-      }
-      for (Eigen::Index i = 0; i < prev.size(); ++i) {
-        if ((prev(i).imag() > 0.0) == (cur(i).imag() > 0.0)) continue;
-        if (std::max(std::abs(prev(i).real()), std::abs(cur(i).real())) <= best.value) continue;
-        double lo = frequency(k - 1), hi = frequency(k);
-        cd z_lo = prev(i), z = cur(i);
-        for (int it = 0; it < 60 && hi - lo > 1e-14 * hi; ++it) {
-          const double mid = 0.5 * (lo + hi);
-          const Eigen::VectorXcd ev = eigenvalues(delta, mid);
-          if (ev.size() == 0) break;
-          Eigen::Index j = 0;
-          (ev.array() - 0.5 * (z_lo + z)).abs().minCoeff(&j);
-          if ((ev(j).imag() > 0.0) == (z_lo.imag() > 0.0)) {
-            lo = mid;
-            z_lo = ev(j);
-          } else {
-            hi = mid;
-            z = ev(j);
-          }
-        }
-        const cd root = 0.5 * (z_lo + z);
-        if (std::abs(root.imag()) > 1e-6 * std::abs(root) || root.real() == 0.0) continue;
-        if (std::abs(root.real()) <= best.value) continue;
-        best.value = std::abs(root.real());
-        best.frequency_hz = 0.5 * (lo + hi);
-        best.perturbation = delta / root.real();
-      }
-      prev = cur;
-    }
+    numerics::find_real_eigenvalue_crossings(
+        [&](double f) -> Eigen::VectorXcd {
+          const Eigen::MatrixXcd m = lft.evaluate(cd(0.0, 2.0 * std::numbers::pi * f));
+          if (m.size() == 0) return {};
+          return Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(m * delta, false).eigenvalues();
+        },
+        frequency, samples,
+        [&](cd a, cd b) { return std::max(std::abs(a.real()), std::abs(b.real())) <= best.value; },
+        [&](double f, double lambda) {
+          if (std::abs(lambda) <= best.value) return;
+          best.value = std::abs(lambda);
+          best.frequency_hz = f;
+          best.perturbation = delta / lambda;
+        });
   }
   return best;
 }

@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "numerics/real_eigenvalue_crossings.hpp"
 #include "numerics/semidefinite_program.hpp"
 
 namespace ambra::analysis {
@@ -484,14 +485,6 @@ Eigen::VectorXcd eigenvalues_of(const Eigen::MatrixXcd& a) {
   return Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(a, false).eigenvalues();
 }
 
-// Eigenvalue of A nearest to z.
-cd nearest_eigenvalue(const Eigen::MatrixXcd& a, cd z) {
-  const Eigen::VectorXcd ev = eigenvalues_of(a);
-  Eigen::Index k = 0;
-  (ev.array() - z).abs().minCoeff(&k);
-  return ev(k);
-}
-
 // With every block of Δ(s) in its unit ball, a real eigenvalue λ of MΔ(s) gives the
 // destabilizing Δ(s)/λ (real blocks stay real, σ̄ = 1/|λ|), so μ ≥ |λ|. Along the sweep of one
 // free coordinate the eigenvalues are followed by nearest matching between grid points; where
@@ -500,63 +493,18 @@ void sweep_for_real_eigenvalues(const Eigen::MatrixXcd& m, const std::vector<Pla
                                 const Eigen::MatrixXcd& base, const FreeCoordinate& f, int points,
                                 MuBounds& best) {
   const PlacedBlock& b = blocks[f.block];
-  auto at = [&](double s) { return Eigen::MatrixXcd(m * with_coordinate(base, b, f, s)); };
-  double s_prev = f.lo;
-  Eigen::VectorXcd prev = eigenvalues_of(at(s_prev));
-  for (int k = 1; k <= points; ++k) {
-    const double s = f.lo + (f.hi - f.lo) * k / points;
-    const Eigen::VectorXcd raw = eigenvalues_of(at(s));
-    // Match each previous eigenvalue to its nearest unused current one.
-    Eigen::VectorXcd cur(prev.size());
-    std::vector<bool> used(static_cast<std::size_t>(raw.size()), false);
-    for (Eigen::Index i = 0; i < prev.size(); ++i) {
-      Eigen::Index pick = -1;
-      double dist = std::numeric_limits<double>::infinity();
-      for (Eigen::Index j = 0; j < raw.size(); ++j) {
-        if (used[static_cast<std::size_t>(j)]) continue;
-        const double dj = std::abs(raw(j) - prev(i));
-        if (dj < dist) {
-          dist = dj;
-          pick = j;
-        }
-      }
-      used[static_cast<std::size_t>(pick)] = true;
-      cur(i) = raw(pick);
-    }
-    for (Eigen::Index i = 0; i < prev.size(); ++i) {
-      const cd p = prev(i), q = cur(i);
-      if ((p.imag() > 0.0) == (q.imag() > 0.0) && p.imag() != 0.0) continue;
-      if (std::max(std::abs(p.real()), std::abs(q.real())) <= best.lower) continue;
-      double lo = s_prev, hi = s;
-      cd z_lo = p;
-      cd z = q;
-      for (int it = 0; it < 60 && hi - lo > 1e-15 * std::max(1.0, std::abs(hi)); ++it) {
-        const double mid = 0.5 * (lo + hi);
-        z = nearest_eigenvalue(at(mid), 0.5 * (z_lo + z));
-        if ((z.imag() > 0.0) == (z_lo.imag() > 0.0)) {
-          lo = mid;
-          z_lo = z;
-        } else {
-          hi = mid;
-        }
-      }
-      const double s_root = 0.5 * (lo + hi);
-      const cd root = nearest_eigenvalue(at(s_root), z);
-      if (root.real() == 0.0) continue;
-      // A true sign change of a continuous branch ends on a real eigenvalue; a jump between
-      // branches (|Im| stays large) does not.
-      if (std::abs(root.imag()) > 1e-8 * std::abs(root)) continue;
-      const double value = std::abs(root.real());
-      if (value <= best.lower) continue;
-      const Eigen::MatrixXcd delta = with_coordinate(base, b, f, s_root) / root.real();
-      const Eigen::Index n = m.rows();
-      best.lower = value;
-      best.perturbation = delta;
-      best.singularity = smallest_singular_value(Eigen::MatrixXcd::Identity(n, n) - m * delta);
-    }
-    prev = cur;
-    s_prev = s;
-  }
+  const Eigen::Index n = m.rows();
+  numerics::find_real_eigenvalue_crossings(
+      [&](double s) { return eigenvalues_of(m * with_coordinate(base, b, f, s)); },
+      [&](int k) { return f.lo + (f.hi - f.lo) * k / points; }, points,
+      [&](cd p, cd q) { return std::max(std::abs(p.real()), std::abs(q.real())) <= best.lower; },
+      [&](double s, double lambda) {
+        if (std::abs(lambda) <= best.lower) return;
+        const Eigen::MatrixXcd delta = with_coordinate(base, b, f, s) / lambda;
+        best.lower = std::abs(lambda);
+        best.perturbation = delta;
+        best.singularity = smallest_singular_value(Eigen::MatrixXcd::Identity(n, n) - m * delta);
+      });
 }
 
 void complex_lower_bound(const Eigen::MatrixXcd& m, const std::vector<PlacedBlock>& blocks,
