@@ -74,8 +74,8 @@ class UncertaintyLft {
 /// Options of sweep_structured_singular_value().
 struct MuSweepOptions {
   MachineFrequencyOptions frequency;  ///< the pole-aware grid
-  /// μ at the peak; real_scaling_ratio 10 keeps mixed μ continuous in frequency (±0.1 rad of
-  /// loop phase around a real crossing), which the grid resolves.
+  /// μ at the peak; real_scaling_ratio 3 (−3D ⪯ G ⪯ 3D) keeps mixed μ's upper bound continuous
+  /// in frequency around a real crossing (docs/robustness-methods.md, "the cusp of real μ").
   MuOptions mu{.relative_tolerance = 1e-4, .real_scaling_ratio = 3.0};
   /// Relative tolerance of the upper bound at the grid points (the peak is refined to
   /// mu.relative_tolerance); lower bounds only at the grid's highest local maxima.
