@@ -493,17 +493,14 @@ void sweep_for_real_eigenvalues(const Eigen::MatrixXcd& m, const std::vector<Pla
                                 const Eigen::MatrixXcd& base, const FreeCoordinate& f, int points,
                                 MuBounds& best) {
   const PlacedBlock& b = blocks[f.block];
-  const Eigen::Index n = m.rows();
   numerics::find_real_eigenvalue_crossings(
       [&](double s) { return eigenvalues_of(m * with_coordinate(base, b, f, s)); },
       [&](int k) { return f.lo + (f.hi - f.lo) * k / points; }, points,
       [&](cd p, cd q) { return std::max(std::abs(p.real()), std::abs(q.real())) <= best.lower; },
       [&](double s, double lambda) {
         if (std::abs(lambda) <= best.lower) return;
-        const Eigen::MatrixXcd delta = with_coordinate(base, b, f, s) / lambda;
         best.lower = std::abs(lambda);
-        best.perturbation = delta;
-        best.singularity = smallest_singular_value(Eigen::MatrixXcd::Identity(n, n) - m * delta);
+        best.perturbation = with_coordinate(base, b, f, s) / lambda;
       });
 }
 
@@ -512,21 +509,14 @@ void complex_lower_bound(const Eigen::MatrixXcd& m, const std::vector<PlacedBloc
   const Eigen::Index n = m.rows();
   std::mt19937 gen(20260613);
   for (int start = 0; start <= options.lower_starts; ++start) {
+    // The identity first: every block of it is in its unit ball with σ̄ = 1.
     Eigen::MatrixXcd delta = start == 0 ? Eigen::MatrixXcd(Eigen::MatrixXcd::Identity(n, n))
                                         : random_unit_delta(blocks, n, gen);
-    if (start == 0) {
-      // Full blocks start from the identity's scaled form, σ̄ = 1.
-      for (const PlacedBlock& b : blocks) {
-        if (b.is_full()) delta.block(b.offset, b.offset, b.block.size, b.block.size).setIdentity();
-      }
-    }
     const double value = align(m, blocks, delta, options.lower_iterations);
     if (value <= out.lower) continue;
     const cd lambda = dominant_eigen(m * delta).lambda;
-    const Eigen::MatrixXcd destabilizing = delta / lambda;  // every block is complex here
     out.lower = std::abs(lambda);
-    out.perturbation = destabilizing;
-    out.singularity = smallest_singular_value(Eigen::MatrixXcd::Identity(n, n) - m * destabilizing);
+    out.perturbation = delta / lambda;  // every block is complex here
   }
 }
 
