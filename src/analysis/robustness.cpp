@@ -240,6 +240,11 @@ class MuCertifier {
     if (box.bearing_lower == box.bearing_upper && box.sensor_lower == box.sensor_upper) {
       return true;  // a single member: the centre
     }
+    // The box's vertices: an unstable one is a destabilizing Δ (μ ≥ 1 at its crossing), and
+    // the frequencies of their least damped poles are where the cusp of real μ sits when the
+    // box approaches the stability boundary; they are sampled densely below.
+    std::vector<double> watch_rad_s;
+    if (!vertices_stable(box, watch_rad_s)) return false;
     const BlockStructure structure = mixed_ ? lft.structure() : complexified(lft.structure());
     std::vector<double> values(omega_.size(), 0.0);
     for (std::size_t f = 0; f < omega_.size(); ++f) {
@@ -270,10 +275,21 @@ class MuCertifier {
     std::sort(maxima.begin(), maxima.end(),
               [&](std::size_t a, std::size_t b) { return values[a] > values[b]; });
     if (maxima.size() > kRefinedMaxima) maxima.resize(kRefinedMaxima);
+    std::vector<std::pair<double, double>> windows;
+    std::vector<std::size_t> starts;
     for (std::size_t k : maxima) {
-      const double lo = omega_[k > 0 ? k - 1 : k];
-      const double hi = omega_[std::min(k + 1, omega_.size() - 1)];
-      MuCertificate chain = hints_[k > 0 ? k - 1 : k];
+      windows.emplace_back(omega_[k > 0 ? k - 1 : k], omega_[std::min(k + 1, omega_.size() - 1)]);
+      starts.push_back(k > 0 ? k - 1 : k);
+    }
+    for (double w : watch_rad_s) {
+      windows.emplace_back(w / kWatchWidth, w * kWatchWidth);
+      const auto at = std::lower_bound(omega_.begin(), omega_.end(), w / kWatchWidth);
+      starts.push_back(at == omega_.begin() ? 0
+                                            : static_cast<std::size_t>(at - omega_.begin()) - 1);
+    }
+    for (std::size_t i = 0; i < windows.size(); ++i) {
+      const auto [lo, hi] = windows[i];
+      MuCertificate chain = hints_[starts[i]];
       for (int j = 1; j < kRefinedSamples && hi > lo; ++j) {
         const double w = lo * std::pow(hi / lo, static_cast<double>(j) / kRefinedSamples);
         const Eigen::MatrixXcd m = lft.evaluate(cd(0.0, w));
@@ -286,6 +302,46 @@ class MuCertifier {
   }
 
  private:
+  // ±3 % about a watched pole frequency: a closed-loop pole of a vertex with damping ζ lies
+  // within ζ·ω of its crossing frequency on the boundary, and the boxes the bisection tries
+  // next to the boundary have ζ well below 0.03.
+  static constexpr double kWatchWidth = 1.03;
+  static constexpr std::size_t kWatchedPoles = 3;
+
+  bool vertices_stable(const GainBox& box, std::vector<double>& watch_rad_s) const {
+    const int nb = bearing_channels(machine_);
+    const int ns = sensor_planes(machine_);
+    const int n = nb + ns;
+    std::vector<cd> least_damped;
+    for (unsigned pattern = 0; pattern < (1u << n); ++pattern) {
+      GainParameters p(n);
+      for (int i = 0; i < n; ++i) {
+        const bool high = ((pattern >> i) & 1u) != 0;
+        p(i) = i < nb ? (high ? box.bearing_upper : box.bearing_lower)
+                      : (high ? box.sensor_upper : box.sensor_lower);
+      }
+      const Eigen::MatrixXd kb = p.head(nb).asDiagonal();
+      const lti::StateSpace sys = models::closed_loop_state_space(
+          machine_with_sensor_factors(machine_, p.tail(ns)), speed_, kb);
+      cd worst(-kInf, 0.0);
+      for (const cd& pole : lti::poles(sys)) {
+        if (pole.real() >= 0.0) return false;
+        if (pole.imag() > 0.0 && pole.real() > worst.real()) worst = pole;
+      }
+      if (std::isfinite(worst.real())) least_damped.push_back(worst);
+    }
+    std::sort(least_damped.begin(), least_damped.end(),
+              [](const cd& a, const cd& b) { return a.real() > b.real(); });
+    for (const cd& pole : least_damped) {
+      if (watch_rad_s.size() == kWatchedPoles) break;
+      const bool near_watched = std::any_of(watch_rad_s.begin(), watch_rad_s.end(), [&](double w) {
+        return std::abs(pole.imag() - w) < (kWatchWidth - 1.0) * w;
+      });
+      if (!near_watched) watch_rad_s.push_back(pole.imag());
+    }
+    return true;
+  }
+
   const models::AmbMachine& machine_;
   double speed_;
   std::vector<double> omega_;
@@ -487,8 +543,11 @@ MuSweep sweep_structured_singular_value(const models::AmbMachine& machine, doubl
   out.mixed = options.mixed;
   out.centre_stable = closed_loop_abscissa(machine, speed_rad_s, lft.centre()) < 0.0;
   const BlockStructure structure = options.mixed ? lft.structure() : complexified(lft.structure());
-  const std::vector<double> grid_hz =
-      machine_frequency_grid(lft.centre_machine(), speed_rad_s, options.frequency);
+  // machine_frequency_grid() is in rad/s (its clusters sit at the poles' |Im s|).
+  std::vector<double> grid_hz;
+  for (double w : machine_frequency_grid(lft.centre_machine(), speed_rad_s, options.frequency)) {
+    grid_hz.push_back(w / (2.0 * std::numbers::pi));
+  }
   MuBounds best_lower;
   auto evaluate = [&](double f_hz, double tolerance, bool lower) -> MuFrequencyPoint {
     MuFrequencyPoint pt{f_hz, 0.0, 0.0};
@@ -740,10 +799,7 @@ RobustnessComparison compare_robustness_methods(const models::AmbMachine& machin
   r.full_set = {u.gain_lower, u.gain_upper, u.sensor_lower, u.sensor_upper};
   check_box(r.full_set);
   const double tol = options.relative_tolerance;
-  std::vector<double> omega;
-  for (double f : machine_frequency_grid(machine, speed_rad_s, options.frequency)) {
-    omega.push_back(2.0 * std::numbers::pi * f);
-  }
+  const std::vector<double> omega = machine_frequency_grid(machine, speed_rad_s, options.frequency);
   auto run = [&](const std::string& name, const std::string& description, bool certified,
                  const std::function<bool(const GainBox&)>& certifies) {
     const auto start = std::chrono::steady_clock::now();
