@@ -11,7 +11,8 @@ target_link_libraries(ambra_tests PRIVATE ambra::ambra GTest::gtest GTest::gtest
                                           ambra_warnings)
 target_compile_definitions(
   ambra_tests PRIVATE AMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                      AMBRA_CLI_PATH="$<TARGET_FILE:ambra_cli>")
+                      AMBRA_CLI_PATH="$<TARGET_FILE:ambra_cli>"
+                      AMBRA_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 add_dependencies(ambra_tests ambra_cli)
 gtest_discover_tests(ambra_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

@@ -43,11 +43,14 @@ struct CommandOutput {
   std::vector<std::pair<std::string, std::string>> files;  ///< name in --out DIR, content
 };
 
-/// Writes summary.txt, `json_name` and the files into `out_dir` (when not empty), then prints the
+/// Writes summary.txt, `json_name` and the files into `out_dir` (when not empty; figures in
+/// output.figure_format), then prints the
 /// JSON (`json` true) or the summary. Files go first, so that when they cannot be written nothing
 /// is printed as if all went well. Returns kExitOk; throws UsageError.
+/// Figures (*.svg files) are written as figure_format says: "svg", "png" (rendered instead of
+/// the SVG) or "both".
 int deliver(const CommandOutput& output, const std::string& out_dir, const std::string& json_name,
-            bool json);
+            bool json, const std::string& figure_format = "svg");
 
 /// Adds the `lti` subcommand to `app`; the returned function runs it after parsing and gives the
 /// exit status.
@@ -64,5 +67,10 @@ std::function<int()> add_sensitivity_command(CLI::App& app);
 std::function<int()> add_nyquist_command(CLI::App& app);
 /// `robustness`: the comparison of methods for real gain uncertainty (issue 6).
 std::function<int()> add_robustness_command(CLI::App& app);
+/// `report`: the HTML design-review report of a machine or bearing file (issue 7).
+std::function<int()> add_report_command(CLI::App& app);
+
+/// Adds `--format svg|png|both` (how figures are written with --out) bound to `format`.
+void add_figure_format_option(CLI::App& command, std::string& format);
 
 }  // namespace ambra::cli

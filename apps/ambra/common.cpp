@@ -7,6 +7,7 @@
 
 #include "ambra/io/input_error.hpp"
 #include "commands.hpp"
+#include "png_export.hpp"
 
 namespace ambra::cli {
 
@@ -62,13 +63,28 @@ int run_reporting_input_errors(const std::function<int()>& body) {
   return kExitBadInput;
 }
 
+void add_figure_format_option(CLI::App& command, std::string& format) {
+  command
+      .add_option("--format", format,
+                  "Figures written with --out: svg (default), png (for slides) or both")
+      ->check(CLI::IsMember({"svg", "png", "both"}));
+}
+
 int deliver(const CommandOutput& output, const std::string& out_dir, const std::string& json_name,
-            bool json) {
+            bool json, const std::string& figure_format) {
   if (!out_dir.empty()) {
     const std::filesystem::path dir = prepare_output_folder(out_dir);
     write_file_atomically(dir / "summary.txt", output.summary);
     write_file_atomically(dir / json_name, output.json_text);
-    for (const auto& [name, content] : output.files) write_file_atomically(dir / name, content);
+    check_figure_format(figure_format);
+    for (const auto& [name, content] : output.files) {
+      const bool figure = name.size() > 4 && name.compare(name.size() - 4, 4, ".svg") == 0;
+      if (!figure || figure_format != "png") write_file_atomically(dir / name, content);
+      if (figure && figure_format != "svg") {
+        const std::string png = name.substr(0, name.size() - 4) + ".png";
+        write_file_atomically(dir / png, render_png(content, name));
+      }
+    }
   }
   std::cout << (json ? output.json_text : output.summary) << std::flush;
   return kExitOk;

@@ -23,6 +23,7 @@ struct LimitsArguments {
   std::optional<int> relative_degree;
   bool json = false;
   std::string out_dir;
+  std::string format = "svg";
 };
 
 int run_limits(const LimitsArguments& args) {
@@ -54,7 +55,7 @@ int run_limits(const LimitsArguments& args) {
     for (io::ReportFile& f : io::render_limits_figures(result)) {
       output.files.emplace_back(std::move(f.name), std::move(f.content));
     }
-    return deliver(output, args.out_dir, "limits.json", args.json);
+    return deliver(output, args.out_dir, "limits.json", args.json, args.format);
   });
 }
 
@@ -85,6 +86,7 @@ std::function<int()> add_limits_command(CLI::App& app) {
       ->add_option("--out", args->out_dir,
                    "Also write summary.txt, limits.json, the figures (SVG) and CSV data into DIR")
       ->type_name("DIR");
+  add_figure_format_option(*command, args->format);
   return [args] { return run_limits(*args); };
 }
 

@@ -22,6 +22,7 @@ struct MachineArguments {
   std::string break_point = "bearing-input";
   bool json = false;
   std::string out_dir;
+  std::string format = "svg";  ///< figures with --out: svg, png or both
 };
 
 struct LoadedMachine {

@@ -40,8 +40,9 @@ void add_machine_arguments(CLI::App& command, MachineArguments& args, bool with_
   command.add_flag("--json", args.json, "Print one JSON document instead of the summary");
   command
       .add_option("--out", args.out_dir,
-                  "Also write summary.txt, the JSON, SVG plots and CSV into DIR")
+                  "Also write summary.txt, the JSON and the command's figures and data into DIR")
       ->type_name("DIR");
+  add_figure_format_option(command, args.format);
 }
 
 double speed_from_rpm_argument(double rpm) {
@@ -88,7 +89,7 @@ std::function<int()> add_poles_command(CLI::App& app) {
           analysis::analyze_machine_stability(m.file.machine, m.speed_rad_s, options);
       return deliver(make_output(io::format_stability_summary(r), analysis::to_json(r),
                                  m.file.source, io::render_stability_figures(r)),
-                     args->out_dir, "poles.json", args->json);
+                     args->out_dir, "poles.json", args->json, args->format);
     });
   };
 }
@@ -116,7 +117,7 @@ std::function<int()> add_campbell_command(CLI::App& app) {
       const analysis::CampbellResult r = analysis::sweep_campbell(m.file.machine, options);
       return deliver(make_output(io::format_campbell_summary(r), analysis::to_json(r),
                                  m.file.source, io::render_campbell_figures(r)),
-                     args->out_dir, "campbell.json", args->json);
+                     args->out_dir, "campbell.json", args->json, args->format);
     });
   };
 }
@@ -172,7 +173,7 @@ std::function<int()> add_loci_command(CLI::App& app) {
           m.file.machine, m.speed_rad_s, frequency_options(*f, m.break_point));
       return deliver(make_output(io::format_loci_summary(r), analysis::to_json(r), m.file.source,
                                  io::render_loci_figures(r)),
-                     args->out_dir, "loci.json", args->json);
+                     args->out_dir, "loci.json", args->json, args->format);
     });
   };
 }
@@ -193,7 +194,7 @@ std::function<int()> add_sensitivity_command(CLI::App& app) {
           m.file.machine, m.speed_rad_s, frequency_options(*f, m.break_point));
       return deliver(make_output(io::format_sensitivity_summary(r), analysis::to_json(r),
                                  m.file.source, io::render_sensitivity_figures(r)),
-                     args->out_dir, "sensitivity.json", args->json);
+                     args->out_dir, "sensitivity.json", args->json, args->format);
     });
   };
 }
@@ -239,7 +240,7 @@ std::function<int()> add_nyquist_command(CLI::App& app) {
       const auto& u = m.file.machine.uncertainty;
       return deliver(make_output(io::format_generalized_nyquist_summary(results, u), json,
                                  m.file.source, io::render_generalized_nyquist_figures(results, u)),
-                     args->out_dir, "nyquist.json", args->json);
+                     args->out_dir, "nyquist.json", args->json, args->format);
     });
   };
 }

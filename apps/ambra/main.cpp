@@ -35,6 +35,7 @@ int run(int argc, char** argv) {
   const auto run_sensitivity = ambra::cli::add_sensitivity_command(app);
   const auto run_nyquist = ambra::cli::add_nyquist_command(app);
   const auto run_robustness = ambra::cli::add_robustness_command(app);
+  const auto run_report = ambra::cli::add_report_command(app);
 
   try {
     app.parse(argc, argv);
@@ -68,6 +69,7 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("sensitivity")) return run_sensitivity();
   if (app.got_subcommand("nyquist")) return run_nyquist();
   if (app.got_subcommand("robustness")) return run_robustness();
+  if (app.got_subcommand("report")) return run_report();
   ambra::cli::report_error("no command given (see ambra --help)");
   return ambra::cli::kExitBadInput;
 }

@@ -51,7 +51,7 @@ std::function<int()> add_robustness_command(CLI::App& app) {
       }
       nlohmann::json json = list.size() == 1 ? list.front() : nlohmann::json{{"speeds", list}};
       return deliver(make_output(io::format_robustness_summary(results), json, m.file.source, {}),
-                     args->out_dir, "robustness.json", args->json);
+                     args->out_dir, "robustness.json", args->json, args->format);
     });
   };
 }

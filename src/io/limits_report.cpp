@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "ambra/io/svg_plot.hpp"
+#include "io/plot_styles.hpp"
 #include "io/text_format.hpp"
 
 namespace ambra::io {
@@ -34,8 +35,6 @@ std::string parameters_line(const models::LevitationBearingParameters& b) {
     << " m^2, gamma = " << fixed(b.derating);
   return s.str();
 }
-
-const std::vector<ReferenceLine> kIsoZones{{3.0, "ISO 14839-3 A/B"}, {4.0, "B/C"}, {5.0, "C/D"}};
 
 }  // namespace
 
@@ -118,7 +117,7 @@ std::vector<ReportFile> render_limits_figures(const LimitsResult& r) {
     o.y_label = "lower bound [-]";
     o.log_x = true;
     o.log_y = true;
-    o.reference_lines = kIsoZones;
+    o.bands = internal::iso14839_zone_bands();
     files.push_back({f.file, render_line_plot(series, o)});
   }
   files.push_back({"surfaces.csv", surfaces_csv.str()});
@@ -146,13 +145,13 @@ std::vector<ReportFile> render_limits_figures(const LimitsResult& r) {
   o7.x_label = "parameter / nominal value [-]";
   o7.y_label = "B_CM [-]";
   o7.log_y = true;
-  o7.reference_lines = kIsoZones;
+  o7.bands = internal::iso14839_zone_bands();
   files.push_back({"figure7_parameters.svg", render_line_plot(parameter_series, o7)});
   PlotOptions o8;
   o8.title = "Fig. 8: B_CM against the derating factor - " + r.name;
   o8.x_label = "derating factor gamma [-]";
   o8.y_label = "B_CM [-]";
-  o8.reference_lines = kIsoZones;
+  o8.bands = internal::iso14839_zone_bands();
   files.push_back(
       {"figure8_gamma.svg",
        render_line_plot({{"B_CM", r.derating_sweep.values, r.derating_sweep.b_cm, true}}, o8)});

@@ -6,13 +6,17 @@
 #include <sstream>
 
 #include "ambra/io/svg_plot.hpp"
+#include "io/plot_styles.hpp"
 #include "io/text_format.hpp"
 
 namespace ambra::io {
 
 namespace {
 
+using internal::circle_series;
+using internal::complex_plane_plot;
 using internal::fixed;
+using internal::log_frequency_plot;
 using internal::row;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
@@ -22,6 +26,11 @@ std::string pole_line(const analysis::ModalPole& p) {
                 p.root.value_rad_s.real(), p.root.value_rad_s.imag(), p.root.natural_frequency_hz,
                 p.root.damping.value_or(0.0), p.mode_name.c_str(), analysis::whirl_name(p.whirl));
   return buffer;
+}
+
+std::string pole_hover(const analysis::ModalPole& p) {
+  return fixed(p.root.natural_frequency_hz) + " Hz, zeta " + fixed(p.root.damping.value_or(0.0)) +
+         ", " + p.mode_name + " " + analysis::whirl_name(p.whirl);
 }
 
 std::string pole_table(const std::vector<analysis::ModalPole>& poles) {
@@ -104,6 +113,10 @@ std::vector<ReportFile> render_campbell_figures(const analysis::CampbellResult& 
       }
       frequency[key].y.push_back(p.root.natural_frequency_hz);
       damping[key].y.push_back(p.root.damping.value_or(0.0));
+      for (auto* target : {&frequency, &damping}) {
+        (*target)[key].point_labels.push_back(fixed(point.speed_rpm, 5) +
+                                              " 1/min: " + pole_hover(p));
+      }
     }
   }
   auto values = [](std::map<std::string, PlotSeries>& m) {
@@ -139,6 +152,7 @@ std::vector<ReportFile> render_stability_figures(const analysis::MachineStabilit
     s.y.push_back(p.root.value_rad_s.imag() / kTwoPi);
     s.markers = true;
     s.line = false;
+    s.point_labels.push_back(pole_hover(p));
     csv << p.root.value_rad_s.real() << ',' << p.root.value_rad_s.imag() << ','
         << p.root.natural_frequency_hz << ',' << p.root.damping.value_or(0.0) << ',' << p.mode_name
         << ',' << analysis::whirl_name(p.whirl) << '\n';
@@ -158,52 +172,11 @@ namespace ambra::io {
 
 namespace {
 
-const std::vector<ReferenceLine> kIsoZoneLines{
-    {3.0, "ISO 14839-3 A/B"}, {4.0, "B/C"}, {5.0, "C/D"}};
-
 std::string crossing_line(const analysis::LocusCrossing& c, const char* what) {
   char buffer[200];
   std::snprintf(buffer, sizeof buffer, "    locus %d at %9.4g Hz  (%+.4f %+.4fj)   %s %.4g\n",
                 c.branch + 1, c.frequency_hz, c.value.real(), c.value.imag(), what, c.margin);
   return buffer;
-}
-
-// Log–log plot against frequency in Hz, the axes of every loop-gain figure.
-PlotOptions log_frequency_plot(std::string title, std::string y_label,
-                               std::vector<ReferenceLine> reference_lines) {
-  PlotOptions o;
-  o.title = std::move(title);
-  o.x_label = "frequency [Hz]";
-  o.y_label = std::move(y_label);
-  o.log_x = true;
-  o.log_y = true;
-  o.reference_lines = std::move(reference_lines);
-  return o;
-}
-
-// A complex-plane view (Re, Im) with fixed limits, for loci and eigenvalue regions.
-PlotOptions complex_plane_plot(std::string title, double re_min, double re_max, double im_min,
-                               double im_max) {
-  PlotOptions o;
-  o.title = std::move(title);
-  o.x_label = "Re";
-  o.y_label = "Im";
-  o.x_min = re_min;
-  o.x_max = re_max;
-  o.y_min = im_min;
-  o.y_max = im_max;
-  o.width_px = 720;
-  o.height_px = 560;
-  return o;
-}
-
-PlotSeries circle_series(std::string label, std::complex<double> centre, double radius) {
-  PlotSeries c{std::move(label), {}, {}, false};
-  for (int i = 0; i <= 200; ++i) {
-    c.x.push_back(centre.real() + radius * std::cos(kTwoPi * i / 200));
-    c.y.push_back(centre.imag() + radius * std::sin(kTwoPi * i / 200));
-  }
-  return c;
 }
 
 std::string peak_text(const analysis::GridPeak& p) {
@@ -372,12 +345,14 @@ std::vector<ReportFile> render_sensitivity_figures(const analysis::MachineSensit
     }
     csv << '\n';
   }
-  const PlotOptions o =
-      log_frequency_plot("Sensitivity and complementary sensitivity - " + r.machine,
-                         "largest singular value [-]", kIsoZoneLines);
-  const PlotOptions c =
-      log_frequency_plot("Channel sensitivity |S_ii| (other loops closed) - " + r.machine,
-                         "|S_ii| [-]", kIsoZoneLines);
+  PlotOptions o = log_frequency_plot("Sensitivity and complementary sensitivity at " +
+                                         fixed(r.speed_rpm, 5) + " 1/min - " + r.machine,
+                                     "largest singular value [-]");
+  o.bands = internal::iso14839_zone_bands();
+  PlotOptions c = log_frequency_plot("Channel sensitivity |S_ii| (other loops closed) at " +
+                                         fixed(r.speed_rpm, 5) + " 1/min - " + r.machine,
+                                     "|S_ii| [-]");
+  c.bands = internal::iso14839_zone_bands();
   return {{"sensitivity.svg", render_line_plot({s_in, t_in, s_out, t_out}, o)},
           {"channel_sensitivity.svg", render_line_plot(channels, c)},
           {"sensitivity.csv", csv.str()}};
@@ -446,14 +421,15 @@ std::vector<ReportFile> render_generalized_nyquist_figures(
       }
       const double hz = region.frequency_hz;
       const bool hundred = std::fmod(hz, 100.0) == 0.0;
+      if (hz >= 800.0) {  // the 800 Hz region belongs to both views
+        PlotSeries b = s;
+        b.color = region.structured ? "#D55E00" : "#0072B2";
+        bending.push_back(std::move(b));
+      }
       if (hz <= 800.0) {
         s.color = hundred ? "#000000" : "#0072B2";
         s.fill = hundred;
         low.push_back(std::move(s));
-      }
-      if (hz >= 800.0) {
-        s.color = region.structured ? "#D55E00" : "#0072B2";
-        bending.push_back(std::move(s));
       }
     }
     PlotSeries circle = circle_series("performance circle", -1.0, u.performance_radius);
@@ -461,8 +437,11 @@ std::vector<ReportFile> render_generalized_nyquist_figures(
     PlotSeries critical{"-1", {-1.0}, {0.0}, true, false};
     critical.color = "#CC0000";
     const std::string rpm = fixed(r.speed_rpm, 5);
+    if (!low.empty()) low.front().label = "regions (hundreds filled)";
+    if (!bending.empty()) {
+      bending.front().label = r.structured ? "regions (structured orange)" : "regions";
+    }
     for (auto* list : {&low, &bending}) {
-      if (!list->empty()) list->front().label = "regions (hundreds filled)";
       list->push_back(circle);
       list->push_back(critical);
     }

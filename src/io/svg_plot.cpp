@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <iomanip>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace ambra::io {
 
@@ -113,9 +115,43 @@ void fit_range(Axis& axis, double lo, double hi) {
   axis.hi = hi;
 }
 
+// FNV-1a of the text, as a short id: stable across runs, so reports do not change needlessly.
+std::string text_id(std::string_view text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  std::ostringstream s;
+  s << "p" << std::hex << (h & 0xffffffffffull);
+  return s.str();
+}
+
+// Widens the shorter range (in data units per pixel) about its centre.
+void equalize(Axis& x, Axis& y) {
+  const double wx = x.px_hi - x.px_lo, hy = y.px_lo - y.px_hi;
+  const double ux = (x.hi - x.lo) / wx, uy = (y.hi - y.lo) / hy;
+  if (ux > uy) {
+    const double c = 0.5 * (y.lo + y.hi), half = 0.5 * ux * hy;
+    y.lo = c - half;
+    y.hi = c + half;
+  } else {
+    const double c = 0.5 * (x.lo + x.hi), half = 0.5 * uy * wx;
+    x.lo = c - half;
+    x.hi = c + half;
+  }
+}
+
+const char* series_kind(const PlotSeries& s) {
+  if (s.fill) return "fill";
+  if (s.line) return "line";
+  return "markers";
+}
+
 }  // namespace
 
-std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOptions& options) {
+std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOptions& options,
+                             PlotAxes* axes) {
   Axis x{options.log_x}, y{options.log_y};
   double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo, ylo = xlo, yhi = -xlo;
   for (const auto& s : series) {
@@ -135,6 +171,18 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
       yhi = std::max(yhi, r.y);
     }
   }
+  for (const auto& b : options.bands) {
+    for (double v : {b.y_lo, b.y_hi}) {
+      if (y.drawable(v)) {
+        ylo = std::min(ylo, v);
+        yhi = std::max(yhi, v);
+      }
+    }
+    // An open band shows a strip of itself above its lower edge.
+    if (!std::isfinite(b.y_hi) && y.drawable(b.y_lo)) {
+      yhi = std::max(yhi, y.log ? 1.2 * b.y_lo : b.y_lo + 0.1 * std::abs(b.y_lo));
+    }
+  }
   if (options.y_min) ylo = *options.y_min;
   if (options.y_max) yhi = *options.y_max;
   if (options.x_min) xlo = *options.x_min;
@@ -142,22 +190,54 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
   fit_range(x, xlo, xhi);
   fit_range(y, ylo, yhi);
 
-  const double left = 80, right = 190, top = 40, bottom = 60;
+  const double left = 80, right = 190, top = 48, bottom = 60;
   const double w = options.width_px, h = options.height_px;
   x.px_lo = left;
   x.px_hi = w - right;
   y.px_lo = h - bottom;
   y.px_hi = top;
+  if (options.equal_aspect && !x.log && !y.log) equalize(x, y);
+  if (axes != nullptr) *axes = {x.lo, x.hi, y.lo, y.hi};
+  const std::string id = options.id.empty()
+                             ? text_id(options.title + '\n' + options.x_label + '\n' +
+                                       options.y_label + '\n' + std::to_string(series.size()))
+                             : options.id;
 
   std::ostringstream svg;
   svg.precision(6);
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h
-      << "\" viewBox=\"0 0 " << w << ' ' << h
-      << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"ambra-plot\" width=\"" << w
+      << "\" height=\"" << h << "\" viewBox=\"0 0 " << w << ' ' << h
+      << "\" font-family=\"sans-serif\" font-size=\"12\" data-title=\"" << escape(options.title)
+      << "\" data-x-min=\"" << x.lo << "\" data-x-max=\"" << x.hi << "\" data-y-min=\"" << y.lo
+      << "\" data-y-max=\"" << y.hi << "\" data-x-label=\"" << escape(options.x_label)
+      << "\" data-y-label=\"" << escape(options.y_label) << "\" data-x-log=\"" << x.log
+      << "\" data-y-log=\"" << y.log << "\" data-plot-left=\"" << left << "\" data-plot-right=\""
+      << x.px_hi << "\" data-plot-top=\"" << top << "\" data-plot-bottom=\"" << y.px_lo << "\">\n";
   svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  svg << "<text x=\"" << (left + x.px_hi) / 2 << "\" y=\"22\" text-anchor=\"middle\" "
-      << "font-size=\"15\">" << escape(options.title) << "</text>\n";
+  // "what - machine": the machine goes to a second, smaller line so long titles fit.
+  const auto dash = options.title.rfind(" - ");
+  const std::string headline = options.title.substr(0, dash);
+  svg << "<text x=\"" << w / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">"
+      << escape(headline) << "</text>\n";
+  if (dash != std::string::npos) {
+    svg << "<text x=\"" << w / 2 << "\" y=\"36\" text-anchor=\"middle\" font-size=\"11\" "
+        << "fill=\"#555\">" << escape(options.title.substr(dash + 3)) << "</text>\n";
+  }
 
+  svg << "<clipPath id=\"" << id << "-area\"><rect x=\"" << left << "\" y=\"" << top
+      << "\" width=\"" << x.px_hi - left << "\" height=\"" << y.px_lo - top << "\"/></clipPath>\n";
+  for (const auto& b : options.bands) {
+    const double lo = y.drawable(b.y_lo) ? std::max(b.y_lo, y.lo) : y.lo;
+    const double hi = std::isfinite(b.y_hi) ? std::min(b.y_hi, y.hi) : y.hi;
+    if (!(hi > lo)) continue;
+    const double py_hi = y.to_px(hi), py_lo = y.to_px(lo);
+    svg << "<g class=\"band\" data-label=\"" << escape(b.label) << "\" data-y-lo=\"" << b.y_lo
+        << "\" data-y-hi=\"" << b.y_hi << "\"><title>" << escape(b.label) << "</title><rect x=\""
+        << left << "\" y=\"" << py_hi << "\" width=\"" << x.px_hi - left << "\" height=\""
+        << py_lo - py_hi << "\" fill=\"" << b.color << "\" fill-opacity=\"0.13\"/><text x=\""
+        << left + 6 << "\" y=\"" << std::min(py_hi + 14, py_lo - 3) << "\" fill=\"#444\">"
+        << escape(b.label) << "</text></g>\n";
+  }
   for (double v : x.log ? log_ticks(x.lo, x.hi) : linear_ticks(x.lo, x.hi)) {
     const double px = x.to_px(v);
     svg << "<line x1=\"" << px << "\" y1=\"" << top << "\" x2=\"" << px << "\" y2=\"" << y.px_lo
@@ -177,54 +257,106 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
   svg << "<text transform=\"translate(18," << (top + y.px_lo) / 2
       << ") rotate(-90)\" text-anchor=\"middle\">" << escape(options.y_label) << "</text>\n";
 
-  svg << "<clipPath id=\"plot-area\"><rect x=\"" << left << "\" y=\"" << top << "\" width=\""
-      << x.px_hi - left << "\" height=\"" << y.px_lo - top << "\"/></clipPath>\n";
-  svg << "<g clip-path=\"url(#plot-area)\">\n";
+  svg << "<g clip-path=\"url(#" << id << "-area)\">\n";
   for (const auto& r : options.reference_lines) {
     if (!y.drawable(r.y) || r.y < y.lo || r.y > y.hi) continue;
     const double py = y.to_px(r.y);
-    svg << "<line x1=\"" << left << "\" y1=\"" << py << "\" x2=\"" << x.px_hi << "\" y2=\"" << py
-        << "\" stroke=\"#888\" stroke-dasharray=\"6,4\"/>\n<text x=\"" << x.px_hi - 4 << "\" y=\""
-        << py - 4 << "\" text-anchor=\"end\" fill=\"#555\">" << escape(r.label) << "</text>\n";
+    svg << "<g class=\"reference-line\" data-label=\"" << escape(r.label) << "\" data-y=\"" << r.y
+        << "\"><line x1=\"" << left << "\" y1=\"" << py << "\" x2=\"" << x.px_hi << "\" y2=\"" << py
+        << "\" stroke=\"#888\" stroke-dasharray=\"6,4\"/><text x=\"" << x.px_hi - 4 << "\" y=\""
+        << py - 4 << "\" text-anchor=\"end\" fill=\"#555\">" << escape(r.label) << "</text></g>\n";
   }
   for (std::size_t k = 0; k < series.size(); ++k) {
     const auto& s = series[k];
     const std::string color = s.color.empty() ? kPalette[k % kPalette.size()] : s.color;
-    std::ostringstream path;
+    std::ostringstream path, dots;
     path.precision(6);
+    dots.precision(6);
     bool pen_down = false;
+    int points = 0;
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
       if (!x.drawable(s.x[i]) || !y.drawable(s.y[i])) {
         pen_down = false;
         continue;
       }
+      ++points;
       path << (pen_down ? " L" : " M") << x.to_px(s.x[i]) << ',' << y.to_px(s.y[i]);
       pen_down = true;
       if (s.markers) {
-        svg << "<circle cx=\"" << x.to_px(s.x[i]) << "\" cy=\"" << y.to_px(s.y[i])
-            << "\" r=\"2.5\" fill=\"" << color << "\"/>\n";
+        dots << "<circle cx=\"" << x.to_px(s.x[i]) << "\" cy=\"" << y.to_px(s.y[i])
+             << "\" r=\"2.5\" fill=\"" << color << "\">";
+        if (i < s.point_labels.size()) dots << "<title>" << escape(s.point_labels[i]) << "</title>";
+        dots << "</circle>\n";
       }
     }
-    if (s.fill) {
+    svg << "<g class=\"series\" data-label=\"" << escape(s.label) << "\" data-kind=\""
+        << series_kind(s) << "\" data-points=\"" << points << "\" data-color=\"" << color
+        << "\"><title>" << escape(s.label) << "</title>\n";
+    if (points > 0 && s.fill) {
       svg << "<path d=\"" << path.str() << " Z\" fill=\"" << color
           << "\" fill-opacity=\"0.6\" stroke=\"" << color << "\" stroke-width=\"0.8\"/>\n";
-    } else if (s.line) {
+    } else if (points > 0 && s.line) {
       svg << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << color
-          << "\" stroke-width=\"1.6\"/>\n";
+          << "\" stroke-width=\"1.6\"" << (s.dashed ? " stroke-dasharray=\"7,4\"" : "") << "/>\n";
     }
+    svg << dots.str() << "</g>\n";
   }
   svg << "</g>\n";
-  int legend_row = 0;
+  // The legend takes the rows that fit beside the plot; the rest are counted.
+  const int fit_rows = std::max(2, static_cast<int>((y.px_lo - top - 10) / 18.0));
+  const auto labelled = static_cast<int>(std::count_if(
+      series.begin(), series.end(), [](const PlotSeries& s) { return !s.label.empty(); }));
+  const int shown_rows = labelled > fit_rows ? fit_rows - 1 : labelled;
+  int legend_row = 0, left_out = 0;
   for (std::size_t k = 0; k < series.size(); ++k) {
     if (series[k].label.empty()) continue;
+    if (legend_row >= shown_rows) {
+      ++left_out;
+      continue;
+    }
     const double ly = top + 10 + 18.0 * static_cast<double>(legend_row++);
-    const std::string color =
-        series[k].color.empty() ? kPalette[k % kPalette.size()] : series[k].color;
-    svg << "<line x1=\"" << x.px_hi + 12 << "\" y1=\"" << ly << "\" x2=\"" << x.px_hi + 36
-        << "\" y2=\"" << ly << "\" stroke=\"" << color << "\" stroke-width=\"2\"/>\n<text x=\""
-        << x.px_hi + 42 << "\" y=\"" << ly + 4 << "\">" << escape(series[k].label) << "</text>\n";
+    const auto& s = series[k];
+    const std::string color = s.color.empty() ? kPalette[k % kPalette.size()] : s.color;
+    if (s.fill) {
+      svg << "<rect x=\"" << x.px_hi + 14 << "\" y=\"" << ly - 6 << "\" width=\"20\" height=\"12\""
+          << " fill=\"" << color << "\" fill-opacity=\"0.6\" stroke=\"" << color << "\"/>\n";
+    } else if (!s.line) {
+      svg << "<circle cx=\"" << x.px_hi + 24 << "\" cy=\"" << ly << "\" r=\"3\" fill=\"" << color
+          << "\"/>\n";
+    } else {
+      svg << "<line x1=\"" << x.px_hi + 12 << "\" y1=\"" << ly << "\" x2=\"" << x.px_hi + 36
+          << "\" y2=\"" << ly << "\" stroke=\"" << color << "\" stroke-width=\"2\""
+          << (s.dashed ? " stroke-dasharray=\"5,3\"" : "") << "/>\n";
+    }
+    svg << "<text class=\"legend\" x=\"" << x.px_hi + 42 << "\" y=\"" << ly + 4 << "\">"
+        << escape(s.label) << "</text>\n";
+  }
+  if (left_out > 0) {
+    svg << "<text class=\"legend\" x=\"" << x.px_hi + 42 << "\" y=\""
+        << top + 14 + 18.0 * static_cast<double>(legend_row) << "\" fill=\"#555\">… " << left_out
+        << " more</text>\n";
   }
   svg << "</svg>\n";
+  return svg.str();
+}
+
+std::string render_stacked_plots(const std::vector<PlotPanel>& panels) {
+  if (panels.empty()) throw std::invalid_argument("stacked plot: no panel");
+  int width = 0, height = 0;
+  std::ostringstream inner;
+  for (const auto& panel : panels) {
+    std::string svg = render_line_plot(panel.series, panel.options);
+    // Nested at its offset: the inner root takes x/y attributes, its viewBox keeps it intact.
+    svg.insert(4, " x=\"0\" y=\"" + std::to_string(height) + "\"");
+    inner << svg;
+    width = std::max(width, panel.options.width_px);
+    height += panel.options.height_px;
+  }
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"ambra-figure\" width=\"" << width
+      << "\" height=\"" << height << "\" viewBox=\"0 0 " << width << ' ' << height << "\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << inner.str() << "</svg>\n";
   return svg.str();
 }
 

@@ -16,6 +16,10 @@ struct PlotSeries {
   bool line = true;      ///< join the points (false: markers only)
   bool fill = false;     ///< close the path and fill it (polygons: regions of a Nyquist diagram)
   std::string color{};   ///< CSS colour; empty: the palette colour of the series' position
+  bool dashed = false;   ///< dashed line (bounds, limits, reference curves)
+  /// Hover text per point of a marked series (e.g. a pole's frequency, damping and mode); empty,
+  /// or one per point.
+  std::vector<std::string> point_labels{};
   // A series with an empty label is drawn but left out of the legend.
 };
 
@@ -23,6 +27,16 @@ struct PlotSeries {
 struct ReferenceLine {
   double y = 0.0;
   std::string label;
+};
+
+/// A horizontal band y_lo ≤ y ≤ y_hi, tinted behind the data with its label at the left (e.g.
+/// the ISO 14839-3 sensitivity zones A–D). Infinite or, on a log axis, non-positive ends extend
+/// to the edge of the plot.
+struct HorizontalBand {
+  double y_lo = 0.0;
+  double y_hi = 0.0;
+  std::string label;
+  std::string color;  ///< CSS colour of the tint
 };
 
 /// Axes, labels and size of a plot. Labels carry the unit, e.g. "ω_c [rad/s]".
@@ -37,12 +51,42 @@ struct PlotOptions {
   std::optional<double> x_min;  ///< fixed x range (default: the data); points outside are clipped
   std::optional<double> x_max;
   std::vector<ReferenceLine> reference_lines;
+  std::vector<HorizontalBand> bands;
+  /// One data unit is as long on x as on y (complex planes: circles stay round). The shorter
+  /// range is widened about its centre; only for linear axes.
+  bool equal_aspect = false;
   int width_px = 760;
   int height_px = 480;
+  /// Prefix of the element ids (clip path), unique within an HTML page; empty: derived from the
+  /// title and labels.
+  std::string id{};
+};
+
+/// The axes a plot was drawn with (after fitting, padding and equal aspect), in data units.
+struct PlotAxes {
+  double x_lo = 0.0, x_hi = 1.0, y_lo = 0.0, y_hi = 1.0;
 };
 
 /// A self-contained SVG document of the series: axes with "nice" ticks (decades on log axes),
-/// grid, legend, title. Throws std::invalid_argument when no series has a drawable point.
-std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOptions& options);
+/// grid, legend, title. The document is machine-readable for tests and the HTML report's
+/// scripts: the root has class "ambra-plot" and data-x-min/-max, data-y-min/-max, data-x-log,
+/// data-y-log and data-plot-left/-right/-top/-bottom (the plot area in SVG pixels); every series
+/// is a <g class="series" data-label data-kind="line|fill|markers" data-points> with a <title>
+/// (hover), every band a <g class="band">, every reference line a <g class="reference-line">.
+/// Throws std::invalid_argument when no series has a drawable point.
+std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOptions& options,
+                             PlotAxes* axes = nullptr);
+
+/// One panel of a stacked figure.
+struct PlotPanel {
+  std::vector<PlotSeries> series;
+  PlotOptions options;
+};
+
+/// Panels drawn one below the other in one SVG document (root class "ambra-figure"), each a
+/// nested plot as render_line_plot draws it; e.g. a Bode diagram (magnitude over phase on the
+/// same frequency axis). Throws std::invalid_argument when there is no panel or a panel has no
+/// drawable point.
+std::string render_stacked_plots(const std::vector<PlotPanel>& panels);
 
 }  // namespace ambra::io

@@ -1,0 +1,68 @@
+#pragma once
+
+// Internal to the library: the plot conventions shared by every report (ISO zone bands,
+// log-frequency and complex-plane axes, circles), so that all figures look alike.
+
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ambra/io/svg_plot.hpp"
+
+namespace ambra::io::internal {
+
+/// The ISO 14839-3 zones of a peak sensitivity (limits 3, 4, 5 on |S|, also drawn for |T|).
+inline std::vector<HorizontalBand> iso14839_zone_bands() {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {{0.0, 3.0, "ISO 14839-3 zone A", "#009E73"},
+          {3.0, 4.0, "zone B", "#E69F00"},
+          {4.0, 5.0, "zone C", "#D55E00"},
+          {5.0, inf, "zone D", "#CC0000"}};
+}
+
+/// Log-log axes over frequency in Hz.
+inline PlotOptions log_frequency_plot(std::string title, std::string y_label,
+                                      std::vector<ReferenceLine> reference_lines = {}) {
+  PlotOptions o;
+  o.title = std::move(title);
+  o.x_label = "frequency [Hz]";
+  o.y_label = std::move(y_label);
+  o.log_x = true;
+  o.log_y = true;
+  o.reference_lines = std::move(reference_lines);
+  return o;
+}
+
+/// A complex-plane view (Re, Im) with equal aspect, showing at least the given limits.
+inline PlotOptions complex_plane_plot(std::string title, double re_min, double re_max,
+                                      double im_min, double im_max) {
+  PlotOptions o;
+  o.title = std::move(title);
+  o.x_label = "Re";
+  o.y_label = "Im";
+  o.x_min = re_min;
+  o.x_max = re_max;
+  o.y_min = im_min;
+  o.y_max = im_max;
+  o.equal_aspect = true;
+  o.width_px = 760;
+  o.height_px = 560;
+  return o;
+}
+
+/// A closed circle of 200 segments.
+inline PlotSeries circle_series(std::string label, std::complex<double> centre, double radius) {
+  PlotSeries c{std::move(label), {}, {}, false};
+  for (int i = 0; i <= 200; ++i) {
+    const double t = 2.0 * std::numbers::pi * i / 200;
+    c.x.push_back(centre.real() + radius * std::cos(t));
+    c.y.push_back(centre.imag() + radius * std::sin(t));
+  }
+  return c;
+}
+
+}  // namespace ambra::io::internal
