@@ -2,8 +2,10 @@
 # The README's first command: set up, build, and run ambra's main job on the bundled examples:
 # the nominal analysis of the compressor of paper 000 (poles and Nyquist at standstill and top
 # speed, Campbell sweep, generalized Nyquist diagram with certified margins, characteristic
-# loci, sensitivity and ISO zone, the comparison of robustness methods), the achievable-robustness
-# limits of the MBC500 bearing (paper 003) and the LTI analyses of the example loops. Prints the summaries and writes reports (JSON, SVG figures, CSV) to out/quickstart/.
+# loci, sensitivity and ISO zone), the achievable-robustness limits of the MBC500 bearing (paper
+# 003) and the LTI analyses of the example loops; then the HTML design-review reports of both
+# machines (`ambra report`, with the comparison of robustness methods). Prints the summaries and
+# verdicts and writes everything (HTML, JSON, SVG figures, CSV) to out/quickstart/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh release >&2
@@ -29,10 +31,6 @@ for command in loci sensitivity; do
   echo
 done
 
-echo "=== ambra robustness $compressor (standstill and top speed) ==="
-"$ambra" robustness "$compressor" --out "$out/compressor-robustness"
-echo
-
 echo "=== ambra limits examples/mbc500.toml --wc 1000 --rho 0.5 --k 2 ==="
 "$ambra" limits examples/mbc500.toml --wc 1000 --rho 0.5 --k 2 --out "$out/mbc500-limits"
 echo
@@ -42,4 +40,14 @@ for example in examples/lti/*.toml; do
   "$ambra" lti "$example" --out "$out/$name"
   echo
 done
-echo "Reports written to $out/ (summary.txt, *.json, figures as SVG, data as CSV)" >&2
+
+# The main job: the design-review reports of both papers' machines (the compressor's includes
+# the comparison of robustness methods at standstill and top speed, about half a minute).
+echo "=== ambra report $compressor ==="
+"$ambra" report "$compressor" --out "$out/compressor-report"
+echo
+echo "=== ambra report examples/mbc500.toml --wc 1000 --rho 0.5 --k 2 ==="
+"$ambra" report examples/mbc500.toml --wc 1000 --rho 0.5 --k 2 --out "$out/mbc500-report"
+echo
+echo "Summaries, JSON, SVG figures and CSV data of every analysis: $out/"
+echo "Open the reports: $out/compressor-report/report.html and $out/mbc500-report/report.html"
