@@ -44,6 +44,7 @@ pre { background: white; border: 1px solid #dde; padding: 10px; overflow-x: auto
            color: white; font-size: 12px; padding: 3px 6px; border-radius: 3px; display: none;
            z-index: 3; white-space: nowrap; }
 .hint { color: #666; font-size: 12px; }
+.tally { font-weight: 600; }
 @media print {
   nav, header .controls, .hint { display: none; }
   section.page[hidden] { display: block; }
@@ -85,14 +86,13 @@ constexpr const char* kScript = R"js(
     return drawn;
   }
   function show(id) {
-    var known = id === 'all' || pages.some(function (p) { return p.id === id; });
-    if (!known) id = pages.length > 0 ? pages[0].id : 'all';
-    pages.forEach(function (p) { p.hidden = !(id === 'all' || p.id === id); });
+    var known = id === 'all' || pages.some(function (p) { return p.dataset.page === id; });
+    if (!known) id = pages.length > 0 ? pages[0].dataset.page : 'all';
+    pages.forEach(function (p) { p.hidden = !(id === 'all' || p.dataset.page === id); });
     Array.prototype.forEach.call(document.querySelectorAll('nav a'), function (a) {
       a.classList.toggle('current', a.getAttribute('href') === '#' + id);
     });
     root.setAttribute('data-ambra-page', id);
-    window.scrollTo(0, 0);
     root.setAttribute('data-ambra-drawn', String(drawnCount()));
   }
   function filterSpeed(value) {
@@ -291,7 +291,12 @@ std::string render_html_report(const HtmlReport& report) {
   }
   html << "<a href=\"#reproduce\">Reproduce</a><a href=\"#all\">All pages</a></nav>\n<main>\n";
 
-  html << "<section class=\"page\" id=\"verdict\">\n<h2>Verdict</h2>\n<table class=\"verdict\">";
+  html << "<section class=\"page\" id=\"page-verdict\" data-page=\"verdict\">\n<h2>Verdict</h2>\n";
+  int counts[4] = {0, 0, 0, 0};
+  for (const auto& v : report.verdict) ++counts[static_cast<int>(v.level)];
+  html << "<p class=\"tally\">" << counts[0] << " pass, " << counts[1] << " warning"
+       << (counts[1] == 1 ? "" : "s") << ", " << counts[2] << " fail, " << counts[3]
+       << " for information</p>\n<table class=\"verdict\">";
   for (const auto& v : report.verdict) {
     html << "<tr><td>" << escape_html(v.question) << "</td><td><span class=\"badge "
          << level_name(v.level) << "\">" << level_name(v.level) << "</span></td><td>"
@@ -308,8 +313,8 @@ std::string render_html_report(const HtmlReport& report) {
        << "</section>\n";
 
   for (const auto& s : report.sections) {
-    html << "<section class=\"page\" id=\"" << s.id << "\">\n<h2>" << escape_html(s.title)
-         << "</h2>\n";
+    html << "<section class=\"page\" id=\"page-" << s.id << "\" data-page=\"" << s.id << "\">\n<h2>"
+         << escape_html(s.title) << "</h2>\n";
     for (const auto& b : s.blocks) {
       const std::string speed =
           b.speed_rpm.empty() ? "" : " data-speed=\"" + escape_html(b.speed_rpm) + "\"";
@@ -337,7 +342,8 @@ std::string render_html_report(const HtmlReport& report) {
     html << "</section>\n";
   }
 
-  html << "<section class=\"page\" id=\"reproduce\">\n<h2>How to reproduce</h2>\n"
+  html << "<section class=\"page\" id=\"page-reproduce\" data-page=\"reproduce\">\n"
+       << "<h2>How to reproduce</h2>\n"
        << "<p>Written by ambra " << escape_html(report.version) << " with</p>\n<pre>"
        << escape_html(report.reproduce_command) << "</pre>\n";
   if (!report.source.empty()) {

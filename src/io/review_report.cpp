@@ -482,15 +482,24 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
                 "robustness_methods.csv"};
     for (const auto& r : in.robustness) {
       for (const auto& m : r.methods) {
-        t.rows.push_back({fixed(r.speed_rpm, 5), m.name, fixed(m.lower, 5), fixed(m.upper, 5),
-                          fixed(m.margin, 5), fixed(m.seconds, 3), m.certified ? "yes" : "no"});
+        // lower = upper = 1: not even the nominal loop passed the method's test.
+        const bool none = m.lower == 1.0 && m.upper == 1.0;
+        t.rows.push_back({fixed(r.speed_rpm, 5), m.name, none ? "none" : fixed(m.lower, 5),
+                          none ? "none" : fixed(m.upper, 5), fixed(m.margin, 5),
+                          fixed(m.seconds, 3), m.certified ? "yes" : "no"});
       }
     }
     robust.blocks.push_back(w.table(std::move(t)));
     for (const auto& r : in.robustness) {
       const std::string tag = speed_tag(r.speed_rpm);
       PlotSeries upper{"mixed mu, upper bound", {}, {}, false};
-      PlotSeries lower{"lower bound", {}, {}, true, false};
+      PlotSeries lower{"fixed-frequency lower bound", {}, {}, true, false};
+      PlotSeries crossing{"lower bound at the real crossing",
+                          {r.mu_mixed_full.peak_lower_frequency_hz},
+                          {r.mu_mixed_full.peak_lower},
+                          true,
+                          false};
+      crossing.color = "#CC0000";
       std::string csv = "frequency_hz,mu_upper,mu_lower\n";
       for (const auto& p : r.mu_mixed_full.points) {
         upper.x.push_back(p.frequency_hz);
@@ -507,8 +516,10 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
           "Mixed mu of the file's set at " + fixed(r.speed_rpm, 5) + " 1/min - " + r.machine,
           "mu [-]", {{1.0, "robust stability limit"}});
       o.log_y = false;
+      o.y_min = 0.0;
+      o.y_max = 1.1 * std::max(1.0, r.mu_mixed_full.peak_upper);
       robust.blocks.push_back(
-          w.figure({tag + "rpm_mu.svg", render_line_plot({upper, lower}, o)},
+          w.figure({tag + "rpm_mu.svg", render_line_plot({upper, lower, crossing}, o)},
                    "Structured singular value over frequency for the full set; peak " +
                        fixed(r.mu_mixed_full.peak_upper) + " at " +
                        fixed(r.mu_mixed_full.peak_upper_frequency_hz) + " Hz (margin 1/peak).",

@@ -52,6 +52,10 @@ TEST(IoHtmlReport, PagesVerdictTablesAndFiguresAreInline) {
     EXPECT_NE(html.find(std::string("<a href=\"") + tab + "\">"), std::string::npos) << tab;
   }
   EXPECT_EQ(occurrences(html, "<span class=\"badge pass\">"), 1);
+  EXPECT_NE(html.find("1 pass, 0 warnings, 1 fail, 0 for information"), std::string::npos);
+  // Pages are found by data-page; their ids differ from the hash so the browser keeps the
+  // header in view instead of scrolling to the element.
+  EXPECT_NE(html.find("id=\"page-first\" data-page=\"first\""), std::string::npos);
   EXPECT_EQ(occurrences(html, "<span class=\"badge fail\">"), 1);
   // Escaped text everywhere; the plot is inline SVG, not escaped.
   EXPECT_NE(html.find("Review &lt;of&gt; M&amp;M"), std::string::npos);

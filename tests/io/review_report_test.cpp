@@ -164,11 +164,11 @@ TEST(IoReviewReport, MachineReportHasEveryPageTableAndJson) {
   const std::string& html = files.at("report.html");
   for (const char* page :
        {"verdict", "stability", "campbell", "nyquist", "loci", "sensitivity", "reproduce"}) {
-    EXPECT_NE(html.find(std::string("<section class=\"page\" id=\"") + page + "\">"),
+    EXPECT_NE(html.find(std::string("<section class=\"page\" id=\"page-") + page + "\""),
               std::string::npos)
         << page;
   }
-  EXPECT_EQ(html.find("id=\"robustness\""), std::string::npos);  // not run here
+  EXPECT_EQ(html.find("id=\"page-robustness\""), std::string::npos);  // not run here
   // Every figure file is inline in the page and every table has its CSV.
   for (const auto& [name, content] : files) {
     if (name.ends_with(".svg")) {
@@ -186,6 +186,40 @@ TEST(IoReviewReport, MachineReportHasEveryPageTableAndJson) {
   EXPECT_EQ(json.at("verdict").size(), machine_verdict(compressor_inputs()).size());
   EXPECT_EQ(json.at("nyquist").size(), 1u);
   EXPECT_EQ(json.at("command"), "ambra report x");
+}
+
+// The robustness page from a comparison made up for the test (the real one takes half a
+// minute; tests/analysis/robustness_test.cpp checks its numbers).
+TEST(IoReviewReport, RobustnessPageShowsTheMethodsAndTheMuSweep) {
+  MachineReviewInputs in = compressor_inputs();
+  analysis::RobustnessComparison c;
+  c.machine = in.machine.name;
+  c.speed_rpm = 0.0;
+  c.full_set = {0.5, 1.5, 0.9, 1.1};
+  c.methods = {{"gershgorin", "bands", 1.0, 1.0, 0.0, 0.01, true},
+               {"regions", "regions", 0.45, 2.55, 1.0, 0.1, true},
+               {"exact", "search", 0.45, 2.56, 1.0001, 2.0, false}};
+  c.mu_mixed_full.points = {{1.0, 0.1, 0.6}, {10.0, 0.2, 0.9}, {100.0, 0.1, 0.3}};
+  c.mu_mixed_full.peak_upper = 0.99;
+  c.mu_mixed_full.peak_lower = 0.98;
+  c.mu_mixed_full.peak_lower_frequency_hz = 10.5;
+  in.robustness = {c};
+  const auto v = machine_verdict(in);
+  EXPECT_EQ(v.back().level, VerdictItem::Level::kPass);  // exact margin 1.0001 ≥ 1
+  std::map<std::string, std::string> files;
+  for (auto& f : render_machine_review(in, {"ambra report x", "1.0", "src"})) {
+    files.emplace(f.name, f.content);
+  }
+  EXPECT_NE(files.at("report.html").find("id=\"page-robustness\""), std::string::npos);
+  const std::string& csv = files.at("robustness_methods.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header and three methods
+  EXPECT_NE(csv.find("0,gershgorin,none,none,0,"), std::string::npos) << csv;
+  const std::string& mu = files.at("0rpm_mu.svg");
+  // The crossing's lower bound is one marker at (10.5 Hz, 0.98); the axis shows μ = 1.
+  const std::string crossing = svg_series(mu, "lower bound at the real crossing");
+  EXPECT_EQ(svg_attribute(crossing, "data-points"), "1");
+  EXPECT_GE(svg_number(mu, "data-y-max"), 1.0);
+  EXPECT_EQ(svg_attribute(svg_series(mu, "mixed mu, upper bound"), "data-points"), "3");
 }
 
 TEST(IoReviewReport, LimitsReportOfTheMbc500) {

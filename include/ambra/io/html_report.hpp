@@ -64,10 +64,11 @@ struct HtmlReport {
 
 /// The report as one self-contained HTML document (no external resources: styles, scripts and
 /// figures inline), readable offline and printable. Pages are tabs (report.html#verdict,
-/// #<section id>, #all shows every page, as printing does); plots zoom with the wheel, pan by
-/// dragging, reset on double-click and show the cursor's data coordinates; the speed selector
-/// filters blocks by HtmlBlock::speed_rpm. When its script has run, the root element carries
-/// data-ambra-ready="1", data-ambra-plots (number of plots), data-ambra-drawn (plots with a
+/// #<section id>, #all shows every page, as printing does; the page elements' ids are
+/// "page-<id>", so that the browser does not scroll past the header to them); plots zoom with the
+/// wheel, pan by dragging, reset on double-click and show the cursor's data coordinates; the speed
+/// selector filters blocks by HtmlBlock::speed_rpm. When its script has run, the root element
+/// carries data-ambra-ready="1", data-ambra-plots (number of plots), data-ambra-drawn (plots with a
 /// non-empty drawing on the shown pages) and data-ambra-errors (script errors caught), which the
 /// browser test reads. Throws std::invalid_argument for a section id that is not [a-z0-9-]+ or
 /// is used twice.
