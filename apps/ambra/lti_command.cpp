@@ -6,6 +6,7 @@
 #include "ambra/analysis/lti_analysis.hpp"
 #include "ambra/io/input_error.hpp"
 #include "ambra/io/lti_file.hpp"
+#include "ambra/io/lti_report.hpp"
 #include "ambra/io/overrides.hpp"
 #include "commands.hpp"
 
@@ -18,6 +19,7 @@ struct LtiArguments {
   std::vector<std::string> assignments;
   bool json = false;
   std::string out_dir;
+  std::string format = "svg";
 };
 
 int run_lti(const LtiArguments& args) {
@@ -27,8 +29,13 @@ int run_lti(const LtiArguments& args) {
     const analysis::LtiAnalysis result = analysis::analyze_lti(model);
     nlohmann::json json = analysis::to_json(result);
     json["ambra_version"] = AMBRA_VERSION;
-    return deliver({analysis::format_summary(result), json.dump(2) + "\n", {}}, args.out_dir,
-                   "lti.json", args.json);
+    CommandOutput output{analysis::format_summary(result), json.dump(2) + "\n", {}};
+    if (!args.out_dir.empty()) {
+      for (io::ReportFile& f : io::render_lti_figures(model, result)) {
+        output.files.emplace_back(std::move(f.name), std::move(f.content));
+      }
+    }
+    return deliver(output, args.out_dir, "lti.json", args.json, args.format);
   });
 }
 
@@ -53,8 +60,10 @@ std::function<int()> add_lti_command(CLI::App& app) {
                     "Print one JSON document with every number instead of the summary");
   command
       ->add_option("--out", args->out_dir,
-                   "Also write summary.txt and lti.json into DIR (created if missing)")
+                   "Also write summary.txt, lti.json, the Bode, pole-zero and (SISO) Nyquist "
+                   "diagrams and bode.csv into DIR (created if missing)")
       ->type_name("DIR");
+  add_figure_format_option(*command, args->format);
   return [args] { return run_lti(*args); };
 }
 

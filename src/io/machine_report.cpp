@@ -1,5 +1,6 @@
 #include "ambra/io/machine_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -409,6 +410,7 @@ std::vector<ReportFile> render_generalized_nyquist_figures(
   std::vector<ReportFile> files;
   for (const auto& r : results) {
     std::vector<PlotSeries> low, bending;
+    std::vector<PlotAnnotation> labels;
     for (const auto& region : r.regions) {
       PlotSeries s;
       for (const auto& z : region.vertices) {
@@ -429,6 +431,11 @@ std::vector<ReportFile> render_generalized_nyquist_figures(
       if (hz <= 800.0) {
         s.color = hundred ? "#000000" : "#0072B2";
         s.fill = hundred;
+        if (hundred && !s.x.empty()) {  // the paper labels the whole hundreds
+          const auto top = std::max_element(s.y.begin(), s.y.end()) - s.y.begin();
+          labels.push_back({s.x[static_cast<std::size_t>(top)], s.y[static_cast<std::size_t>(top)],
+                            fixed(hz, 3) + " Hz"});
+        }
         low.push_back(std::move(s));
       }
     }
@@ -445,9 +452,10 @@ std::vector<ReportFile> render_generalized_nyquist_figures(
       list->push_back(circle);
       list->push_back(critical);
     }
-    const PlotOptions o = complex_plane_plot(
+    PlotOptions o = complex_plane_plot(
         "Generalized Nyquist diagram, 5-800 Hz, " + rpm + " 1/min - " + r.machine, -3.0, 1.0, -2.5,
         1.0);
+    o.annotations = labels;
     const PlotOptions b = complex_plane_plot("Bending view, 800-1100 Hz in 1 Hz steps, " + rpm +
                                                  " 1/min" + (r.structured ? " (structured)" : ""),
                                              -2.0, 1.0, -1.5, 1.5);

@@ -238,11 +238,17 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
         << left + 6 << "\" y=\"" << std::min(py_hi + 14, py_lo - 3) << "\" fill=\"#444\">"
         << escape(b.label) << "</text></g>\n";
   }
+  // Over more than four decades only the decades are labelled (the 2s and 5s would collide).
+  const bool label_all_x = !x.log || std::log10(x.hi / x.lo) <= 4.0;
   for (double v : x.log ? log_ticks(x.lo, x.hi) : linear_ticks(x.lo, x.hi)) {
     const double px = x.to_px(v);
     svg << "<line x1=\"" << px << "\" y1=\"" << top << "\" x2=\"" << px << "\" y2=\"" << y.px_lo
-        << "\" stroke=\"#ddd\"/>\n<text x=\"" << px << "\" y=\"" << y.px_lo + 16
-        << "\" text-anchor=\"middle\">" << format_tick(v) << "</text>\n";
+        << "\" stroke=\"#ddd\"/>\n";
+    const double mantissa = x.log ? v / std::pow(10.0, std::floor(std::log10(v) + 1e-9)) : 1.0;
+    if (label_all_x || std::abs(mantissa - 1.0) < 1e-6) {
+      svg << "<text x=\"" << px << "\" y=\"" << y.px_lo + 16 << "\" text-anchor=\"middle\">"
+          << format_tick(v) << "</text>\n";
+    }
   }
   for (double v : y.log ? log_ticks(y.lo, y.hi) : linear_ticks(y.lo, y.hi)) {
     const double py = y.to_px(v);
@@ -300,6 +306,12 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
           << "\" stroke-width=\"1.6\"" << (s.dashed ? " stroke-dasharray=\"7,4\"" : "") << "/>\n";
     }
     svg << dots.str() << "</g>\n";
+  }
+  for (const auto& a : options.annotations) {
+    if (!x.drawable(a.x) || !y.drawable(a.y)) continue;
+    svg << "<text class=\"annotation\" data-x=\"" << a.x << "\" data-y=\"" << a.y << "\" x=\""
+        << x.to_px(a.x) + 4 << "\" y=\"" << y.to_px(a.y) - 4 << "\" font-size=\"10\" fill=\"#333\">"
+        << escape(a.text) << "</text>\n";
   }
   svg << "</g>\n";
   // The legend takes the rows that fit beside the plot; the rest are counted.

@@ -40,16 +40,29 @@ inline std::vector<std::string> svg_elements(const std::string& svg, const std::
   return out;
 }
 
-/// The series of a plot by its data-label (the first one with that label).
+/// text with &, <, > and " as the SVG writer escapes them.
+inline std::string svg_escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    out += c == '&'   ? "&amp;"
+           : c == '<' ? "&lt;"
+           : c == '>' ? "&gt;"
+           : c == '"' ? "&quot;"
+                      : std::string(1, c);
+  }
+  return out;
+}
+
+/// The series of a plot by its data-label (the first one with that label, given unescaped).
 inline std::string svg_series(const std::string& svg, const std::string& label) {
   for (const auto& g : svg_elements(svg, "<g class=\"series\"", "</g>")) {
-    if (svg_attribute(g, "data-label") == label) return g;
+    if (svg_attribute(g, "data-label") == svg_escaped(label)) return g;
   }
   throw std::runtime_error("no series labelled " + label);
 }
 
 /// The points of a series' path, mapped back from pixels to data units with the plot's axes
-/// (linear axes only).
+/// (log10 on a log axis).
 inline std::vector<std::complex<double>> svg_path_points(const std::string& plot,
                                                          const std::string& series) {
   const double x0 = svg_number(plot, "data-x-min"), x1 = svg_number(plot, "data-x-max");
@@ -58,6 +71,8 @@ inline std::vector<std::complex<double>> svg_path_points(const std::string& plot
                right = svg_number(plot, "data-plot-right");
   const double top = svg_number(plot, "data-plot-top"),
                bottom = svg_number(plot, "data-plot-bottom");
+  const bool x_log = svg_attribute(plot, "data-x-log") == "1";
+  const bool y_log = svg_attribute(plot, "data-y-log") == "1";
   const auto d_at = series.find(" d=\"");
   if (d_at == std::string::npos) return {};
   const std::string d = series.substr(d_at + 4, series.find('"', d_at + 4) - d_at - 4);
@@ -66,8 +81,12 @@ inline std::vector<std::complex<double>> svg_path_points(const std::string& plot
   for (auto it = std::sregex_iterator(d.begin(), d.end(), pair); it != std::sregex_iterator();
        ++it) {
     const double px = std::stod((*it)[1]), py = std::stod((*it)[2]);
-    points.emplace_back(x0 + (px - left) / (right - left) * (x1 - x0),
-                        y0 + (bottom - py) / (bottom - top) * (y1 - y0));
+    const double tx = (px - left) / (right - left), ty = (bottom - py) / (bottom - top);
+    points.emplace_back(
+        x_log ? std::pow(10.0, std::log10(x0) + tx * (std::log10(x1) - std::log10(x0)))
+              : x0 + tx * (x1 - x0),
+        y_log ? std::pow(10.0, std::log10(y0) + ty * (std::log10(y1) - std::log10(y0)))
+              : y0 + ty * (y1 - y0));
   }
   return points;
 }

@@ -39,6 +39,13 @@ struct HorizontalBand {
   std::string color;  ///< CSS colour of the tint
 };
 
+/// A text at a data point (e.g. the frequency of a region in a Nyquist diagram).
+struct PlotAnnotation {
+  double x = 0.0;
+  double y = 0.0;
+  std::string text;
+};
+
 /// Axes, labels and size of a plot. Labels carry the unit, e.g. "ω_c [rad/s]".
 struct PlotOptions {
   std::string title;
@@ -52,6 +59,7 @@ struct PlotOptions {
   std::optional<double> x_max;
   std::vector<ReferenceLine> reference_lines;
   std::vector<HorizontalBand> bands;
+  std::vector<PlotAnnotation> annotations;  ///< drawn inside the plot area, clipped
   /// One data unit is as long on x as on y (complex planes: circles stay round). The shorter
   /// range is widened about its centre; only for linear axes.
   bool equal_aspect = false;
@@ -72,7 +80,8 @@ struct PlotAxes {
 /// scripts: the root has class "ambra-plot" and data-x-min/-max, data-y-min/-max, data-x-log,
 /// data-y-log and data-plot-left/-right/-top/-bottom (the plot area in SVG pixels); every series
 /// is a <g class="series" data-label data-kind="line|fill|markers" data-points> with a <title>
-/// (hover), every band a <g class="band">, every reference line a <g class="reference-line">.
+/// (hover), every band a <g class="band">, every reference line a <g class="reference-line">,
+/// every annotation a <text class="annotation" data-x data-y>.
 /// Throws std::invalid_argument when no series has a drawable point.
 std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOptions& options,
                              PlotAxes* axes = nullptr);
