@@ -50,7 +50,8 @@ std::function<int()> add_robustness_command(CLI::App& app) {
         list.push_back(analysis::to_json(results.back()));
       }
       nlohmann::json json = list.size() == 1 ? list.front() : nlohmann::json{{"speeds", list}};
-      return deliver(make_output(io::format_robustness_summary(results), json, m.file.source, {}),
+      return deliver(make_output(io::format_robustness_summary(results), json, m.file.source,
+                                 io::render_robustness_figures(results)),
                      args->out_dir, "robustness.json", args->json, args->format);
     });
   };

@@ -232,6 +232,26 @@ void write_table(std::ostringstream& html, const HtmlTable& t, const std::string
 
 }  // namespace
 
+std::string table_to_csv(const HtmlTable& t) {
+  auto quoted = [](const std::string& cell) {
+    if (cell.find_first_of(",\"\n") == std::string::npos) return cell;
+    std::string q = "\"";
+    for (char c : cell) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  };
+  std::string csv;
+  auto line = [&](const std::vector<std::string>& cells) {
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (i > 0) csv += ',';
+      csv += quoted(cells[i]);
+    }
+    csv += '\n';
+  };
+  if (!t.header.empty()) line(t.header);
+  for (const auto& row : t.rows) line(row);
+  return csv;
+}
+
 std::string escape_html(const std::string& text) {
   std::string out;
   out.reserve(text.size());

@@ -146,26 +146,6 @@ nlohmann::json verdict_json(const std::vector<VerdictItem>& verdict) {
 
 }  // namespace
 
-std::string table_to_csv(const HtmlTable& t) {
-  auto quoted = [](const std::string& cell) {
-    if (cell.find_first_of(",\"\n") == std::string::npos) return cell;
-    std::string q = "\"";
-    for (char c : cell) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-  };
-  std::string csv;
-  auto line = [&](const std::vector<std::string>& cells) {
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      if (i > 0) csv += ',';
-      csv += quoted(cells[i]);
-    }
-    csv += '\n';
-  };
-  if (!t.header.empty()) line(t.header);
-  for (const auto& row : t.rows) line(row);
-  return csv;
-}
-
 std::vector<VerdictItem> machine_verdict(const MachineReviewInputs& in) {
   check_lengths(in);
   const auto& u = in.machine.uncertainty;
@@ -475,55 +455,21 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
         "of independent current-stiffness factors (sensors nominal), the margin of the file's "
         "full set (>= 1 is robustly stable) and its time; the exact worst-case search is the "
         "reference."));
-    HtmlTable t{"Robustness methods compared",
-                {"speed [1/min]", "method", "K_B lower", "K_B upper", "margin of the set",
-                 "time [s]", "certified"},
-                {},
-                "robustness_methods.csv"};
-    for (const auto& r : in.robustness) {
-      for (const auto& m : r.methods) {
-        // lower = upper = 1: not even the nominal loop passed the method's test.
-        const bool none = m.lower == 1.0 && m.upper == 1.0;
-        t.rows.push_back({fixed(r.speed_rpm, 5), m.name, none ? "none" : fixed(m.lower, 5),
-                          none ? "none" : fixed(m.upper, 5), fixed(m.margin, 5),
-                          fixed(m.seconds, 3), m.certified ? "yes" : "no"});
-      }
-    }
-    robust.blocks.push_back(w.table(std::move(t)));
+    robust.blocks.push_back(w.table(robustness_methods_table(in.robustness)));
     for (const auto& r : in.robustness) {
       const std::string tag = speed_tag(r.speed_rpm);
-      PlotSeries upper{"mixed mu, upper bound", {}, {}, false};
-      PlotSeries lower{"fixed-frequency lower bound", {}, {}, true, false};
-      PlotSeries crossing{"lower bound at the real crossing",
-                          {r.mu_mixed_full.peak_lower_frequency_hz},
-                          {r.mu_mixed_full.peak_lower},
-                          true,
-                          false};
-      crossing.color = "#CC0000";
-      std::string csv = "frequency_hz,mu_upper,mu_lower\n";
-      for (const auto& p : r.mu_mixed_full.points) {
-        upper.x.push_back(p.frequency_hz);
-        upper.y.push_back(p.upper);
-        if (p.lower > 0.0) {
-          lower.x.push_back(p.frequency_hz);
-          lower.y.push_back(p.lower);
+      for (auto& f : render_mu_figure(r)) {
+        if (!f.name.ends_with(".svg")) {
+          w.add(std::move(f));
+          continue;
         }
-        csv +=
-            fixed(p.frequency_hz, 10) + "," + fixed(p.upper, 10) + "," + fixed(p.lower, 10) + "\n";
+        robust.blocks.push_back(
+            w.figure(f,
+                     "Structured singular value over frequency for the full set; peak " +
+                         fixed(r.mu_mixed_full.peak_upper) + " at " +
+                         fixed(r.mu_mixed_full.peak_upper_frequency_hz) + " Hz (margin 1/peak).",
+                     tag));
       }
-      w.add({tag + "rpm_mu.csv", csv});
-      PlotOptions o = internal::log_frequency_plot(
-          "Mixed mu of the file's set at " + fixed(r.speed_rpm, 5) + " 1/min - " + r.machine,
-          "mu [-]", {{1.0, "robust stability limit"}});
-      o.log_y = false;
-      o.y_min = 0.0;
-      o.y_max = 1.1 * std::max(1.0, r.mu_mixed_full.peak_upper);
-      robust.blocks.push_back(
-          w.figure({tag + "rpm_mu.svg", render_line_plot({upper, lower, crossing}, o)},
-                   "Structured singular value over frequency for the full set; peak " +
-                       fixed(r.mu_mixed_full.peak_upper) + " at " +
-                       fixed(r.mu_mixed_full.peak_upper_frequency_hz) + " Hz (margin 1/peak).",
-                   tag));
     }
     robust.blocks.push_back(preformatted(format_robustness_summary(in.robustness)));
     report.sections.push_back(std::move(robust));

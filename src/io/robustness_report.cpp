@@ -1,9 +1,14 @@
 #include "ambra/io/robustness_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
 #include <sstream>
+
+#include "ambra/io/svg_plot.hpp"
+#include "io/plot_styles.hpp"
+#include "io/text_format.hpp"
 
 namespace ambra::io {
 
@@ -56,6 +61,66 @@ std::string format_robustness_summary(const std::vector<analysis::RobustnessComp
         << number(r.exact_full.abscissa, 5) << " 1/s\n\n";
   }
   return out.str();
+}
+
+HtmlTable robustness_methods_table(const std::vector<analysis::RobustnessComparison>& results) {
+  using internal::fixed;
+  HtmlTable t{"Robustness methods compared",
+              {"speed [1/min]", "method", "K_B lower", "K_B upper", "margin of the set", "time [s]",
+               "certified"},
+              {},
+              "robustness_methods.csv"};
+  for (const auto& r : results) {
+    for (const auto& m : r.methods) {
+      // lower = upper = 1: not even the nominal loop passed the method's test.
+      const bool none = m.lower == 1.0 && m.upper == 1.0;
+      t.rows.push_back({fixed(r.speed_rpm, 5), m.name, none ? "none" : fixed(m.lower, 5),
+                        none ? "none" : fixed(m.upper, 5), fixed(m.margin, 5), fixed(m.seconds, 3),
+                        m.certified ? "yes" : "no"});
+    }
+  }
+  return t;
+}
+
+std::vector<ReportFile> render_mu_figure(const analysis::RobustnessComparison& r) {
+  using internal::fixed;
+  const std::string tag = std::to_string(std::lround(r.speed_rpm));
+  PlotSeries upper{"mixed mu, upper bound", {}, {}, false};
+  PlotSeries lower{"fixed-frequency lower bound", {}, {}, true, false};
+  PlotSeries crossing{"lower bound at the real crossing",
+                      {r.mu_mixed_full.peak_lower_frequency_hz},
+                      {r.mu_mixed_full.peak_lower},
+                      true,
+                      false};
+  crossing.color = "#CC0000";
+  std::string csv = "frequency_hz,mu_upper,mu_lower\n";
+  for (const auto& p : r.mu_mixed_full.points) {
+    upper.x.push_back(p.frequency_hz);
+    upper.y.push_back(p.upper);
+    if (p.lower > 0.0) {
+      lower.x.push_back(p.frequency_hz);
+      lower.y.push_back(p.lower);
+    }
+    csv += fixed(p.frequency_hz, 10) + "," + fixed(p.upper, 10) + "," + fixed(p.lower, 10) + "\n";
+  }
+  PlotOptions o = internal::log_frequency_plot(
+      "Mixed mu of the file's set at " + fixed(r.speed_rpm, 5) + " 1/min - " + r.machine, "mu [-]",
+      {{1.0, "robust stability limit"}});
+  o.log_y = false;
+  o.y_min = 0.0;
+  o.y_max = 1.1 * std::max(1.0, r.mu_mixed_full.peak_upper);
+  return {{tag + "rpm_mu.svg", render_line_plot({upper, lower, crossing}, o)},
+          {tag + "rpm_mu.csv", csv}};
+}
+
+std::vector<ReportFile> render_robustness_figures(
+    const std::vector<analysis::RobustnessComparison>& results) {
+  const HtmlTable table = robustness_methods_table(results);
+  std::vector<ReportFile> files{{table.file, table_to_csv(table)}};
+  for (const auto& r : results) {
+    for (auto& f : render_mu_figure(r)) files.push_back(std::move(f));
+  }
+  return files;
 }
 
 }  // namespace ambra::io

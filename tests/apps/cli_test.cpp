@@ -261,11 +261,12 @@ TEST(Cli, OutWritesSummaryAndJson) {
   EXPECT_EQ(read_text(dir / "summary.txt"), run.out);
   const auto from_file = nlohmann::json::parse(read_text(dir / "lti.json"));
   EXPECT_EQ(from_file, run_json({"lti", data("ss_oscillator.toml")}));
-  // Nothing but the two results: no temporary files left behind.
+  // Nothing but the results and the figures: no temporary files left behind.
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"lti.json", "summary.txt"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"bode.csv", "bode.svg", "lti.json", "nyquist.svg",
+                                             "pole_zero.svg", "summary.txt"}));
 }
 
 TEST(Cli, UnwritableOutIsABadInput) {

@@ -101,5 +101,10 @@ TEST(IoHtmlReport, EscapesEveryMarkupCharacter) {
             "&lt;a href=&quot;x&quot;&gt;&#39;&amp;&#39;&lt;/a&gt;");
 }
 
+TEST(IoHtmlReport, TableCsvQuotesWhatNeedsIt) {
+  const HtmlTable t{"", {"a", "b,c"}, {{"1", "say \"hi\""}, {"x\ny", ""}}, ""};
+  EXPECT_EQ(table_to_csv(t), "a,\"b,c\"\n1,\"say \"\"hi\"\"\"\n\"x\ny\",\n");
+}
+
 }  // namespace
 }  // namespace ambra::io

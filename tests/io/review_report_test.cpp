@@ -248,10 +248,5 @@ TEST(IoReviewReport, LimitsReportOfTheMbc500) {
             r.unconstrained.b_cm);
 }
 
-TEST(IoReviewReport, TableCsvQuotesWhatNeedsIt) {
-  const HtmlTable t{"", {"a", "b,c"}, {{"1", "say \"hi\""}, {"x\ny", ""}}, ""};
-  EXPECT_EQ(table_to_csv(t), "a,\"b,c\"\n1,\"say \"\"hi\"\"\"\n\"x\ny\",\n");
-}
-
 }  // namespace
 }  // namespace ambra::io

@@ -26,5 +26,34 @@ TEST(RobustnessReport, TableNamesEveryMethodAndItsNumbers) {
   EXPECT_EQ(text.find("nan"), std::string::npos) << text;
 }
 
+TEST(RobustnessReport, FilesHoldTheTableAndOneMuFigurePerSpeed) {
+  analysis::RobustnessComparison r;
+  r.machine = "test rotor";
+  r.methods = {{"gershgorin", "", 1.0, 1.0, 0.0, 0.003, true},
+               {"regions", "", 0.45, 2.55, 1.0, 0.1, true}};
+  r.mu_mixed_full.points = {{1.0, 0.0, 0.5}, {10.0, 0.3, 0.99}};
+  r.mu_mixed_full.peak_upper = 1.2;
+  r.mu_mixed_full.peak_lower = 1.19;
+  r.mu_mixed_full.peak_lower_frequency_hz = 10.4;
+  analysis::RobustnessComparison top = r;
+  top.speed_rpm = 50000.0;
+  const auto files = render_robustness_figures({r, top});
+  ASSERT_EQ(files.size(), 5u);
+  EXPECT_EQ(files[0].name, "robustness_methods.csv");
+  // A method that fails the nominal loop has no interval.
+  EXPECT_NE(files[0].content.find("0,gershgorin,none,none,0,"), std::string::npos)
+      << files[0].content;
+  EXPECT_EQ(files[1].name, "0rpm_mu.svg");
+  EXPECT_EQ(files[2].name, "0rpm_mu.csv");
+  EXPECT_EQ(files[3].name, "50000rpm_mu.svg");
+  // The μ axis reaches above the peak and shows μ = 1; the zero lower bound is not drawn.
+  EXPECT_NE(files[1].content.find("data-y-max=\"1.32\""), std::string::npos);
+  EXPECT_NE(
+      files[1].content.find("data-label=\"fixed-frequency lower bound\" data-kind=\"markers\" "
+                            "data-points=\"1\""),
+      std::string::npos);
+  EXPECT_EQ(files[2].content, "frequency_hz,mu_upper,mu_lower\n1,0.5,0\n10,0.99,0.3\n");
+}
+
 }  // namespace
 }  // namespace ambra::io

@@ -74,6 +74,9 @@ struct HtmlReport {
 /// is used twice.
 std::string render_html_report(const HtmlReport& report);
 
+/// An HTML table as CSV (RFC 4180 quoting): the header, then the rows.
+std::string table_to_csv(const HtmlTable& table);
+
 /// text with &, <, >, " and ' escaped for HTML.
 std::string escape_html(const std::string& text);
 

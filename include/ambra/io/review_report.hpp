@@ -60,7 +60,4 @@ std::vector<VerdictItem> limits_verdict(const analysis::LimitsResult& limits);
 std::vector<ReportFile> render_limits_review(const analysis::LimitsResult& limits,
                                              const ReportProvenance& provenance);
 
-/// An HTML table as CSV (RFC 4180 quoting): the header, then the rows.
-std::string table_to_csv(const HtmlTable& table);
-
 }  // namespace ambra::io
