@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/text_format.hpp"
+
 namespace ambra::io {
 
 namespace {
@@ -252,32 +254,7 @@ std::string table_to_csv(const HtmlTable& t) {
   return csv;
 }
 
-std::string escape_html(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string escape_html(const std::string& text) { return internal::escape_markup(text); }
 
 std::string render_html_report(const HtmlReport& report) {
   std::set<std::string> ids{"verdict", "reproduce", "all"};

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "io/text_format.hpp"
+
 namespace ambra::io {
 
 namespace {
@@ -31,28 +33,7 @@ struct Axis {
   bool drawable(double v) const { return std::isfinite(v) && (!log || v > 0.0); }
 };
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string escape(const std::string& s) { return internal::escape_markup(s); }
 
 std::string format_tick(double v) {
   std::ostringstream s;

@@ -16,6 +16,34 @@ inline std::string fixed(double v, int digits = 4) {
   return buffer;
 }
 
+/// text with &, <, >, " and ' replaced by entities, for SVG and HTML text and attributes.
+inline std::string escape_markup(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
 /// "  label<padding to 34 columns>value unit\n".
 inline std::string row(const std::string& label, const std::string& value,
                        const std::string& unit = "") {

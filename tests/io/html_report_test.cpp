@@ -5,15 +5,12 @@
 #include <string>
 
 #include "ambra/io/svg_plot.hpp"
+#include "support/svg_reading.hpp"
 
 namespace ambra::io {
 namespace {
 
-int occurrences(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (auto pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1)) ++n;
-  return n;
-}
+using testing::occurrences;
 
 HtmlReport small_report() {
   HtmlReport r;

@@ -23,11 +23,7 @@ using testing::svg_number;
 using testing::svg_path_points;
 using testing::svg_series;
 
-int occurrences(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (auto pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1)) ++n;
-  return n;
-}
+using testing::occurrences;
 
 // The compressor at standstill, every analysis but the (slow) robustness comparison; computed
 // once for the suite.

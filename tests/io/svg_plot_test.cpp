@@ -11,11 +11,7 @@
 namespace ambra::io {
 namespace {
 
-int occurrences(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (auto pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1)) ++n;
-  return n;
-}
+using testing::occurrences;
 
 TEST(IoSvgPlot, DrawsEverySeriesWithLegendAndDecadeTicks) {
   PlotOptions o;

@@ -11,7 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "io/text_format.hpp"
+
 namespace ambra::testing {
+
+/// How often `what` occurs in `text` (overlapping occurrences counted).
+inline int occurrences(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1)) ++n;
+  return n;
+}
 
 /// The value of attribute `name` in the first tag of `element` (the text from '<' to '>').
 inline std::string svg_attribute(const std::string& element, const std::string& name) {
@@ -40,19 +49,10 @@ inline std::vector<std::string> svg_elements(const std::string& svg, const std::
   return out;
 }
 
-/// text with &, <, > and " as the SVG writer escapes them.
+/// text as the SVG writer escapes it (labels are looked up by their markup).
 inline std::string svg_escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    out += c == '&'   ? "&amp;"
-           : c == '<' ? "&lt;"
-           : c == '>' ? "&gt;"
-           : c == '"' ? "&quot;"
-                      : std::string(1, c);
-  }
-  return out;
+  return io::internal::escape_markup(text);
 }
-
 /// The series of a plot by its data-label (the first one with that label, given unescaped).
 inline std::string svg_series(const std::string& svg, const std::string& label) {
   for (const auto& g : svg_elements(svg, "<g class=\"series\"", "</g>")) {
