@@ -52,8 +52,7 @@ std::vector<ReportFile> render_lti_figures(const LtiModel& model,
     }
   }
   csv << '\n';
-  // Unwrapped along the grid per channel: a jump of more than 180° between neighbours is a
-  // wrap of arg, not the response.
+  // Unwrapped along the grid per channel (last phase of each channel).
   std::vector<double> last(magnitude.size(), std::nan(""));
   for (std::size_t k = 0; k < omega.size(); ++k) {
     const double hz = omega[k] / kTwoPi;
@@ -65,8 +64,7 @@ std::vector<ReportFile> render_lti_figures(const LtiModel& model,
         if (response.status[k] == lti::ResponseStatus::kOk) {
           const std::complex<double> g = response.values[k](i, j);
           mag = std::abs(g);
-          deg = std::arg(g) * 180.0 / std::numbers::pi;
-          if (std::isfinite(last[c])) deg += 360.0 * std::round((last[c] - deg) / 360.0);
+          deg = internal::unwrapped_degrees(g, last[c]);
           if (mag > 0.0) last[c] = deg;
         }
         magnitude[c].x.push_back(hz);

@@ -244,6 +244,18 @@ std::vector<ReportFile> render_loci_figures(const analysis::MachineLoci& r) {
   std::vector<PlotSeries> gains, dominance;
   const int n = r.analysis.size;
   for (int i = 0; i < n; ++i) gains.push_back({"sigma " + std::to_string(i + 1), {}, {}, false});
+  // Bode diagram of the loop channels l_ii (the Gershgorin centres), phase unwrapped per channel.
+  std::vector<PlotSeries> channel_gain, channel_phase;
+  std::vector<double> last_phase(static_cast<std::size_t>(n), std::nan(""));
+  std::ostringstream bode_csv;
+  bode_csv << "frequency_hz";
+  for (int i = 0; i < n; ++i) {
+    const std::string name = "L_" + std::to_string(i + 1) + std::to_string(i + 1);
+    channel_gain.push_back({name, {}, {}, false});
+    channel_phase.push_back({name, {}, {}, false});
+    bode_csv << ",abs_" << name << ",phase_deg_" << name;
+  }
+  bode_csv << '\n';
   PlotSeries henrici{"Henrici departure", {}, {}, false};
   PlotSeries gershgorin{"Gershgorin row ratio to -1", {}, {}, false};
   PlotSeries mees{"with Mees' scaling", {}, {}, false};
@@ -262,10 +274,20 @@ std::vector<ReportFile> render_loci_figures(const analysis::MachineLoci& r) {
       csv << ",,,,,\n";
       continue;
     }
+    bode_csv << hz;
     for (int i = 0; i < n; ++i) {
       gains[i].x.push_back(hz);
       gains[i].y.push_back(p.principal.gains(i));
+      const std::complex<double> l = p.bands.centre(i);
+      const auto c = static_cast<std::size_t>(i);
+      last_phase[c] = internal::unwrapped_degrees(l, last_phase[c]);
+      channel_gain[c].x.push_back(hz);
+      channel_gain[c].y.push_back(std::abs(l));
+      channel_phase[c].x.push_back(hz);
+      channel_phase[c].y.push_back(last_phase[c]);
+      bode_csv << ',' << std::abs(l) << ',' << last_phase[c];
     }
+    bode_csv << '\n';
     henrici.x.push_back(hz);
     henrici.y.push_back(p.normality.henrici_departure);
     gershgorin.x.push_back(hz);
@@ -281,7 +303,20 @@ std::vector<ReportFile> render_loci_figures(const analysis::MachineLoci& r) {
                                             "singular value [-]", {{1.0, "1"}});
   const PlotOptions d = log_frequency_plot("Diagonal dominance and normality of L0 - " + r.machine,
                                            "ratio [-]", {{1.0, "bands exclude -1 below"}});
+  PlotPanel bode_gain{channel_gain,
+                      log_frequency_plot("Bode diagram of the loop channels l_ii at " +
+                                             fixed(r.speed_rpm, 5) + " 1/min - " + r.machine,
+                                         "|l_ii| [-]", {{1.0, "1"}})};
+  bode_gain.options.height_px = 380;
+  PlotPanel bode_phase{channel_phase, {}};
+  bode_phase.options.title = "Phase of l_ii - " + r.machine;
+  bode_phase.options.x_label = "frequency [Hz]";
+  bode_phase.options.y_label = "arg l_ii [deg]";
+  bode_phase.options.log_x = true;
+  bode_phase.options.height_px = 320;
   return {{"loci.svg", render_line_plot(branches, lo)},
+          {"loop_bode.svg", render_stacked_plots({bode_gain, bode_phase})},
+          {"loop_bode.csv", bode_csv.str()},
           {"principal_gains.svg", render_line_plot(gains, go)},
           {"dominance.svg", render_line_plot(dominance, d)},
           {"loci.csv", csv.str()}};

@@ -54,6 +54,14 @@ inline PlotOptions complex_plane_plot(std::string title, double re_min, double r
   return o;
 }
 
+/// arg z in degrees, moved by whole turns to within 180° of `previous` (NaN: no previous value),
+/// so that a phase curve followed along a grid does not jump by 360°.
+inline double unwrapped_degrees(std::complex<double> z, double previous) {
+  double deg = std::arg(z) * 180.0 / std::numbers::pi;
+  if (std::isfinite(previous)) deg += 360.0 * std::round((previous - deg) / 360.0);
+  return deg;
+}
+
 /// A closed circle of 200 segments.
 inline PlotSeries circle_series(std::string label, std::complex<double> centre, double radius) {
   PlotSeries c{std::move(label), {}, {}, false};

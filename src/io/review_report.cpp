@@ -410,6 +410,10 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
                                        " near -1 with the unit "
                                        "circle.",
                                    tag));
+    loci.blocks.push_back(w.figure(figures.at("loop_bode.svg"),
+                                   "Bode diagram of the loop channels l_ii of L0" + at +
+                                       " (each bearing axis' own loop, the others open).",
+                                   tag));
     loci.blocks.push_back(w.figure(figures.at("principal_gains.svg"),
                                    "Principal gains (singular values) of L0" + at + ".", tag));
     loci.blocks.push_back(w.figure(figures.at("dominance.svg"),

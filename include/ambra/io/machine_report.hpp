@@ -30,7 +30,8 @@ std::vector<ReportFile> render_stability_figures(const analysis::MachineStabilit
 /// Gershgorin dominance with and without Mees' scaling.
 std::string format_loci_summary(const analysis::MachineLoci& result);
 
-/// loci.svg (characteristic loci near −1 with the unit circle), principal_gains.svg,
+/// loci.svg (characteristic loci near −1 with the unit circle), loop_bode.svg (|l_ii| over
+/// arg l_ii [deg] of the diagonal channels, stacked) with loop_bode.csv, principal_gains.svg,
 /// dominance.svg (Gershgorin ratio and Henrici departure vs frequency) and loci.csv.
 std::vector<ReportFile> render_loci_figures(const analysis::MachineLoci& result);
 
