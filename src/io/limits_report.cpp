@@ -103,8 +103,12 @@ std::vector<ReportFile> render_limits_figures(const LimitsResult& r) {
     std::vector<PlotSeries> series;
     for (const auto& c : r.surfaces) {
       if (c.bound != f.bound) continue;
-      series.push_back({"rho=" + fixed(c.level, 2) + " k=" + std::to_string(c.relative_degree),
-                        c.bandwidth_rad_s, c.value, false});
+      // Colour by rho, dashes by k: nine curves stay apart without a ninth colour.
+      PlotSeries curve{"rho=" + fixed(c.level, 2) + " k=" + std::to_string(c.relative_degree),
+                       c.bandwidth_rad_s, c.value, false};
+      curve.color = c.level <= 0.1 ? "#0072B2" : c.level <= 0.5 ? "#D55E00" : "#009E73";
+      curve.dash_array = c.relative_degree <= 2 ? "" : c.relative_degree == 3 ? "8,4" : "2,3";
+      series.push_back(std::move(curve));
       for (std::size_t i = 0; i < c.value.size(); ++i) {
         surfaces_csv << c.bound << ',' << c.level << ',' << c.relative_degree << ','
                      << c.bandwidth_rad_s[i] << ',' << fixed(c.value[i], 10) << '\n';

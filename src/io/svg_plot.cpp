@@ -123,6 +123,12 @@ void equalize(Axis& x, Axis& y) {
   }
 }
 
+// The stroke-dasharray attribute of a series' line ("" when solid).
+std::string dash_attribute(const PlotSeries& s, const char* dashed_pattern) {
+  if (!s.dash_array.empty()) return " stroke-dasharray=\"" + escape(s.dash_array) + "\"";
+  return s.dashed ? std::string(" stroke-dasharray=\"") + dashed_pattern + "\"" : std::string();
+}
+
 const char* series_kind(const PlotSeries& s) {
   if (s.fill) return "fill";
   if (s.line) return "line";
@@ -284,7 +290,7 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
           << "\" fill-opacity=\"0.6\" stroke=\"" << color << "\" stroke-width=\"0.8\"/>\n";
     } else if (points > 0 && s.line) {
       svg << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << color
-          << "\" stroke-width=\"1.6\"" << (s.dashed ? " stroke-dasharray=\"7,4\"" : "") << "/>\n";
+          << "\" stroke-width=\"1.6\"" << dash_attribute(s, "7,4") << "/>\n";
     }
     svg << dots.str() << "</g>\n";
   }
@@ -319,7 +325,7 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
     } else {
       svg << "<line x1=\"" << x.px_hi + 12 << "\" y1=\"" << ly << "\" x2=\"" << x.px_hi + 36
           << "\" y2=\"" << ly << "\" stroke=\"" << color << "\" stroke-width=\"2\""
-          << (s.dashed ? " stroke-dasharray=\"5,3\"" : "") << "/>\n";
+          << dash_attribute(s, "5,3") << "/>\n";
     }
     svg << "<text class=\"legend\" x=\"" << x.px_hi + 42 << "\" y=\"" << ly + 4 << "\">"
         << escape(s.label) << "</text>\n";

@@ -17,6 +17,8 @@ struct PlotSeries {
   bool fill = false;     ///< close the path and fill it (polygons: regions of a Nyquist diagram)
   std::string color{};   ///< CSS colour; empty: the palette colour of the series' position
   bool dashed = false;   ///< dashed line (bounds, limits, reference curves)
+  /// An SVG stroke-dasharray ("2,3": dotted) that overrides `dashed`; empty: solid or `dashed`.
+  std::string dash_array{};
   /// Hover text per point of a marked series (e.g. a pole's frequency, damping and mode); empty,
   /// or one per point.
   std::vector<std::string> point_labels{};
