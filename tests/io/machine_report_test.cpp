@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <cmath>
 #include <complex>
 #include <map>
@@ -65,6 +66,33 @@ TEST(IoMachineReport, LoopBodeShowsTheDiagonalOfTheOpenLoop) {
     }
   }
   EXPECT_EQ(files.count("loop_bode.csv"), 1u);
+}
+
+// The principal gains drawn are the singular values of L0(jω), here from Eigen's SVD of the
+// block evaluation at the grid's frequencies (top speed: gyroscopics make L0 non-normal).
+TEST(IoMachineReport, PrincipalGainsAreTheSingularValuesOfTheOpenLoop) {
+  const models::AmbMachine machine = testing::lantto_compressor();
+  analysis::MachineFrequencyOptions options;
+  options.base_points = 40;
+  const analysis::MachineLoci loci =
+      analysis::analyze_machine_loci(machine, 50000.0 * 2.0 * std::numbers::pi / 60.0, options);
+  std::map<std::string, std::string> files;
+  for (auto& f : render_loci_figures(loci)) files.emplace(f.name, f.content);
+  const std::string& svg = files.at("principal_gains.svg");
+  std::vector<double> omega;
+  for (const auto& p : loci.analysis.points) {
+    if (p.valid) omega.push_back(p.omega_rad_s);
+  }
+  const models::MachineLoop loop(machine, 50000.0 * 2.0 * std::numbers::pi / 60.0);
+  const auto l0 = analysis::evaluate_open_loop(loop, omega, models::LoopBreakPoint::kBearingInput);
+  for (int i = 0; i < loci.analysis.size; ++i) {
+    const auto points = svg_path_points(svg, svg_series(svg, "sigma " + std::to_string(i + 1)));
+    ASSERT_EQ(points.size(), omega.size());
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(l0[k]);
+      EXPECT_NEAR(points[k].imag() / svd.singularValues()(i), 1.0, 2e-4) << k;
+    }
+  }
 }
 
 }  // namespace
