@@ -71,7 +71,11 @@ std::vector<ReportFile> render_lti_figures(const LtiModel& model,
         magnitude[c].y.push_back(mag);
         phase[c].x.push_back(hz);
         phase[c].y.push_back(mag > 0.0 ? deg : std::nan(""));
-        csv << ',' << mag << ',' << deg;
+        if (std::isfinite(mag)) {
+          csv << ',' << mag << ',' << deg;
+        } else {
+          csv << ",,";  // at a pole on the axis: no value (the curve breaks there)
+        }
       }
     }
     csv << '\n';

@@ -180,9 +180,20 @@ std::vector<VerdictItem> machine_verdict(const MachineReviewInputs& in) {
                  c.stable_over_range ? Level::kPass : Level::kFail});
   }
   const double required_phase_deg = u.phase_rad * 180.0 / std::numbers::pi;
-  for (const auto& r : in.nyquist) {
+  // The diagram, the performance circle and the sensitivities presume a stable nominal loop;
+  // where it is not, those answers are failures, not margins.
+  bool any_unstable = false;
+  for (std::size_t k = 0; k < in.nyquist.size(); ++k) {
+    const auto& r = in.nyquist[k];
     const std::string at = " at " + fixed(r.speed_rpm, 5) + " 1/min";
     const std::string required = interval(u.gain_lower, u.gain_upper, 3);
+    if (!in.stability[k].closed_loop_stable || !r.nominal_stable) {
+      any_unstable = true;
+      v.push_back({"Certified gain and phase tolerance" + at + "?",
+                   "none: the nominal closed loop is unstable, so the diagram certifies nothing",
+                   Level::kFail});
+      continue;
+    }
     if (!r.nominal_certified) {
       v.push_back({"Certified gain tolerance" + at + " covers " + required + "?",
                    "no certificate: -1 lies inside the nominal regions", Level::kFail});
@@ -232,6 +243,11 @@ std::vector<VerdictItem> machine_verdict(const MachineReviewInputs& in) {
   }
   for (const auto& name : order) {
     const auto& [c, rpm] = worst.at(name);
+    if (any_unstable) {
+      v.push_back({"ISO 14839-3 zone of axis " + name + "?",
+                   "none: |S| of an unstable closed loop is not its sensitivity", Level::kFail});
+      continue;
+    }
     v.push_back({"ISO 14839-3 zone of axis " + name + "?",
                  std::string("zone ") + c.zone + ": peak |S| " + fixed(c.peak) + " at " +
                      fixed(c.frequency_hz) + " Hz, " + fixed(rpm, 5) + " 1/min",

@@ -67,5 +67,25 @@ TEST(IoLtiReport, MimoSystemsGetOneCurvePerChannelAndNoNyquist) {
   EXPECT_EQ(files.count("nyquist.svg"), 0u);
 }
 
+// An undamped oscillator has its pole on the grid (the pole-aware grid holds ω_d itself):
+// that row has empty fields, never "nan".
+TEST(IoLtiReport, PoleOnTheAxisLeavesAGapNotANan) {
+  const LtiModel model = parse_lti_text(
+      "[system]\nname = \"undamped\"\nform = \"transfer_function\"\n"
+      "[transfer_function]\nnumerator = [1]\ndenominator = [1, 0, 4]\n",
+      "undamped.toml");
+  std::map<std::string, std::string> files;
+  for (auto& f : render_lti_figures(model, analysis::analyze_lti(model))) {
+    files.emplace(f.name, f.content);
+  }
+  const std::string& csv = files.at("bode.csv");
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  EXPECT_EQ(csv.find("inf"), std::string::npos);
+  EXPECT_NE(csv.find(",,\n"), std::string::npos) << "no row at the pole";
+  for (const auto& [name, content] : files) {
+    EXPECT_EQ(content.find("nan"), std::string::npos) << name;
+  }
+}
+
 }  // namespace
 }  // namespace ambra::io

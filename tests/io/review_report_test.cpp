@@ -184,6 +184,21 @@ TEST(IoReviewReport, MachineReportHasEveryPageTableAndJson) {
   EXPECT_EQ(json.at("command"), "ambra report x");
 }
 
+// With an unstable nominal loop the diagram's margins and the sensitivities mean nothing: the
+// verdict fails them instead of passing numbers computed for a loop that does not hold.
+TEST(IoReviewReport, UnstableNominalLoopFailsTheMarginsAndZones) {
+  MachineReviewInputs in = compressor_inputs();
+  in.stability[0].closed_loop_stable = false;
+  const auto v = machine_verdict(in);
+  EXPECT_EQ(v[0].level, VerdictItem::Level::kFail);
+  ASSERT_EQ(v.size(), 2u + 1u + 4u);  // one "none" item for the speed instead of three
+  EXPECT_EQ(v[2].level, VerdictItem::Level::kFail);
+  EXPECT_NE(v[2].answer.find("unstable"), std::string::npos) << v[2].answer;
+  for (std::size_t i = 3; i < v.size(); ++i) {
+    EXPECT_EQ(v[i].level, VerdictItem::Level::kFail) << v[i].question;
+  }
+}
+
 // The robustness page from a comparison made up for the test (the real one takes half a
 // minute; tests/analysis/robustness_test.cpp checks its numbers).
 TEST(IoReviewReport, RobustnessPageShowsTheMethodsAndTheMuSweep) {
