@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <string>
 
 #include "support/run_cli.hpp"
@@ -151,13 +150,18 @@ BrowserRun run_chromium(const fs::path& page, const std::string& fragment,
           read_text(dir / "log.txt")};
 }
 
+// An attribute of the <html> element of a dumped DOM (no std::regex: see svg_reading.hpp).
 std::string root_attribute(const std::string& dom, const std::string& name) {
-  std::smatch m;
-  const std::regex html_tag("<html[^>]*>");
-  if (!std::regex_search(dom, m, html_tag)) return {};
-  const std::string tag = m.str();
-  const std::regex attribute(name + "=\"([^\"]*)\"");
-  return std::regex_search(tag, m, attribute) ? m[1].str() : std::string();
+  const auto open = dom.find("<html");
+  if (open == std::string::npos) return {};
+  const std::string tag = dom.substr(open, dom.find('>', open) - open);
+  std::string key = " ";
+  key += name;
+  key += "=\"";
+  const auto at = tag.find(key);
+  if (at == std::string::npos) return {};
+  const auto begin = at + key.size();
+  return tag.substr(begin, tag.find('"', begin) - begin);
 }
 
 void expect_page_clean(const fs::path& report, const std::string& what) {

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <complex>
-#include <regex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -77,10 +76,12 @@ inline std::vector<std::complex<double>> svg_path_points(const std::string& plot
   if (d_at == std::string::npos) return {};
   const std::string d = series.substr(d_at + 4, series.find('"', d_at + 4) - d_at - 4);
   std::vector<std::complex<double>> points;
-  const std::regex pair(R"(([-0-9.e+]+),([-0-9.e+]+))");
-  for (auto it = std::sregex_iterator(d.begin(), d.end(), pair); it != std::sregex_iterator();
-       ++it) {
-    const double px = std::stod((*it)[1]), py = std::stod((*it)[2]);
+  // "M x,y L x,y …": every comma joins one pixel pair (no std::regex: GCC 12's <regex> trips
+  // -Wmaybe-uninitialized in the sanitizer build).
+  for (auto comma = d.find(','); comma != std::string::npos; comma = d.find(',', comma + 1)) {
+    const auto begin = d.find_last_of(" ML", comma - 1) + 1;
+    const double px = std::stod(d.substr(begin, comma - begin));
+    const double py = std::stod(d.substr(comma + 1));
     const double tx = (px - left) / (right - left), ty = (bottom - py) / (bottom - top);
     points.emplace_back(
         x_log ? std::pow(10.0, std::log10(x0) + tx * (std::log10(x1) - std::log10(x0)))
