@@ -80,17 +80,11 @@ std::vector<ReportFile> render_lti_figures(const LtiModel& model,
     }
     csv << '\n';
   }
-  PlotPanel top{magnitude, internal::log_frequency_plot("Bode diagram - " + model.name,
-                                                        "magnitude [output/input]")};
-  top.options.height_px = 380;
-  PlotPanel bottom{phase, {}};
-  bottom.options.title = "Phase - " + model.name;
-  bottom.options.x_label = "frequency [Hz]";
-  bottom.options.y_label = "phase [deg]";
-  bottom.options.log_x = true;
-  bottom.options.height_px = 320;
-  std::vector<ReportFile> files{{"bode.svg", render_stacked_plots({top, bottom})},
-                                {"bode.csv", csv.str()}};
+  std::vector<ReportFile> files{
+      {"bode.svg",
+       internal::render_bode(std::move(magnitude), std::move(phase), "Bode diagram - " + model.name,
+                             "magnitude [output/input]", "Phase - " + model.name, "phase [deg]")},
+      {"bode.csv", csv.str()}};
 
   PlotSeries pole_series{"poles", {}, {}, true, false};
   for (const auto& p : result.poles) {

@@ -303,23 +303,17 @@ std::vector<ReportFile> render_loci_figures(const analysis::MachineLoci& r) {
                                             "singular value [-]", {{1.0, "1"}});
   const PlotOptions d = log_frequency_plot("Diagonal dominance and normality of L0 - " + r.machine,
                                            "ratio [-]", {{1.0, "bands exclude -1 below"}});
-  PlotPanel bode_gain{channel_gain,
-                      log_frequency_plot("Bode diagram of the loop channels l_ii at " +
-                                             fixed(r.speed_rpm, 5) + " 1/min - " + r.machine,
-                                         "|l_ii| [-]", {{1.0, "1"}})};
-  bode_gain.options.height_px = 380;
-  PlotPanel bode_phase{channel_phase, {}};
-  bode_phase.options.title = "Phase of l_ii - " + r.machine;
-  bode_phase.options.x_label = "frequency [Hz]";
-  bode_phase.options.y_label = "arg l_ii [deg]";
-  bode_phase.options.log_x = true;
-  bode_phase.options.height_px = 320;
-  return {{"loci.svg", render_line_plot(branches, lo)},
-          {"loop_bode.svg", render_stacked_plots({bode_gain, bode_phase})},
-          {"loop_bode.csv", bode_csv.str()},
-          {"principal_gains.svg", render_line_plot(gains, go)},
-          {"dominance.svg", render_line_plot(dominance, d)},
-          {"loci.csv", csv.str()}};
+  return {
+      {"loci.svg", render_line_plot(branches, lo)},
+      {"loop_bode.svg", internal::render_bode(std::move(channel_gain), std::move(channel_phase),
+                                              "Bode diagram of the loop channels l_ii at " +
+                                                  fixed(r.speed_rpm, 5) + " 1/min - " + r.machine,
+                                              "|l_ii| [-]", "Phase of l_ii - " + r.machine,
+                                              "arg l_ii [deg]", {{1.0, "1"}})},
+      {"loop_bode.csv", bode_csv.str()},
+      {"principal_gains.svg", render_line_plot(gains, go)},
+      {"dominance.svg", render_line_plot(dominance, d)},
+      {"loci.csv", csv.str()}};
 }
 
 std::string format_sensitivity_summary(const analysis::MachineSensitivity& r) {

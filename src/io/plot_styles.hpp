@@ -62,6 +62,24 @@ inline double unwrapped_degrees(std::complex<double> z, double previous) {
   return deg;
 }
 
+/// A Bode diagram: magnitude on log–log axes over phase [deg] on the same log frequency axis
+/// [Hz], one SVG.
+inline std::string render_bode(std::vector<PlotSeries> magnitude, std::vector<PlotSeries> phase,
+                               const std::string& title, const std::string& magnitude_label,
+                               const std::string& phase_title, const std::string& phase_label,
+                               std::vector<ReferenceLine> magnitude_lines = {}) {
+  PlotPanel top{std::move(magnitude),
+                log_frequency_plot(title, magnitude_label, std::move(magnitude_lines))};
+  top.options.height_px = 380;
+  PlotPanel bottom{std::move(phase), {}};
+  bottom.options.title = phase_title;
+  bottom.options.x_label = "frequency [Hz]";
+  bottom.options.y_label = phase_label;
+  bottom.options.log_x = true;
+  bottom.options.height_px = 320;
+  return render_stacked_plots({top, bottom});
+}
+
 /// A closed circle of 200 segments.
 inline PlotSeries circle_series(std::string label, std::complex<double> centre, double radius) {
   PlotSeries c{std::move(label), {}, {}, false};
