@@ -3,10 +3,14 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "ambra/analysis/limits.hpp"
+#include "ambra/io/levitation_bearing_file.hpp"
 
 namespace ambra::cli {
 
@@ -58,6 +62,14 @@ std::function<int()> add_lti_command(CLI::App& app);
 
 /// Adds the `limits` subcommand (paper 003's achievable-robustness limits of a 1-DOF bearing).
 std::function<int()> add_limits_command(CLI::App& app);
+
+/// Paper 003's limits of a bearing file, with the roll-off constraint of --wc/--rho/--k when
+/// given (replacing the file's). Throws UsageError for --rho/--k without --wc, k < 2 or a
+/// constraint analyze_limits() rejects.
+analysis::LimitsResult analyze_bearing_limits(io::LevitationBearingFile file,
+                                              std::optional<double> bandwidth_rad_s,
+                                              std::optional<double> level,
+                                              std::optional<int> relative_degree);
 
 /// The rotor–bearing–controller commands of paper 000 machines.
 std::function<int()> add_poles_command(CLI::App& app);

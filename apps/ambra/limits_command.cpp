@@ -26,28 +26,39 @@ struct LimitsArguments {
   std::string format = "svg";
 };
 
+}  // namespace
+
+analysis::LimitsResult analyze_bearing_limits(io::LevitationBearingFile file,
+                                              std::optional<double> bandwidth_rad_s,
+                                              std::optional<double> level,
+                                              std::optional<int> relative_degree) {
+  if (bandwidth_rad_s || level || relative_degree) {
+    if (!bandwidth_rad_s) throw UsageError("--rho and --k need --wc (the bandwidth in rad/s)");
+    if (relative_degree && *relative_degree < 2) {
+      throw UsageError("--k " + std::to_string(*relative_degree) +
+                       ": Theorem 3 needs a relative degree k >= 2 (its roll-off integral "
+                       "diverges otherwise); every position-sensed loop has k >= 3");
+    }
+    file.limits.constraint = analysis::HighFrequencyConstraint{
+        *bandwidth_rad_s, level.value_or(1.0), relative_degree.value_or(2)};
+  }
+  try {
+    return analysis::analyze_limits(file.name, file.bearing, file.limits);
+  } catch (const std::invalid_argument& error) {
+    // Only the command-line constraint can still be invalid here: the file was validated.
+    throw UsageError(std::string("--wc/--rho/--k: ") + error.what());
+  }
+}
+
+namespace {
+
 int run_limits(const LimitsArguments& args) {
   return run_reporting_input_errors([&] {
     const std::vector<io::Override> overrides = io::parse_overrides(args.assignments);
-    io::LevitationBearingFile machine = io::read_levitation_bearing_file(args.file, overrides);
-    if (args.bandwidth_rad_s || args.level || args.relative_degree) {
-      if (!args.bandwidth_rad_s)
-        throw UsageError("--rho and --k need --wc (the bandwidth in rad/s)");
-      if (args.relative_degree && *args.relative_degree < 2) {
-        throw UsageError("--k " + std::to_string(*args.relative_degree) +
-                         ": Theorem 3 needs a relative degree k >= 2 (its roll-off integral "
-                         "diverges otherwise); every position-sensed loop has k >= 3");
-      }
-      machine.limits.constraint = analysis::HighFrequencyConstraint{
-          *args.bandwidth_rad_s, args.level.value_or(1.0), args.relative_degree.value_or(2)};
-    }
-    analysis::LimitsResult result;
-    try {
-      result = analysis::analyze_limits(machine.name, machine.bearing, machine.limits);
-    } catch (const std::invalid_argument& error) {
-      // Only the command-line constraint can still be invalid here: the file was validated.
-      throw UsageError(std::string("--wc/--rho/--k: ") + error.what());
-    }
+    const io::LevitationBearingFile machine =
+        io::read_levitation_bearing_file(args.file, overrides);
+    const analysis::LimitsResult result =
+        analyze_bearing_limits(machine, args.bandwidth_rad_s, args.level, args.relative_degree);
     nlohmann::json json = analysis::to_json(result);
     json["ambra_version"] = AMBRA_VERSION;
     json["source"] = machine.source;

@@ -151,19 +151,10 @@ int run_machine_report(const ReportArguments& a, const std::string& dir) {
 
 int run_limits_report(const ReportArguments& a, const std::string& dir) {
   const std::vector<io::Override> overrides = io::parse_overrides(a.assignments);
-  io::LevitationBearingFile file = io::read_levitation_bearing_file(a.file, overrides);
-  if (a.bandwidth_rad_s || a.level || a.relative_degree) {
-    if (!a.bandwidth_rad_s) throw UsageError("--rho and --k need --wc (the bandwidth in rad/s)");
-    file.limits.constraint = analysis::HighFrequencyConstraint{
-        *a.bandwidth_rad_s, a.level.value_or(1.0), a.relative_degree.value_or(2)};
-  }
+  const io::LevitationBearingFile file = io::read_levitation_bearing_file(a.file, overrides);
   std::cerr << "ambra report: limits of " << file.name << "\n";
-  analysis::LimitsResult result;
-  try {
-    result = analysis::analyze_limits(file.name, file.bearing, file.limits);
-  } catch (const std::invalid_argument& error) {
-    throw UsageError(std::string("--wc/--rho/--k: ") + error.what());
-  }
+  const analysis::LimitsResult result =
+      analyze_bearing_limits(file, a.bandwidth_rad_s, a.level, a.relative_degree);
   const io::ReportProvenance provenance{reproduce_command(a, dir), AMBRA_VERSION, file.source};
   return deliver(finish(io::render_limits_review(result, provenance),
                         "ambra report: " + result.name, io::limits_verdict(result), dir),
