@@ -24,6 +24,9 @@ find_package(Boost 1.74 REQUIRED)
 # config for it, so header and library are located directly.
 find_path(DSDP_INCLUDE_DIR dsdp5.h PATH_SUFFIXES dsdp REQUIRED)
 find_library(DSDP_LIBRARY dsdp REQUIRED)
+# SLICOT 5.0 (libslicot-dev) for H-infinity synthesis (SB10FD) and balanced truncation (AB09MD);
+# a Fortran library without headers or CMake config: ambra declares the routines it calls.
+find_library(SLICOT_LIBRARY slicot REQUIRED)
 
 # Warnings as errors on our own targets only; third-party headers are included as SYSTEM.
 add_library(ambra_warnings INTERFACE)

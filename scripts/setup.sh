@@ -12,6 +12,7 @@ packages=(
   libcli11-dev           # command line
   libboost-dev           # Boost.Math quadrature (Bode and Poisson integrals)
   libdsdp-dev            # semidefinite programs (LMIs of the structured singular value)
+  libslicot-dev          # H-infinity synthesis and balanced truncation (SLICOT SB10FD, AB09MD)
   pkg-config librsvg2-dev  # PNG versions of the figures (librsvg + cairo), ambra --format png
   chromium               # the browser test of the HTML report (tests/apps/report_command_test)
   libgtest-dev           # tests (GoogleTest)
