@@ -116,12 +116,17 @@ double theorem5_sensitivity_cm(double p0, double z0, const HighFrequencyConstrai
   // In θ = atan(ω/z0) the Poisson weight z0/(z0² + ω²) dω becomes dθ; with φ = π/2 - θ,
   // ω_c/ω = (ω_c/z0)·tan φ over φ ∈ [0, atan(z0/ω_c)], which avoids evaluating tan near π/2
   // (there its rounding noise kept the adaptive rule from ever meeting its tolerance).
+  // The interval is mapped onto [0, 1] (φ = φ_max·u): for ω_c ≫ z0 it is only ~z0/ω_c wide,
+  // and the adaptive rule then spent ~100 ms bisecting to its depth limit on a smooth integrand.
   const double scale = c.bandwidth_rad_s / z0;
-  const double rolloff = integrate(
-      [&](double phi) {
-        return std::log1p(c.level * std::pow(scale * std::tan(phi), c.relative_degree));
-      },
-      0.0, std::atan(z0 / c.bandwidth_rad_s));
+  const double phi_max = std::atan(z0 / c.bandwidth_rad_s);
+  const double rolloff =
+      phi_max * integrate(
+                    [&](double u) {
+                      return std::log1p(c.level *
+                                        std::pow(scale * std::tan(phi_max * u), c.relative_degree));
+                    },
+                    0.0, 1.0);
   return std::exp(beta * std::log(b) - rolloff / psi);
 }
 

@@ -11,7 +11,7 @@
 #include "ambra/lti/hinf_norm.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "lti/balancing.hpp"
-#include "synthesis/slicot.hpp"
+#include "numerics/slicot.hpp"
 
 namespace ambra::synthesis {
 
@@ -61,6 +61,21 @@ std::string sb10fd_diagnosis(int info) {
   }
 }
 
+// Geometric mean of the smallest and largest nonzero |λ(A)|: the centre of the plant's band on
+// a log scale (1 when every eigenvalue is zero).
+double natural_frequency_scale(const MatrixXd& a) {
+  const Eigen::VectorXcd ev = a.eigenvalues();
+  double lo = INFINITY, hi = 0.0;
+  for (Eigen::Index i = 0; i < ev.size(); ++i) {
+    const double m = std::abs(ev(i));
+    if (m > 1e-12 * std::max(1.0, a.norm())) {
+      lo = std::min(lo, m);
+      hi = std::max(hi, m);
+    }
+  }
+  return hi > 0.0 ? std::sqrt(lo * hi) : 1.0;
+}
+
 struct Attempt {
   bool admissible = false;
   std::string outcome;
@@ -84,6 +99,12 @@ class SuboptimalSolver {
                                                  plant.system.input_names(),
                                                  plant.system.output_names()),
                                  plant.num_controls, plant.num_measurements};
+    // Time scaling s = ω0 s': the Riccati equations are solved for A/ω0, B/ω0 (norms unchanged),
+    // which keeps X and Y on the scale of the plant's own dynamics.
+    w0_ = options.frequency_scale_rad_s > 0.0 ? options.frequency_scale_rad_s
+                                              : natural_frequency_scale(a_);
+    a_ /= w0_;
+    b_ /= w0_;
   }
 
   Attempt solve(double gamma) const {
@@ -121,6 +142,8 @@ class SuboptimalSolver {
       r.outcome = "controller has non-finite entries";
       return r;
     }
+    ak *= w0_;
+    bk *= w0_;
     r.controller = lti::StateSpace(
         ak, bk, ck, dk, slice(plant_.system.output_names(), np - nmeas, nmeas),
         slice(plant_.system.input_names(), m - ncon, ncon));
@@ -160,6 +183,7 @@ class SuboptimalSolver {
   const HinfSynthesisOptions& options_;
   MatrixXd a_, b_, c_;
   GeneralizedPlant balanced_;
+  double w0_ = 1.0;
 };
 
 void take(HinfSynthesisResult& result, Attempt&& attempt, double gamma) {
@@ -290,6 +314,9 @@ void HinfSynthesisOptions::validate() const {
     bad("relative_tolerance must be in (0, 1)");
   }
   if (max_iterations < 1) bad("max_iterations must be >= 1");
+  if (!std::isfinite(frequency_scale_rad_s) || frequency_scale_rad_s < 0.0) {
+    bad("frequency_scale_rad_s must be finite and >= 0 (0 = automatic)");
+  }
   if (!(stability_margin >= 0.0) || !(norm_tolerance >= 0.0)) {
     bad("stability_margin and norm_tolerance must be >= 0");
   }

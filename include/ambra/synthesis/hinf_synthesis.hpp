@@ -74,6 +74,9 @@ struct HinfSynthesisOptions {
   /// independently, is ≤ γ (1 + norm_tolerance).
   double stability_margin = 1e-9;
   double norm_tolerance = 1e-6;
+  /// Time scale ω0 [rad/s] of the Riccati solution (s = ω0 s'); 0 = the geometric mean of the
+  /// smallest and largest nonzero |λ(A)|. The controller is returned in real time.
+  double frequency_scale_rad_s = 0.0;
   void validate() const;
 };
 
