@@ -9,6 +9,7 @@
 #include <string>
 
 #include "ambra/lti/hinf_norm.hpp"
+#include "ambra/lti/model_reduction.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "lti/balancing.hpp"
 #include "numerics/slicot.hpp"
@@ -320,6 +321,18 @@ void HinfSynthesisOptions::validate() const {
   if (!(stability_margin >= 0.0) || !(norm_tolerance >= 0.0)) {
     bad("stability_margin and norm_tolerance must be >= 0");
   }
+}
+
+ReducedController reduce_controller(const GeneralizedPlant& plant, const lti::StateSpace& k,
+                                    int order) {
+  ReducedController r;
+  const lti::BalancedTruncation t = lti::balanced_truncation(k, order);
+  r.controller = t.reduced;
+  r.hankel_singular_values = t.hankel_singular_values;
+  const lti::StateSpace cl = close_loop(plant, r.controller);
+  r.closed_loop_stable = lti::is_stable(cl);
+  r.closed_loop_norm = r.closed_loop_stable ? lti::hinf_norm(cl).value : kInf;
+  return r;
 }
 
 const char* status_name(HinfSynthesisResult::Status status) {

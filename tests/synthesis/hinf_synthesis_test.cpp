@@ -116,6 +116,42 @@ TEST(HinfSynthesis, AchievedNeverBeatsTheBoundOnRandomPlants) {
   }
 }
 
+// The textbook scalar problem with a closed-form optimum (Doyle, Glover, Khargonekar, Francis
+// 1989, conditions of Theorem 3): ẋ = a x + w1 + u, z = [x; u], y = x + w2. Both Riccati
+// equations reduce to q X² - 2aX - 1 = 0 with q = 1 - 1/γ², so X = Y = (a + √(a² + q))/q, and
+// a γ > 1 is admissible exactly when ρ(XY) = X² < γ², i.e. X(γ) < γ. The optimum solves
+// X(γ) = γ, found here by scalar bisection: an answer that shares nothing with SLICOT.
+TEST(HinfSynthesis, ScalarOutputFeedbackProblemMeetsItsClosedForm) {
+  for (double a : {0.5, 1.0, 2.0}) {
+    const auto x_of = [a](double g) {
+      const double q = 1.0 - 1.0 / (g * g);
+      return (a + std::sqrt(a * a + q)) / q;
+    };
+    double lo = 1.0 + 1e-12, hi = 1e3;
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (x_of(mid) < mid ? hi : lo) = mid;
+    }
+    const double gamma_opt = hi;
+    MatrixXd am = scalar(a), bm(1, 3), cm(3, 1), dm = MatrixXd::Zero(3, 3);
+    bm << 1.0, 0.0, 1.0;  // [w1, w2, u]
+    cm << 1.0, 0.0, 1.0;  // [z1 = x, z2 = u, y = x + w2]
+    dm(1, 2) = 1.0;       // z2 = u
+    dm(2, 1) = 1.0;       // y sees w2
+    const GeneralizedPlant plant{lti::StateSpace(am, bm, cm, dm), 1, 1};
+    HinfSynthesisOptions options;
+    options.relative_tolerance = 1e-7;
+    const HinfSynthesisResult r = synthesize_hinf(plant, options);
+    ASSERT_EQ(r.status, HinfSynthesisResult::Status::kOk) << a;
+    // The bracket [γ_infeasible, γ] contains γ_opt and is at most 1e-7·γ wide when the
+    // iteration stops (seen: 3e-8 for a = 1, where γ_opt = 1 + √3).
+    EXPECT_NEAR(r.gamma, gamma_opt, 1e-7 * gamma_opt) << a;
+    EXPECT_LE(r.gamma_infeasible, gamma_opt * (1.0 + 1e-12)) << "an admissible gamma refused";
+    EXPECT_LE(r.closed_loop_norm, r.gamma * (1.0 + 1e-6));
+    EXPECT_GE(r.closed_loop_norm, gamma_opt * (1.0 - 1e-9)) << "no controller beats the optimum";
+  }
+}
+
 // Sub-optimal synthesis: admissible above the iterated optimum, refused below it.
 TEST(HinfSynthesis, SuboptimalAboveAndBelowTheOptimum) {
   const lti::StateSpace g = pole_zero_plant(1.0, 3.0, 2.0);
@@ -192,6 +228,33 @@ TEST(HinfSynthesis, MalformedInputThrows) {
   EXPECT_THROW(synthesize_hinf(p, bad), std::invalid_argument);
   p.num_controls = 3;
   EXPECT_THROW(synthesize_hinf(p), std::invalid_argument);
+}
+
+// Order reduction: truncating a controller built with a needlessly high-order weight keeps the
+// loop stable and costs at most the norm the re-check reports (never assumed from γ).
+TEST(HinfSynthesis, ReducedControllerIsRechecked) {
+  const lti::StateSpace g = pole_zero_plant(1.0, 3.0, 2.0);
+  // A second-order W1 (poles -0.1 and -50) makes the controller order 2 + 2 = 4.
+  MatrixXd aw(2, 2), bw(2, 1), cw(1, 2);
+  aw << -0.1, 0.0, 1.0, -50.0;
+  bw << 1.0, 0.0;
+  cw << 0.05, 0.5;
+  const lti::StateSpace w1(aw, bw, cw, scalar(0.5));
+  const GeneralizedPlant plant =
+      mixed_sensitivity_plant(g, {w1, lti::StateSpace::Gain(scalar(0.05)), std::nullopt});
+  const HinfSynthesisResult r = synthesize_hinf(plant);
+  ASSERT_EQ(r.status, HinfSynthesisResult::Status::kOk);
+  ASSERT_EQ(r.controller.num_states(), 4);
+  const ReducedController full = reduce_controller(plant, r.controller, 4);
+  EXPECT_TRUE(full.closed_loop_stable);
+  EXPECT_NEAR(full.closed_loop_norm, r.closed_loop_norm, 1e-8 * r.closed_loop_norm);
+  const ReducedController reduced = reduce_controller(plant, r.controller, 3);
+  EXPECT_EQ(reduced.controller.num_states(), 3);
+  ASSERT_EQ(reduced.hankel_singular_values.size(), 4u);
+  if (reduced.closed_loop_stable) {
+    // Not better than the optimum (γ-iteration's bracket) to the iteration's tolerance.
+    EXPECT_GE(reduced.closed_loop_norm, r.gamma_infeasible * (1.0 - 1e-9));
+  }
 }
 
 }  // namespace

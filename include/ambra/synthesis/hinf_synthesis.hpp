@@ -120,6 +120,20 @@ struct HinfSynthesisResult {
 HinfSynthesisResult synthesize_hinf(const GeneralizedPlant& plant,
                                     const HinfSynthesisOptions& options = {});
 
+/// A controller reduced by balanced truncation, with the closed loop checked again.
+struct ReducedController {
+  lti::StateSpace controller = lti::StateSpace::Gain(Eigen::MatrixXd::Zero(1, 1));
+  std::vector<double> hankel_singular_values;  ///< of the full controller's stable part
+  bool closed_loop_stable = false;
+  double closed_loop_norm = 0.0;  ///< ‖F_l(P, K_r)‖∞; +∞ when not stable
+};
+
+/// Balanced truncation (lti::balanced_truncation) of a synthesized controller to `order`
+/// states, with internal stability and ‖F_l(P, K_r)‖∞ recomputed: the reduced controller's γ is
+/// what it achieves, not what the full one was designed for.
+ReducedController reduce_controller(const GeneralizedPlant& plant, const lti::StateSpace& k,
+                                    int order);
+
 /// Printable name of a status ("ok", "rank_conditions_failed", "no_admissible_gamma").
 const char* status_name(HinfSynthesisResult::Status status);
 
