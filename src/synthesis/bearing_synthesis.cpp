@@ -41,6 +41,25 @@ std::vector<double> log_grid(double lo, double hi, int points_per_decade) {
   return w;
 }
 
+// T(jω) = L/(1 + L) with L = P(jω)·C(jω) from the two factors: far above the bandwidth |T|
+// falls like ω^-k, and a realization of T itself (or of L) then evaluates to rounding noise of
+// order ε‖C‖‖B‖/ω instead (seen: a slope of 1 instead of 4 at 1e11 rad/s for the PM loop).
+class LoopResponse {
+ public:
+  LoopResponse(const lti::StateSpace& plant, const lti::StateSpace& controller)
+      : plant_(plant), controller_(controller) {}
+  double complementary(double w) const {
+    lti::ResponseStatus sp{}, sc{};
+    const std::complex<double> l =
+        plant_.evaluate({0.0, w}, &sp)(0, 0) * controller_.evaluate({0.0, w}, &sc)(0, 0);
+    if (sp != lti::ResponseStatus::kOk || sc != lti::ResponseStatus::kOk) return kInf;
+    return std::abs(l / (1.0 + l));
+  }
+
+ private:
+  lti::HessenbergRealization plant_, controller_;
+};
+
 }  // namespace
 
 const char* configuration_name(BearingConfiguration c) {
@@ -67,9 +86,10 @@ int relative_degree(const lti::StateSpace& siso) {
   return m.num_states() - static_cast<int>(zeros.size());
 }
 
-double constraint_level(const lti::StateSpace& t, double wc, int k, int points_per_decade) {
-  const lti::HessenbergRealization h(t);
-  const auto weighted = [&](double w) { return magnitude(h, w) * std::pow(w / wc, k); };
+double constraint_level(const lti::StateSpace& plant, const lti::StateSpace& controller, double wc,
+                        int k, int points_per_decade) {
+  const LoopResponse loop(plant, controller);
+  const auto weighted = [&](double w) { return loop.complementary(w) * std::pow(w / wc, k); };
   const std::vector<double> grid = log_grid(wc, wc * std::pow(10.0, kTailDecades), points_per_decade);
   std::size_t best = 0;
   double level = 0.0;
@@ -95,14 +115,14 @@ ConstraintSearch measure_constraint(
     const std::function<double(const analysis::HighFrequencyConstraint&)>& bound_of) {
   ConstraintSearch search;
   const int k = relative_degree(plant) + relative_degree(controller);
-  const lti::StateSpace t = complementary_of(plant, controller);
   // |T| ω^k on one grid from lo to 10⁶·hi, and its suffix maximum: ρ(ω_c) for every candidate
   // in one pass; the chosen candidate is then refined by constraint_level().
   const std::vector<double> grid = log_grid(lo, hi * std::pow(10.0, kTailDecades), points_per_decade);
-  const lti::HessenbergRealization h(t);
-  std::vector<double> log_weighted(grid.size());
+  const LoopResponse loop(plant, controller);
+  std::vector<double> log_weighted(grid.size()), t_magnitude(grid.size());
   for (std::size_t i = 0; i < grid.size(); ++i) {
-    log_weighted[i] = std::log(magnitude(h, grid[i])) + k * std::log(grid[i]);
+    t_magnitude[i] = loop.complementary(grid[i]);
+    log_weighted[i] = std::log(t_magnitude[i]) + k * std::log(grid[i]);
   }
   std::vector<double> suffix(grid.size());
   double running = -kInf;
@@ -112,7 +132,7 @@ ConstraintSearch measure_constraint(
   }
   double t_bandwidth = 0.0;
   for (std::size_t i = grid.size(); i-- > 0;) {
-    if (magnitude(h, grid[i]) >= 1.0 / std::sqrt(2.0)) {
+    if (t_magnitude[i] >= 1.0 / std::sqrt(2.0)) {
       t_bandwidth = grid[i];
       break;
     }
@@ -145,7 +165,7 @@ ConstraintSearch measure_constraint(
   double chosen_wc = 0.0, chosen_rho = 0.0, chosen_bound = -kInf;
   const auto score = [&](double log_wc) {
     const double wc = std::exp(log_wc);
-    const double rho = constraint_level(t, wc, k, points_per_decade);
+    const double rho = constraint_level(plant, controller, wc, k, points_per_decade);
     if (!(rho > 0.0 && rho <= 1.0)) return kInf;
     double b = -kInf;
     try {

@@ -93,9 +93,11 @@ ConstraintSearch measure_constraint(
     double hi_rad_s, int candidates, int points_per_decade,
     const std::function<double(const analysis::HighFrequencyConstraint&)>& bound_of);
 
-/// ρ(ω_c) = sup_{ω ≥ ω_c} |T(jω)| (ω/ω_c)^k (sampled as MeasuredConstraint says).
-double constraint_level(const lti::StateSpace& t, double bandwidth_rad_s, int relative_degree,
-                        int points_per_decade);
+/// ρ(ω_c) = sup_{ω ≥ ω_c} |T(jω)| (ω/ω_c)^k (sampled as MeasuredConstraint says), with
+/// T = L/(1 + L) and L(jω) = P(jω) C(jω) evaluated factor by factor (a realization of T
+/// itself loses all accuracy where |T| is below ε times its state-space scale).
+double constraint_level(const lti::StateSpace& plant, const lti::StateSpace& controller,
+                        double bandwidth_rad_s, int relative_degree, int points_per_decade);
 
 /// Relative degree of a SISO system: poles minus finite transmission zeros of its minimal
 /// realization (0 for a nonzero D). For a product, take the sum over the factors: a product's
