@@ -82,6 +82,9 @@ std::function<int()> add_robustness_command(CLI::App& app);
 /// `report`: the HTML design-review report of a machine or bearing file (issue 7).
 std::function<int()> add_report_command(CLI::App& app);
 
+/// `synthesize`: H-infinity controller synthesis (issue 8).
+std::function<int()> add_synthesize_command(CLI::App& app);
+
 /// Adds `--format svg|png|both` (how figures are written with --out) bound to `format`.
 void add_figure_format_option(CLI::App& command, std::string& format);
 

@@ -36,6 +36,7 @@ int run(int argc, char** argv) {
   const auto run_nyquist = ambra::cli::add_nyquist_command(app);
   const auto run_robustness = ambra::cli::add_robustness_command(app);
   const auto run_report = ambra::cli::add_report_command(app);
+  const auto run_synthesize = ambra::cli::add_synthesize_command(app);
 
   try {
     app.parse(argc, argv);
@@ -70,6 +71,7 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("nyquist")) return run_nyquist();
   if (app.got_subcommand("robustness")) return run_robustness();
   if (app.got_subcommand("report")) return run_report();
+  if (app.got_subcommand("synthesize")) return run_synthesize();
   ambra::cli::report_error("no command given (see ambra --help)");
   return ambra::cli::kExitBadInput;
 }

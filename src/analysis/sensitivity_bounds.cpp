@@ -121,12 +121,12 @@ double theorem5_sensitivity_cm(double p0, double z0, const HighFrequencyConstrai
   const double scale = c.bandwidth_rad_s / z0;
   const double phi_max = std::atan(z0 / c.bandwidth_rad_s);
   const double rolloff =
-      phi_max * integrate(
-                    [&](double u) {
-                      return std::log1p(c.level *
-                                        std::pow(scale * std::tan(phi_max * u), c.relative_degree));
-                    },
-                    0.0, 1.0);
+      phi_max *
+      integrate(
+          [&](double u) {
+            return std::log1p(c.level * std::pow(scale * std::tan(phi_max * u), c.relative_degree));
+          },
+          0.0, 1.0);
   return std::exp(beta * std::log(b) - rolloff / psi);
 }
 

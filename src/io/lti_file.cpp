@@ -1,6 +1,7 @@
 #include "ambra/io/lti_file.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <optional>
 #include <stdexcept>
 
@@ -200,6 +201,87 @@ LtiModel build_model(TomlDocument& document, std::span<const Override> overrides
 LtiModel read_lti_file(const std::filesystem::path& path, std::span<const Override> overrides) {
   TomlDocument document = TomlDocument::from_file(path);
   return build_model(document, overrides);
+}
+
+namespace {
+
+// toml++ formats a table for us but rounds doubles to its own precision; the matrices are
+// written by hand so that a controller read back is bit-for-bit the one synthesized.
+std::string shortest(double v) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  std::string text(buffer, r.ptr);
+  // TOML needs a '.' or an exponent for a float: "2" would read back as an integer.
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  return text;
+}
+
+std::string quoted(const std::string& text) {
+  std::string q = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') q += '\\';
+    if (c == '\n') {
+      q += "\\n";
+      continue;
+    }
+    q += c;
+  }
+  q += '"';
+  return q;
+}
+
+std::string matrix_text(const Eigen::MatrixXd& m) {
+  std::string t = "[";
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    t += i == 0 ? "\n  [" : ",\n  [";
+    for (Eigen::Index j = 0; j < m.cols(); ++j) {
+      if (j > 0) t += ", ";
+      t += shortest(m(i, j));
+    }
+    t += "]";
+  }
+  t += "\n]";
+  return t;
+}
+
+std::string names_text(const std::vector<std::string>& names) {
+  std::string t = "[";
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) t += ", ";
+    t += quoted(names[i]);
+  }
+  return t + "]";
+}
+
+}  // namespace
+
+std::string format_lti_file(const lti::StateSpace& sys, const std::string& name,
+                            const std::string& description, const std::string& header) {
+  if (name.empty()) throw std::invalid_argument("format_lti_file: the system needs a name");
+  if (sys.num_states() == 0) {
+    throw std::invalid_argument("format_lti_file: a system file needs at least one state");
+  }
+  std::string t;
+  std::size_t start = 0;
+  while (!header.empty() && start <= header.size()) {
+    const std::size_t end = std::min(header.find('\n', start), header.size());
+    t += "# ";
+    t += header.substr(start, end - start);
+    t += "\n";
+    start = end + 1;
+  }
+  if (!header.empty()) t += "\n";
+  t += "[system]\nname = " + quoted(name) + "\n";
+  if (!description.empty()) t += "description = " + quoted(description) + "\n";
+  t += "form = \"state_space\"\n\n[state_space]\n";
+  t += "states = " + names_text(sys.state_names()) + "\n";
+  t += "inputs = " + names_text(sys.input_names()) + "\n";
+  t += "outputs = " + names_text(sys.output_names()) + "\n";
+  t += "a = " + matrix_text(sys.a()) + "\n";
+  t += "b = " + matrix_text(sys.b()) + "\n";
+  t += "c = " + matrix_text(sys.c()) + "\n";
+  t += "d = " + matrix_text(sys.d()) + "\n";
+  return t;
 }
 
 LtiModel parse_lti_text(std::string_view toml_text, std::string source_name,

@@ -339,7 +339,21 @@ StabilityMargins stability_margins(const StateSpace& loop) {
                                 std::to_string(loop.num_outputs()) + " outputs x " +
                                 std::to_string(loop.num_inputs()) + " inputs");
   }
-  return stability_margins(to_transfer_function(loop));
+  StabilityMargins result = stability_margins(to_transfer_function(loop));
+  if (!result.closed_loop_stable || loop.d()(0, 0) == -1.0) return result;
+  // The peaks again from the realization as given: on a loop spanning many decades (an H∞
+  // design with poles from 1e2 to 1e7 rad/s) the rank decisions of to_transfer_function()
+  // remove a near-cancelled mode whose neighbourhood holds the peak (seen: ‖S‖∞ 11.532 instead
+  // of 11.538 for the self-sensing Table 3 design, its peak at z0). The crossovers above are
+  // polished on the loop itself and unaffected.
+  const HinfNorm s_norm = hinf_norm(sensitivity(loop, 0.0));
+  const HinfNorm disk_norm = hinf_norm(sensitivity(loop, 0.5));
+  if (s_norm.status == HinfNorm::Status::kOk && disk_norm.status == HinfNorm::Status::kOk) {
+    result.modulus_margin = 1.0 / s_norm.value;
+    result.sensitivity_peak_frequency_rad_s = s_norm.peak_frequency_rad_s;
+    set_disk_margin(disk_norm.value > 0.0 ? 1.0 / disk_norm.value : kInf, &result);
+  }
+  return result;
 }
 
 }  // namespace ambra::lti

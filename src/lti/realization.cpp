@@ -93,6 +93,12 @@ void scale_signals(const Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd
 SignalScaling balance(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
   SignalScaling scaling{Eigen::VectorXd::Ones(b.cols()), Eigen::VectorXd::Ones(c.rows())};
   internal::balance_states(a, b, c);
+  // A alone is reducible for a series connection (controller states drive the plant's, nothing
+  // drives back), and balancing it leaves the blocks as far apart as they were; balancing the
+  // whole [A B; C 0] couples them through B and C. Without this step a loop L = P·C of an H∞
+  // design (controller gains of 1e13 next to the coil's 1/L) lost all its states to the rank
+  // threshold 1e-10·‖A‖.
+  internal::balance_states_with_io(a, b, c);
   scale_signals(a, b, c, scaling);
   return scaling;
 }

@@ -17,10 +17,10 @@ void sb10fd_(const int* n, const int* m, const int* np, const int* ncon, const i
              int* bwork, int* info);
 
 // Balance & Truncate model reduction of the ALPHA-stable part (the unstable part is kept).
-void ab09md_(const char* dico, const char* job, const char* equil, const char* ordsel,
-             const int* n, const int* m, const int* p, int* nr, const double* alpha, double* a,
-             const int* lda, double* b, const int* ldb, double* c, const int* ldc, int* ns,
-             double* hsv, const double* tol, int* iwork, double* dwork, const int* ldwork,
-             int* iwarn, int* info, std::size_t dico_len, std::size_t job_len,
-             std::size_t equil_len, std::size_t ordsel_len);
+void ab09md_(const char* dico, const char* job, const char* equil, const char* ordsel, const int* n,
+             const int* m, const int* p, int* nr, const double* alpha, double* a, const int* lda,
+             double* b, const int* ldb, double* c, const int* ldc, int* ns, double* hsv,
+             const double* tol, int* iwork, double* dwork, const int* ldwork, int* iwarn, int* info,
+             std::size_t dico_len, std::size_t job_len, std::size_t equil_len,
+             std::size_t ordsel_len);
 }

@@ -10,6 +10,7 @@
 
 #include "ambra/lti/frequency_response.hpp"
 #include "ambra/lti/interconnect.hpp"
+#include "ambra/lti/model_reduction.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/lti/transfer_function.hpp"
 #include "numerics/golden_section.hpp"
@@ -33,7 +34,8 @@ double magnitude(const lti::HessenbergRealization& h, double omega) {
 }
 
 std::vector<double> log_grid(double lo, double hi, int points_per_decade) {
-  const int n = std::max(2, static_cast<int>(std::ceil(std::log10(hi / lo) * points_per_decade)) + 1);
+  const int n =
+      std::max(2, static_cast<int>(std::ceil(std::log10(hi / lo) * points_per_decade)) + 1);
   std::vector<double> w(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     w[static_cast<std::size_t>(i)] = lo * std::pow(hi / lo, static_cast<double>(i) / (n - 1));
@@ -66,12 +68,18 @@ const char* configuration_name(BearingConfiguration c) {
   return c == BearingConfiguration::kPositionSensed ? "PM" : "CM";
 }
 
-const char* target_name(SynthesisTarget t) { return t == SynthesisTarget::kSensitivity ? "S" : "T"; }
+const char* target_name(SynthesisTarget t) {
+  return t == SynthesisTarget::kSensitivity ? "S" : "T";
+}
 
 void BearingSynthesisOptions::validate() const {
   if (!(std::isfinite(control_weight) && control_weight > 0.0)) {
     throw std::invalid_argument("control_weight (epsilon) must be finite and > 0, got " +
                                 std::to_string(control_weight));
+  }
+  if (controller_order && *controller_order < 0) {
+    throw std::invalid_argument("controller_order must be >= 0, got " +
+                                std::to_string(*controller_order));
   }
   if (bandwidth_candidates < 2) throw std::invalid_argument("bandwidth_candidates must be >= 2");
   if (points_per_decade < 10) throw std::invalid_argument("points_per_decade must be >= 10");
@@ -90,7 +98,8 @@ double constraint_level(const lti::StateSpace& plant, const lti::StateSpace& con
                         int k, int points_per_decade) {
   const LoopResponse loop(plant, controller);
   const auto weighted = [&](double w) { return loop.complementary(w) * std::pow(w / wc, k); };
-  const std::vector<double> grid = log_grid(wc, wc * std::pow(10.0, kTailDecades), points_per_decade);
+  const std::vector<double> grid =
+      log_grid(wc, wc * std::pow(10.0, kTailDecades), points_per_decade);
   std::size_t best = 0;
   double level = 0.0;
   for (std::size_t i = 0; i < grid.size(); ++i) {
@@ -103,7 +112,7 @@ double constraint_level(const lti::StateSpace& plant, const lti::StateSpace& con
   if (best > 0 && best + 1 < grid.size()) {
     const auto neg = [&](double log_w) { return -weighted(std::exp(log_w)); };
     const auto m = numerics::golden_section_minimum(neg, std::log(grid[best - 1]),
-                                                     std::log(grid[best + 1]), 1e-10, 200);
+                                                    std::log(grid[best + 1]), 1e-10, 200);
     level = std::max(level, -m.value);
   }
   return level;
@@ -117,7 +126,8 @@ ConstraintSearch measure_constraint(
   const int k = relative_degree(plant) + relative_degree(controller);
   // |T| ω^k on one grid from lo to 10⁶·hi, and its suffix maximum: ρ(ω_c) for every candidate
   // in one pass; the chosen candidate is then refined by constraint_level().
-  const std::vector<double> grid = log_grid(lo, hi * std::pow(10.0, kTailDecades), points_per_decade);
+  const std::vector<double> grid =
+      log_grid(lo, hi * std::pow(10.0, kTailDecades), points_per_decade);
   const LoopResponse loop(plant, controller);
   std::vector<double> log_weighted(grid.size()), t_magnitude(grid.size());
   for (std::size_t i = 0; i < grid.size(); ++i) {
@@ -146,7 +156,8 @@ ConstraintSearch measure_constraint(
     const double wc = wcs[j];
     const auto it = std::lower_bound(grid.begin(), grid.end(), wc * (1.0 - 1e-12));
     if (it == grid.end()) continue;
-    const double rho = std::exp(suffix[static_cast<std::size_t>(it - grid.begin())] - k * std::log(wc));
+    const double rho =
+        std::exp(suffix[static_cast<std::size_t>(it - grid.begin())] - k * std::log(wc));
     if (!(rho > 0.0 && rho <= 1.0)) continue;
     try {
       const double b = bound_of({wc, rho, k});
@@ -216,16 +227,22 @@ BearingSynthesisResult synthesize_bearing_controller(const models::LevitationBea
   const double scale = 1.0 / magnitude(h, p0);
   const lti::StateSpace normalized(plant.a(), plant.b(), scale * plant.c(), scale * plant.d());
   const lti::StateSpace one = lti::StateSpace::Gain(MatrixXd::Identity(1, 1));
-  const lti::StateSpace eps = lti::StateSpace::Gain(MatrixXd::Constant(1, 1, options.control_weight));
-  const MixedSensitivityWeights weights =
-      sensitivity ? MixedSensitivityWeights{one, eps, std::nullopt}
-                  : MixedSensitivityWeights{std::nullopt, eps, one};
+  const lti::StateSpace eps =
+      lti::StateSpace::Gain(MatrixXd::Constant(1, 1, options.control_weight));
+  const MixedSensitivityWeights weights = sensitivity
+                                              ? MixedSensitivityWeights{one, eps, std::nullopt}
+                                              : MixedSensitivityWeights{std::nullopt, eps, one};
   r.hinf = synthesize_hinf(mixed_sensitivity_plant(normalized, weights), options.hinf);
   if (r.hinf.status != HinfSynthesisResult::Status::kOk) return r;
 
-  const lti::StateSpace& kn = r.hinf.controller;
-  r.controller = lti::StateSpace(kn.a(), kn.b(), scale * kn.c(), scale * kn.d(),
-                                 {pm ? "x" : "I_c"}, {"V_c"});
+  lti::StateSpace kn = r.hinf.controller;
+  if (options.controller_order && *options.controller_order < kn.num_states()) {
+    const lti::BalancedTruncation t = lti::balanced_truncation(kn, *options.controller_order);
+    r.hankel_singular_values = t.hankel_singular_values;
+    kn = t.reduced;
+  }
+  r.controller =
+      lti::StateSpace(kn.a(), kn.b(), scale * kn.c(), scale * kn.d(), {pm ? "x" : "I_c"}, {"V_c"});
   r.loop = loop_norms(plant, r.controller);
   r.achieved = sensitivity ? r.loop.sensitivity : r.loop.complementary;
 
@@ -237,7 +254,8 @@ BearingSynthesisResult synthesize_bearing_controller(const models::LevitationBea
     return std::max(b_cm, sensitivity ? analysis::theorem5_sensitivity_cm(p0, z0, c)
                                       : analysis::theorem6_complementary_cm(p0, z0, c));
   };
-  r.theorem = pm ? (sensitivity ? "Theorem 3" : "Theorem 4") : (sensitivity ? "Theorem 5" : "Theorem 6");
+  r.theorem =
+      pm ? (sensitivity ? "Theorem 3" : "Theorem 4") : (sensitivity ? "Theorem 5" : "Theorem 6");
   if (r.loop.stable) {
     // Candidates up to 100 times the fastest closed-loop pole: a small ε gives bandwidths far
     // beyond p0, and Constraint 1 can only hold above the bandwidth.

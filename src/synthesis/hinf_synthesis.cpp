@@ -49,16 +49,26 @@ double axis_zero_distance(const MatrixXd& a, const MatrixXd& b, const MatrixXd& 
 
 std::string sb10fd_diagnosis(int info) {
   switch (info) {
-    case 1: return "[A - jwI, B2; C1, D12] lost column rank (SB10FD info 1)";
-    case 2: return "[A - jwI, B1; C2, D21] lost row rank (SB10FD info 2)";
-    case 3: return "D12 not of full column rank (SB10FD info 3)";
-    case 4: return "D21 not of full row rank (SB10FD info 4)";
-    case 5: return "SVD did not converge (SB10FD info 5)";
-    case 6: return "gamma too small: controller not admissible (SB10FD info 6)";
-    case 7: return "X-Riccati equation not solved: gamma too small or ill-conditioned (info 7)";
-    case 8: return "Y-Riccati equation not solved: gamma too small or ill-conditioned (info 8)";
-    case 9: return "I - D22 DK singular (SB10FD info 9)";
-    default: return "SB10FD info " + std::to_string(info);
+    case 1:
+      return "[A - jwI, B2; C1, D12] lost column rank (SB10FD info 1)";
+    case 2:
+      return "[A - jwI, B1; C2, D21] lost row rank (SB10FD info 2)";
+    case 3:
+      return "D12 not of full column rank (SB10FD info 3)";
+    case 4:
+      return "D21 not of full row rank (SB10FD info 4)";
+    case 5:
+      return "SVD did not converge (SB10FD info 5)";
+    case 6:
+      return "gamma too small: controller not admissible (SB10FD info 6)";
+    case 7:
+      return "X-Riccati equation not solved: gamma too small or ill-conditioned (info 7)";
+    case 8:
+      return "Y-Riccati equation not solved: gamma too small or ill-conditioned (info 8)";
+    case 9:
+      return "I - D22 DK singular (SB10FD info 9)";
+    default:
+      return "SB10FD info " + std::to_string(info);
   }
 }
 
@@ -96,10 +106,10 @@ class SuboptimalSolver {
     b_ = plant.system.b();
     c_ = plant.system.c();
     lti::internal::balance_states_with_io(a_, b_, c_);
-    balanced_ = GeneralizedPlant{lti::StateSpace(a_, b_, c_, plant.system.d(),
-                                                 plant.system.input_names(),
-                                                 plant.system.output_names()),
-                                 plant.num_controls, plant.num_measurements};
+    balanced_ =
+        GeneralizedPlant{lti::StateSpace(a_, b_, c_, plant.system.d(), plant.system.input_names(),
+                                         plant.system.output_names()),
+                         plant.num_controls, plant.num_measurements};
     // Time scaling s = ω0 s': the Riccati equations are solved for A/ω0, B/ω0 (norms unchanged),
     // which keeps X and Y on the scale of the plant's own dynamics.
     w0_ = options.frequency_scale_rad_s > 0.0 ? options.frequency_scale_rad_s
@@ -121,11 +131,12 @@ class SuboptimalSolver {
     const int inner = std::max(
         {1, 4 * q * q + std::max(2 * q, 3 * n * n + std::max(2 * n * q, 10 * n * n + 12 * n + 5)),
          q * (3 * n + 3 * q + std::max(2 * n, 4 * q + std::max(n, q)))});
-    const int ldwork =
-        2 * (2 * q * (3 * q + 2 * n) +
-             std::max({1, (n + q) * (n + q + 6), q * (q + std::max({n, q, 5}) + 1),
-                       2 * n * (n + 2 * q) + inner}));
-    std::vector<int> iwork(static_cast<std::size_t>(std::max(2 * std::max({n, m - ncon, np - nmeas, ncon}), n * n)) + 8);
+    const int ldwork = 2 * (2 * q * (3 * q + 2 * n) +
+                            std::max({1, (n + q) * (n + q + 6), q * (q + std::max({n, q, 5}) + 1),
+                                      2 * n * (n + 2 * q) + inner}));
+    std::vector<int> iwork(
+        static_cast<std::size_t>(std::max(2 * std::max({n, m - ncon, np - nmeas, ncon}), n * n)) +
+        8);
     std::vector<double> dwork(static_cast<std::size_t>(ldwork));
     std::vector<int> bwork(static_cast<std::size_t>(2 * n));
     const double tol = 0.0;  // SB10PD's default √ε
@@ -145,9 +156,9 @@ class SuboptimalSolver {
     }
     ak *= w0_;
     bk *= w0_;
-    r.controller = lti::StateSpace(
-        ak, bk, ck, dk, slice(plant_.system.output_names(), np - nmeas, nmeas),
-        slice(plant_.system.input_names(), m - ncon, ncon));
+    r.controller =
+        lti::StateSpace(ak, bk, ck, dk, slice(plant_.system.output_names(), np - nmeas, nmeas),
+                        slice(plant_.system.input_names(), m - ncon, ncon));
     try {
       r.closed_loop = close_loop(balanced_, r.controller);
     } catch (const std::invalid_argument&) {
@@ -202,8 +213,9 @@ void take(HinfSynthesisResult& result, Attempt&& attempt, double gamma) {
 void GeneralizedPlant::validate() const {
   const int nu = num_controls, ny = num_measurements;
   if (system.num_states() < 1) {
-    throw std::invalid_argument("generalized plant: it has no states; H-infinity synthesis by "
-                                "SB10FD needs a dynamic plant");
+    throw std::invalid_argument(
+        "generalized plant: it has no states; H-infinity synthesis by "
+        "SB10FD needs a dynamic plant");
   }
   if (nu < 1 || nu >= system.num_inputs()) {
     throw std::invalid_argument("generalized plant: num_controls = " + std::to_string(nu) +
@@ -233,11 +245,10 @@ lti::StateSpace close_loop(const GeneralizedPlant& plant, const lti::StateSpace&
   const int n = p.num_states(), nw = plant.num_exogenous(), nz = plant.num_performance(),
             nu = plant.num_controls, ny = plant.num_measurements, nk = k.num_states();
   if (k.num_inputs() != ny || k.num_outputs() != nu) {
-    throw std::invalid_argument("close_loop: the controller maps " +
-                                std::to_string(k.num_inputs()) + " inputs to " +
-                                std::to_string(k.num_outputs()) + " outputs; the plant has " +
-                                std::to_string(ny) + " measurements and " + std::to_string(nu) +
-                                " controls");
+    throw std::invalid_argument(
+        "close_loop: the controller maps " + std::to_string(k.num_inputs()) + " inputs to " +
+        std::to_string(k.num_outputs()) + " outputs; the plant has " + std::to_string(ny) +
+        " measurements and " + std::to_string(nu) + " controls");
   }
   const MatrixXd a = p.a(), b1 = p.b().leftCols(nw), b2 = p.b().rightCols(nu);
   const MatrixXd c1 = p.c().topRows(nz), c2 = p.c().bottomRows(ny);
@@ -263,20 +274,24 @@ lti::StateSpace close_loop(const GeneralizedPlant& plant, const lti::StateSpace&
 std::vector<std::string> RankConditions::failures() const {
   std::vector<std::string> f;
   if (!d12_full_column_rank) {
-    f.push_back("D12 (performance outputs by controls) is not of full column rank: weight every "
-                "control in z (e.g. a small constant weight on K S)");
+    f.push_back(
+        "D12 (performance outputs by controls) is not of full column rank: weight every "
+        "control in z (e.g. a small constant weight on K S)");
   }
   if (!d21_full_row_rank) {
-    f.push_back("D21 (measurements by exogenous inputs) is not of full row rank: let every "
-                "measurement see noise or a disturbance directly");
+    f.push_back(
+        "D21 (measurements by exogenous inputs) is not of full row rank: let every "
+        "measurement see noise or a disturbance directly");
   }
   if (!control_no_axis_zeros) {
-    f.push_back("(A, B2, C1, D12) has an invariant zero on the imaginary axis (A3): an undamped "
-                "pole or zero of the plant or a weight with a pole on the axis (move it off)");
+    f.push_back(
+        "(A, B2, C1, D12) has an invariant zero on the imaginary axis (A3): an undamped "
+        "pole or zero of the plant or a weight with a pole on the axis (move it off)");
   }
   if (!measurement_no_axis_zeros) {
-    f.push_back("(A, B1, C2, D21) has an invariant zero on the imaginary axis (A4): an undamped "
-                "pole or zero of the plant or a weight with a pole on the axis (move it off)");
+    f.push_back(
+        "(A, B1, C2, D21) has an invariant zero on the imaginary axis (A4): an undamped "
+        "pole or zero of the plant or a weight with a pole on the axis (move it off)");
   }
   return f;
 }
@@ -337,9 +352,12 @@ ReducedController reduce_controller(const GeneralizedPlant& plant, const lti::St
 
 const char* status_name(HinfSynthesisResult::Status status) {
   switch (status) {
-    case HinfSynthesisResult::Status::kOk: return "ok";
-    case HinfSynthesisResult::Status::kRankConditionsFailed: return "rank_conditions_failed";
-    case HinfSynthesisResult::Status::kNoAdmissibleGamma: return "no_admissible_gamma";
+    case HinfSynthesisResult::Status::kOk:
+      return "ok";
+    case HinfSynthesisResult::Status::kRankConditionsFailed:
+      return "rank_conditions_failed";
+    case HinfSynthesisResult::Status::kNoAdmissibleGamma:
+      return "no_admissible_gamma";
   }
   std::abort();
 }
@@ -402,7 +420,8 @@ HinfSynthesisResult synthesize_hinf(const GeneralizedPlant& plant,
          hi > 1e-12) {
     // Geometric steps while the bracket spans more than a factor 2 (or starts at 0), then
     // bisection: γ_opt may be anywhere over many decades when no bracket was given.
-    const double mid = lo <= 0.0 ? hi / 4.0 : (hi > 2.0 * lo ? std::sqrt(hi * lo) : 0.5 * (hi + lo));
+    const double mid =
+        lo <= 0.0 ? hi / 4.0 : (hi > 2.0 * lo ? std::sqrt(hi * lo) : 0.5 * (hi + lo));
     Attempt a = trial(mid);
     ++iterations;
     if (a.admissible) {

@@ -237,5 +237,29 @@ TEST_F(IoLtiFileText, MimoRefusesTopLevelCoefficients) {
   expect_located(error, "mem.toml", 7, "transfer_function.numerator");
 }
 
+// Written and read back: the same matrices bit for bit (shortest round-trip formatting), the
+// same names, and integers-looking values still read as floats.
+TEST(IoLtiFile, FormattedFileReadsBackExactly) {
+  Eigen::MatrixXd a(2, 2), b(2, 1), c(1, 2), d(1, 1);
+  a << 0.0, 1.0, -2.0, -0.1 / 3.0;
+  b << 1e-300, 7.0;
+  c << 3.0e12, -1.0 / 7.0;
+  d << 2.0;
+  const lti::StateSpace sys(a, b, c, d, {"in \"quoted\""}, {"out"}, {"x", "v"});
+  const std::string text = format_lti_file(sys, "round-trip", "a \\ test", "first line\nsecond");
+  EXPECT_EQ(text.rfind("# first line\n# second\n", 0), 0u) << text;
+  const LtiModel model = parse_lti_text(text, "written.toml");
+  EXPECT_EQ(model.name, "round-trip");
+  EXPECT_EQ(model.description, "a \\ test");
+  const auto& back = std::get<lti::StateSpace>(model.system);
+  EXPECT_EQ(back.a(), a);
+  EXPECT_EQ(back.b(), b);
+  EXPECT_EQ(back.c(), c);
+  EXPECT_EQ(back.d(), d);
+  EXPECT_EQ(back.input_names(), sys.input_names());
+  EXPECT_EQ(back.state_names(), sys.state_names());
+  EXPECT_THROW(format_lti_file(sys, "", ""), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ambra::io

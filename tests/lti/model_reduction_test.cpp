@@ -23,16 +23,19 @@ MatrixXd scalar(double v) { return MatrixXd::Constant(1, 1, v); }
 // A random stable system: A = -(shifted) with eigenvalues of real part ≤ -0.1.
 StateSpace random_stable(std::mt19937& gen, int n, int m, int p) {
   MatrixXd a = testing::random_gaussian_matrix(gen, n, n);
-  const double shift = a.eigenvalues().real().maxCoeff() + 0.1 + 0.5 * static_cast<double>(gen() % 3);
+  const double shift =
+      a.eigenvalues().real().maxCoeff() + 0.1 + 0.5 * static_cast<double>(gen() % 3);
   a -= shift * MatrixXd::Identity(n, n);
-  return StateSpace(a, testing::random_gaussian_matrix(gen, n, m), testing::random_gaussian_matrix(gen, p, n),
+  return StateSpace(a, testing::random_gaussian_matrix(gen, n, m),
+                    testing::random_gaussian_matrix(gen, p, n),
                     testing::random_gaussian_matrix(gen, p, m));
 }
 
 // Closed form: k/(s + a) has the one Hankel singular value |k|/(2a) (the Gramians of the
 // realization ẋ = -a x + u, y = k x are P = 1/(2a), Q = k²/(2a), σ = sqrt(PQ)).
 TEST(BalancedTruncation, FirstOrderHankelValue) {
-  const BalancedTruncation r = balanced_truncation(StateSpace(scalar(-4.0), scalar(1.0), scalar(3.0), scalar(0.0)), 1);
+  const BalancedTruncation r =
+      balanced_truncation(StateSpace(scalar(-4.0), scalar(1.0), scalar(3.0), scalar(0.0)), 1);
   ASSERT_EQ(r.hankel_singular_values.size(), 1u);
   EXPECT_NEAR(r.hankel_singular_values[0], 3.0 / 8.0, 1e-14);
 }
@@ -46,8 +49,8 @@ TEST(BalancedTruncation, ErrorWithinTheHankelBounds) {
     for (int order = 1; order < 7; ++order) {
       const BalancedTruncation r = balanced_truncation(g, order);
       ASSERT_EQ(r.reduced.num_states(), order);
-      const StateSpace error = parallel(g, StateSpace(r.reduced.a(), r.reduced.b(),
-                                                      -r.reduced.c(), -r.reduced.d()));
+      const StateSpace error =
+          parallel(g, StateSpace(r.reduced.a(), r.reduced.b(), -r.reduced.c(), -r.reduced.d()));
       const double e = hinf_norm(error).value;
       // 1e-8 relative: the Hankel values come from a square-root method in double precision.
       EXPECT_GE(e, r.error_lower_bound * (1.0 - 1e-8)) << trial << " order " << order;

@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "ambra/io/lti_file.hpp"
+#include "ambra/lti/frequency_response.hpp"
+#include "ambra/lti/margins.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/lti/transfer_function.hpp"
 
@@ -387,4 +390,29 @@ TEST(Realization, CancellationToleranceDecidesNearCommonRoots) {
 }
 
 }  // namespace
+// A series loop spanning fifteen decades (the H∞ Table 3 PM design, tests/data): the minimal
+// realization keeps what the loop shows. The controller's zeros cancel the plant's stable
+// complex pair exactly (SB10FD's central controller inverts it), so 4 of 6 states remain;
+// dc_gain() and the margins agree with a dense evaluation of L.
+TEST(Realization, MultiScaleSeriesLoopKeepsItsStates) {
+  const io::LtiModel model =
+      io::read_lti_file(std::string(AMBRA_SOURCE_DIR) + "/tests/data/mbc500_hinf_pm_loop.toml");
+  const StateSpace& l = std::get<StateSpace>(model.system);
+  EXPECT_EQ(minimal_realization(l).num_states(), 4);
+  const std::vector<double> zero{0.0};
+  // The Hessenberg path balances [A B; C 0] first; the dense path's LU of this unbalanced A
+  // reports it singular (kAtPole) at every frequency, which is why the file is kept as it is.
+  const FrequencyResponse f = frequency_response(l, zero);
+  ASSERT_TRUE(f.all_ok());
+  const std::complex<double> l0 = f.values[0](0, 0);
+  const DcGain dc = dc_gain(l);
+  ASSERT_EQ(dc.status, DcGain::Status::kOk);
+  // 1e-9: two evaluations of one rational function (G(0) by an SVD solve of the minimal A).
+  EXPECT_NEAR(dc.value(0, 0), l0.real(), 1e-9 * std::abs(l0));
+  EXPECT_LT(l0.real(), -1.9);
+  const StabilityMargins m = stability_margins(l);
+  EXPECT_TRUE(m.closed_loop_stable);
+  EXPECT_FALSE(m.phase_margins.empty());
+}
+
 }  // namespace ambra::lti

@@ -46,8 +46,8 @@ TEST(BearingSynthesis, Table3AtLeastAsCloseAsThePaper) {
     options.configuration = row.configuration;
     options.target = row.target;
     const BearingSynthesisResult r = synthesize_bearing_controller(testing::mbc500(), options);
-    const std::string what = std::string(configuration_name(row.configuration)) + " " +
-                             target_name(row.target);
+    const std::string what =
+        std::string(configuration_name(row.configuration)) + " " + target_name(row.target);
     ASSERT_EQ(r.hinf.status, HinfSynthesisResult::Status::kOk) << what;
     ASSERT_TRUE(r.loop.stable) << what;
     EXPECT_TRUE(r.bound_respected) << what;
@@ -56,8 +56,9 @@ TEST(BearingSynthesis, Table3AtLeastAsCloseAsThePaper) {
     EXPECT_GE(gap, -1e-9) << what;
     EXPECT_LE(gap, paper_gap) << what << ": achieved " << r.achieved;
     // The minimized norm is the one reported, and γ bounds it.
-    EXPECT_DOUBLE_EQ(r.achieved, row.target == SynthesisTarget::kSensitivity ? r.loop.sensitivity
-                                                                             : r.loop.complementary);
+    EXPECT_DOUBLE_EQ(r.achieved, row.target == SynthesisTarget::kSensitivity
+                                     ? r.loop.sensitivity
+                                     : r.loop.complementary);
     // 2e-6: admissibility allows ‖[·; εKS]‖∞ up to γ(1 + 1e-6) on the normalized plant, and the
     // physical loop's realization agrees with it to ~1e-9.
     EXPECT_LE(r.achieved, r.hinf.gamma * (1.0 + 2e-6)) << what;
@@ -79,8 +80,8 @@ TEST(BearingSynthesis, MeasuredConstraintHoldsAndBoundsTheNorm) {
     options.target = row.target;
     options.control_weight = 1e-3;  // a moderate bandwidth, where Constraint 1 can bind
     const BearingSynthesisResult r = synthesize_bearing_controller(testing::mbc500(), options);
-    const std::string what = std::string(configuration_name(row.configuration)) + " " +
-                             target_name(row.target);
+    const std::string what =
+        std::string(configuration_name(row.configuration)) + " " + target_name(row.target);
     ASSERT_TRUE(r.measured.has_value()) << what;
     ASSERT_TRUE(r.constrained_bound.has_value()) << what;
     const analysis::HighFrequencyConstraint& c = r.measured->constraint;
@@ -90,13 +91,17 @@ TEST(BearingSynthesis, MeasuredConstraintHoldsAndBoundsTheNorm) {
     // |L| = |P||C| factor by factor (a realization of L or T is rounding noise up there).
     double fastest = 0.0;
     for (const auto& p : lti::poles(r.controller)) fastest = std::max(fastest, std::abs(p));
-    for (const auto& z : lti::transmission_zeros(r.controller)) fastest = std::max(fastest, std::abs(z));
+    for (const auto& z : lti::transmission_zeros(r.controller))
+      fastest = std::max(fastest, std::abs(z));
     const double w_far = 1e4 * fastest;
-    const auto loop_gain = [&](double w) { return magnitude(plant, w) * magnitude(r.controller, w); };
+    const auto loop_gain = [&](double w) {
+      return magnitude(plant, w) * magnitude(r.controller, w);
+    };
     const double slope = std::log10(loop_gain(w_far) / loop_gain(10.0 * w_far));
     // 1e-3: at 10⁴ times every corner the next term of the expansion is ~1e-4 of the first.
     EXPECT_NEAR(slope, c.relative_degree, 1e-3) << what;
-    EXPECT_GE(c.relative_degree, row.configuration == BearingConfiguration::kPositionSensed ? 3 : 1);
+    EXPECT_GE(c.relative_degree,
+              row.configuration == BearingConfiguration::kPositionSensed ? 3 : 1);
     for (double decade = 0.013; decade < 6.0; decade += 1.0 / 31.0) {
       const double w = c.bandwidth_rad_s * std::pow(10.0, decade);
       // T = L/(1 + L) from the factors' responses (lti::frequency_response, the dense path
@@ -105,8 +110,7 @@ TEST(BearingSynthesis, MeasuredConstraintHoldsAndBoundsTheNorm) {
       // miss would show as far more.
       const std::complex<double> l = response(plant, w) * response(r.controller, w);
       const double envelope = c.level * std::pow(c.bandwidth_rad_s / w, c.relative_degree);
-      EXPECT_LE(std::abs(l / (1.0 + l)), envelope * (1.0 + 1e-6))
-          << what << " at " << w;
+      EXPECT_LE(std::abs(l / (1.0 + l)), envelope * (1.0 + 1e-6)) << what << " at " << w;
     }
     EXPECT_GT(c.level, 0.0);
     EXPECT_LE(c.level, 1.0);
@@ -158,8 +162,8 @@ TEST(BearingSynthesis, AchievedNeverBelowBoundOnRandomBearings) {
       const BearingSynthesisResult r = synthesize_bearing_controller(b, options);
       ASSERT_EQ(r.hinf.status, HinfSynthesisResult::Status::kOk) << trial;
       EXPECT_TRUE(r.bound_respected)
-          << trial << " " << configuration_name(row.configuration) << " "
-          << target_name(row.target) << " achieved " << r.achieved << " bound "
+          << trial << " " << configuration_name(row.configuration) << " " << target_name(row.target)
+          << " achieved " << r.achieved << " bound "
           << r.constrained_bound.value_or(r.unconstrained_bound);
     }
   }

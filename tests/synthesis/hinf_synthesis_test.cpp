@@ -39,8 +39,7 @@ lti::StateSpace pole_plant(double p, double a) {
 }
 
 MixedSensitivityWeights s_problem(double epsilon) {
-  return {lti::StateSpace::Gain(scalar(1.0)), lti::StateSpace::Gain(scalar(epsilon)),
-          std::nullopt};
+  return {lti::StateSpace::Gain(scalar(1.0)), lti::StateSpace::Gain(scalar(epsilon)), std::nullopt};
 }
 
 MixedSensitivityWeights t_problem(double epsilon) {
@@ -208,8 +207,8 @@ TEST(HinfSynthesis, RankConditionFailuresAreReported) {
   EXPECT_NE(r.rank_conditions.failures()[0].find("D12"), std::string::npos);
   // An integrator in W1 puts a pole of the plant on the axis: (A4) fails.
   const lti::StateSpace integrator(scalar(0.0), scalar(1.0), scalar(1.0), scalar(0.0));
-  const GeneralizedPlant axis = mixed_sensitivity_plant(
-      g, {integrator, lti::StateSpace::Gain(scalar(0.1)), std::nullopt});
+  const GeneralizedPlant axis =
+      mixed_sensitivity_plant(g, {integrator, lti::StateSpace::Gain(scalar(0.1)), std::nullopt});
   const RankConditions rc = check_rank_conditions(axis);
   EXPECT_FALSE(rc.satisfied());
   EXPECT_TRUE(rc.d12_full_column_rank);
@@ -219,8 +218,8 @@ TEST(HinfSynthesis, RankConditionFailuresAreReported) {
 TEST(HinfSynthesis, MalformedInputThrows) {
   const lti::StateSpace g = pole_zero_plant(1.0, 3.0, 2.0);
   EXPECT_THROW(mixed_sensitivity_plant(g, {}), std::invalid_argument);
-  EXPECT_THROW(mixed_sensitivity_plant(g, {lti::StateSpace::Gain(MatrixXd::Ones(1, 2)),
-                                           std::nullopt, std::nullopt}),
+  EXPECT_THROW(mixed_sensitivity_plant(
+                   g, {lti::StateSpace::Gain(MatrixXd::Ones(1, 2)), std::nullopt, std::nullopt}),
                std::invalid_argument);
   GeneralizedPlant p = mixed_sensitivity_plant(g, s_problem(0.1));
   HinfSynthesisOptions bad;

@@ -41,4 +41,12 @@ LtiModel read_lti_file(const std::filesystem::path& path, std::span<const Overri
 LtiModel parse_lti_text(std::string_view toml_text, std::string source_name,
                         std::span<const Override> overrides = {});
 
+/// A system file (form = "state_space") holding `system`, readable by read_lti_file() and
+/// `ambra lti`: [system] name and description, [state_space] states/inputs/outputs and a, b, c,
+/// d, every number in the shortest form that reads back to the same double. `header` is written
+/// first as comment lines (each prefixed by "# "). Throws std::invalid_argument for an empty
+/// name or a system without states (the file format needs a non-empty A).
+std::string format_lti_file(const lti::StateSpace& system, const std::string& name,
+                            const std::string& description, const std::string& header = "");
+
 }  // namespace ambra::io

@@ -20,7 +20,7 @@ enum class BearingConfiguration { kPositionSensed, kSelfSensing };
 enum class SynthesisTarget { kSensitivity, kComplementary };
 
 const char* configuration_name(BearingConfiguration c);  ///< "PM" or "CM"
-const char* target_name(SynthesisTarget t);               ///< "S" or "T"
+const char* target_name(SynthesisTarget t);              ///< "S" or "T"
 
 /// Constraint 1 of paper 003 as one controller meets it: k the relative degree of L = P C, and
 /// for the reported ω_c the smallest level ρ with |T(jω)| ≤ ρ (ω_c/ω)^k for all ω ≥ ω_c.
@@ -45,6 +45,9 @@ struct BearingSynthesisOptions {
   /// ω_c candidates for the measured Constraint 1, log-spaced over [p0/100, max(10⁴ p0, 100 ×
   /// the fastest closed-loop pole)]; the best is then refined by golden section.
   int bandwidth_candidates = 61;
+  /// Reduce the controller to this many states by balanced truncation before it is analysed
+  /// (every reported number is then the reduced controller's); absent: keep the full order.
+  std::optional<int> controller_order;
   int points_per_decade = 200;
   void validate() const;
 };
@@ -57,8 +60,10 @@ struct BearingSynthesisResult {
   /// feedback V_c = -C·measurement.
   lti::StateSpace controller = lti::StateSpace::Gain(Eigen::MatrixXd::Zero(1, 1));
   HinfSynthesisResult hinf;  ///< of the normalized problem
-  LoopNorms loop;            ///< of P and C, both in physical units
-  double achieved = 0.0;     ///< ‖S‖∞ or ‖T‖∞, the minimized one
+  /// Hankel singular values of the full controller when controller_order reduced it.
+  std::vector<double> hankel_singular_values;
+  LoopNorms loop;         ///< of P and C, both in physical units
+  double achieved = 0.0;  ///< ‖S‖∞ or ‖T‖∞, the minimized one
   /// Eqs. 11–14: 1 (PM) or B_CM = |(p0 + z0)/(p0 - z0)| (CM), no high-frequency constraint.
   double unconstrained_bound = 0.0;
   /// Constraint 1 as this controller meets it, and Theorem 3/4/5/6 at it (maxed with the
@@ -98,6 +103,12 @@ ConstraintSearch measure_constraint(
 /// itself loses all accuracy where |T| is below ε times its state-space scale).
 double constraint_level(const lti::StateSpace& plant, const lti::StateSpace& controller,
                         double bandwidth_rad_s, int relative_degree, int points_per_decade);
+
+/// configuration, minimize, achieved, bound (the larger of the two below), unconstrained_bound,
+/// constrained_bound and theorem, constraint (wc_rad_s, rho, k, t_bandwidth_rad_s), the loop's
+/// norms, p0_rad_s, z0_rad_s, control_weight, the controller (physical units) and the synthesis
+/// (synthesis::to_json of the normalized problem). Numbers as analysis::json_number writes them.
+nlohmann::json to_json(const BearingSynthesisResult& result);
 
 /// Relative degree of a SISO system: poles minus finite transmission zeros of its minimal
 /// realization (0 for a nonzero D). For a product, take the sum over the factors: a product's

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -91,17 +92,17 @@ struct GammaTrial {
 /// Result of synthesize_hinf().
 struct HinfSynthesisResult {
   enum class Status {
-    kOk,                   ///< an admissible controller at `gamma`
-    kRankConditionsFailed, ///< the plant violates (A2)–(A4): see rank_conditions.failures()
-    kNoAdmissibleGamma,    ///< no γ up to gamma_max (or the given γ) was admissible
+    kOk,                    ///< an admissible controller at `gamma`
+    kRankConditionsFailed,  ///< the plant violates (A2)–(A4): see rank_conditions.failures()
+    kNoAdmissibleGamma,     ///< no γ up to gamma_max (or the given γ) was admissible
   };
   Status status = Status::kNoAdmissibleGamma;
   RankConditions rank_conditions;
-  double gamma = 0.0;              ///< the smallest admissible γ found
-  double gamma_infeasible = 0.0;   ///< the largest γ found not admissible (0 if none tried)
-  lti::StateSpace controller = lti::StateSpace::Gain(Eigen::MatrixXd::Zero(1, 1));  ///< u = K y
+  double gamma = 0.0;             ///< the smallest admissible γ found
+  double gamma_infeasible = 0.0;  ///< the largest γ found not admissible (0 if none tried)
+  lti::StateSpace controller = lti::StateSpace::Gain(Eigen::MatrixXd::Zero(1, 1));   ///< u = K y
   lti::StateSpace closed_loop = lti::StateSpace::Gain(Eigen::MatrixXd::Zero(1, 1));  ///< w → z
-  double closed_loop_norm = 0.0;   ///< ‖F_l(P, K)‖∞ by the Hamiltonian method
+  double closed_loop_norm = 0.0;               ///< ‖F_l(P, K)‖∞ by the Hamiltonian method
   double closed_loop_spectral_abscissa = 0.0;  ///< max Re λ(A_cl) [1/s]
   /// Reciprocal condition numbers of the last admissible step (SB10FD's RCOND): control and
   /// measurement transformations, X and Y Riccati equations.
@@ -136,5 +137,13 @@ ReducedController reduce_controller(const GeneralizedPlant& plant, const lti::St
 
 /// Printable name of a status ("ok", "rank_conditions_failed", "no_admissible_gamma").
 const char* status_name(HinfSynthesisResult::Status status);
+
+/// A state-space system as JSON: a, b, c, d (row arrays), the signal names and its poles
+/// [rad/s] as [re, im] pairs.
+nlohmann::json state_space_json(const lti::StateSpace& system);
+/// status, gamma, gamma_infeasible, closed_loop_norm, closed_loop_spectral_abscissa_1_s, rcond
+/// (control, measurement, x_riccati, y_riccati), rank_conditions (each check, its value and the
+/// failures), the controller and every γ tried.
+nlohmann::json to_json(const HinfSynthesisResult& result);
 
 }  // namespace ambra::synthesis

@@ -14,9 +14,9 @@ namespace ambra::synthesis {
 /// At least one weight must act on the controls (W2 with full column rank D, or W3 with a
 /// D-term through a G that has one), or the problem is singular (D12 rank deficient).
 struct MixedSensitivityWeights {
-  std::optional<lti::StateSpace> sensitivity;              ///< W1
-  std::optional<lti::StateSpace> control_sensitivity;      ///< W2
-  std::optional<lti::StateSpace> complementary;            ///< W3
+  std::optional<lti::StateSpace> sensitivity;          ///< W1
+  std::optional<lti::StateSpace> control_sensitivity;  ///< W2
+  std::optional<lti::StateSpace> complementary;        ///< W3
 };
 
 /// The generalized plant of the mixed-sensitivity problem, inputs [r; u], outputs
@@ -29,10 +29,10 @@ GeneralizedPlant mixed_sensitivity_plant(const lti::StateSpace& plant,
 /// (lti::hinf_norm); +∞ when the loop is not internally stable.
 struct LoopNorms {
   bool stable = false;
-  double sensitivity = 0.0;              ///< ‖S‖∞
-  double complementary = 0.0;            ///< ‖T‖∞
-  double control_sensitivity = 0.0;      ///< ‖K S‖∞
-  double sensitivity_peak_rad_s = 0.0;   ///< where ‖S‖∞ is attained
+  double sensitivity = 0.0;             ///< ‖S‖∞
+  double complementary = 0.0;           ///< ‖T‖∞
+  double control_sensitivity = 0.0;     ///< ‖K S‖∞
+  double sensitivity_peak_rad_s = 0.0;  ///< where ‖S‖∞ is attained
   double complementary_peak_rad_s = 0.0;
 };
 

@@ -1,0 +1,127 @@
+// `ambra synthesize`: H-infinity controllers. For a bearing file (paper 003): the Table 3
+// designs, PM/CM configuration minimizing ||S|| or ||T||, against the paper's bounds.
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ambra/io/input_kind.hpp"
+#include "ambra/io/levitation_bearing_file.hpp"
+#include "ambra/io/overrides.hpp"
+#include "ambra/io/synthesis_report.hpp"
+#include "ambra/synthesis/bearing_synthesis.hpp"
+#include "commands.hpp"
+
+namespace ambra::cli {
+
+namespace {
+
+struct SynthesizeArguments {
+  std::string file;
+  std::vector<std::string> assignments;
+  std::string configuration = "both";
+  std::string minimize = "both";
+  std::optional<double> control_weight;
+  std::optional<int> order;
+  bool json = false;
+  std::string out_dir;
+  std::string format = "svg";
+};
+
+int run_bearing_synthesis(const SynthesizeArguments& args) {
+  const std::vector<io::Override> overrides = io::parse_overrides(args.assignments);
+  const io::LevitationBearingFile machine = io::read_levitation_bearing_file(args.file, overrides);
+  std::vector<synthesis::BearingConfiguration> configurations;
+  if (args.configuration != "PM")
+    configurations.push_back(synthesis::BearingConfiguration::kSelfSensing);
+  if (args.configuration != "CM")
+    configurations.push_back(synthesis::BearingConfiguration::kPositionSensed);
+  std::vector<synthesis::SynthesisTarget> targets;
+  if (args.minimize != "T") targets.push_back(synthesis::SynthesisTarget::kSensitivity);
+  if (args.minimize != "S") targets.push_back(synthesis::SynthesisTarget::kComplementary);
+
+  std::vector<synthesis::BearingSynthesisResult> designs;
+  for (const auto configuration : configurations) {
+    for (const auto target : targets) {
+      synthesis::BearingSynthesisOptions options;
+      options.configuration = configuration;
+      options.target = target;
+      if (args.control_weight) options.control_weight = *args.control_weight;
+      options.controller_order = args.order;
+      std::cerr << "ambra synthesize: " << synthesis::configuration_name(configuration)
+                << " configuration, minimizing ||" << synthesis::target_name(target) << "||\n";
+      try {
+        designs.push_back(synthesis::synthesize_bearing_controller(machine.bearing, options));
+      } catch (const std::invalid_argument& error) {
+        throw UsageError(std::string("--epsilon/--order: ") + error.what());
+      }
+    }
+  }
+  nlohmann::json json;
+  if (designs.size() == 1) {
+    json = synthesis::to_json(designs[0]);
+  } else {
+    json["designs"] = nlohmann::json::array();
+    for (const auto& d : designs) json["designs"].push_back(synthesis::to_json(d));
+  }
+  json["name"] = machine.name;
+  json["ambra_version"] = AMBRA_VERSION;
+  json["source"] = machine.source;
+  CommandOutput output{
+      io::format_bearing_synthesis_summary(machine.name, designs), json.dump(2) + "\n", {}};
+  for (io::ReportFile& f :
+       io::render_bearing_synthesis_files(machine.name, machine.bearing, designs)) {
+    output.files.emplace_back(std::move(f.name), std::move(f.content));
+  }
+  return deliver(output, args.out_dir, "synthesis.json", args.json, args.format);
+}
+
+int run_synthesize(const SynthesizeArguments& args) {
+  return run_reporting_input_errors([&] {
+    if (io::detect_input_kind(args.file) != io::InputKind::kLevitationBearing) {
+      throw UsageError(args.file +
+                       ": ambra synthesize needs a bearing file ([bearing] table, paper 003)");
+    }
+    return run_bearing_synthesis(args);
+  });
+}
+
+}  // namespace
+
+std::function<int()> add_synthesize_command(CLI::App& app) {
+  auto args = std::make_shared<SynthesizeArguments>();
+  CLI::App* command = app.add_subcommand(
+      "synthesize",
+      "H-infinity controller synthesis. For a bearing file (paper 003): controllers in PM and CM "
+      "configuration minimizing ||S|| or ||T||, each compared with the paper's lower bounds "
+      "(Table 3) and with the Theorem 3-6 bound its own roll-off implies.");
+  command->add_option("FILE", args->file, "Bearing file (TOML), e.g. examples/mbc500.toml")
+      ->required();
+  command
+      ->add_option("--set", args->assignments,
+                   "Override a value of the file: path=value (repeatable)")
+      ->type_name("PATH=VALUE");
+  command->add_option("--config", args->configuration, "PM, CM or both (default)")
+      ->check(CLI::IsMember({"PM", "CM", "both"}));
+  command->add_option("--minimize", args->minimize, "S, T or both (default)")
+      ->check(CLI::IsMember({"S", "T", "both"}));
+  command
+      ->add_option("--epsilon", args->control_weight,
+                   "Weight on the control, W2 = eps on the normalized plant (default 1e-5): "
+                   "smaller comes closer to the bound with more bandwidth")
+      ->type_name("EPS");
+  command->add_option("--order", args->order,
+                      "Reduce the controller to this many states (balanced truncation); every "
+                      "number is then the reduced controller's");
+  command->add_flag("--json", args->json, "Print one JSON document instead of the summary");
+  command
+      ->add_option("--out", args->out_dir,
+                   "Also write summary.txt, synthesis.json, table3.csv, the controllers and loops "
+                   "as system files and the |S|, |T| figures into DIR")
+      ->type_name("DIR");
+  add_figure_format_option(*command, args->format);
+  return [args] { return run_synthesize(*args); };
+}
+
+}  // namespace ambra::cli

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ambra/io/limits_report.hpp"
+#include "ambra/models/levitation_bearing.hpp"
+#include "ambra/synthesis/bearing_synthesis.hpp"
+
+namespace ambra::io {
+
+/// Paper 003's Table 3 entry for a configuration and target: its lower bound and the norm its
+/// μ-synthesis achieved (CM: 11.538 / 11.578 for S, 11.538 / 11.564 for T; PM: 1 / 1.0235 for
+/// S, 1 / 1.0349 for T).
+struct PaperTable3Entry {
+  double bound = 0.0;
+  double achieved = 0.0;
+};
+PaperTable3Entry paper_table3(synthesis::BearingConfiguration configuration,
+                              synthesis::SynthesisTarget target);
+
+/// The human summary of `ambra synthesize` on a bearing file: one row per design (achieved,
+/// bound, relative gap, the paper's numbers and gap, γ, order), then Constraint 1 as each
+/// controller meets it with its Theorem bound, and whether every achieved norm respects it.
+std::string format_bearing_synthesis_summary(
+    const std::string& name, const std::vector<synthesis::BearingSynthesisResult>& designs);
+
+/// Files of `ambra synthesize --out` for a bearing: table3.csv, and per design
+/// <PM|CM>_<S|T>_controller.toml (the controller as a system file, `ambra lti` reads it),
+/// <PM|CM>_<S|T>_loop.toml (L = P·C, input the error, output the measurement) and
+/// <PM|CM>_<S|T>_loop.svg (|S| and |T| over frequency with the bound, γ and the measured
+/// Constraint 1 envelope).
+std::vector<ReportFile> render_bearing_synthesis_files(
+    const std::string& name, const models::LevitationBearingParameters& bearing,
+    const std::vector<synthesis::BearingSynthesisResult>& designs);
+
+}  // namespace ambra::io

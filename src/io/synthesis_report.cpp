@@ -1,0 +1,208 @@
+#include "ambra/io/synthesis_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "ambra/io/html_report.hpp"
+#include "ambra/io/lti_file.hpp"
+#include "ambra/io/svg_plot.hpp"
+#include "ambra/lti/frequency_response.hpp"
+#include "ambra/lti/interconnect.hpp"
+#include "io/plot_styles.hpp"
+#include "io/text_format.hpp"
+#include "lti/balancing.hpp"
+
+namespace ambra::io {
+
+namespace {
+
+using internal::fixed;
+using synthesis::BearingConfiguration;
+using synthesis::BearingSynthesisResult;
+using synthesis::SynthesisTarget;
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+std::string design_id(const BearingSynthesisResult& r) {
+  std::string id = synthesis::configuration_name(r.options.configuration);
+  id += '_';
+  id += synthesis::target_name(r.options.target);
+  return id;
+}
+
+double bound_of(const BearingSynthesisResult& r) {
+  return std::max(r.unconstrained_bound, r.constrained_bound.value_or(0.0));
+}
+
+std::string pad(std::string text, std::size_t width) {
+  if (text.size() < width) text.resize(width, ' ');
+  return text;
+}
+
+std::string percent_gap(double achieved, double bound) {
+  return fixed(100.0 * (achieved - bound) / bound, 3);
+}
+
+// The series realization of L = P C spans fifteen decades (controller gains of 1e13 next to
+// the coil's 1/L): a diagonal state scaling, exact in binary, brings it to a form every
+// analysis of `ambra lti` evaluates accurately. The transfer function is unchanged.
+lti::StateSpace balanced(const lti::StateSpace& g) {
+  Eigen::MatrixXd a = g.a(), b = g.b(), c = g.c();
+  lti::internal::balance_states_with_io(a, b, c);
+  return lti::StateSpace(a, b, c, g.d(), g.input_names(), g.output_names(), g.state_names());
+}
+
+lti::StateSpace plant_of(const models::LevitationBearingParameters& b, BearingConfiguration c) {
+  return c == BearingConfiguration::kPositionSensed ? models::position_sensed_plant(b)
+                                                    : models::self_sensing_plant(b);
+}
+
+}  // namespace
+
+PaperTable3Entry paper_table3(BearingConfiguration c, SynthesisTarget t) {
+  const bool s = t == SynthesisTarget::kSensitivity;
+  if (c == BearingConfiguration::kSelfSensing) return {11.538, s ? 11.578 : 11.564};
+  return {1.0, s ? 1.0235 : 1.0349};
+}
+
+std::string format_bearing_synthesis_summary(const std::string& name,
+                                             const std::vector<BearingSynthesisResult>& designs) {
+  std::ostringstream s;
+  s << "H-infinity synthesis: " << name << " (paper 003, Table 3)\n";
+  if (!designs.empty()) {
+    s << "  p0 = " << fixed(designs[0].pole_zero.p0_rad_s)
+      << " rad/s, z0 = " << fixed(designs[0].pole_zero.z0_rad_s)
+      << " rad/s; weights [S; eps K S] or [T; eps K S], plant normalized to |P(j p0)| = 1\n";
+  }
+  s << "\n  design        achieved   bound   gap %  |  paper achieved  bound   gap %  |  gamma"
+       "      eps     order\n";
+  bool all_respected = true;
+  for (const BearingSynthesisResult& r : designs) {
+    const PaperTable3Entry paper = paper_table3(r.options.configuration, r.options.target);
+    std::string label = synthesis::configuration_name(r.options.configuration);
+    label += std::string(" min ||") + synthesis::target_name(r.options.target) + "||";
+    s << "  " << pad(label, 14);
+    if (r.hinf.status != synthesis::HinfSynthesisResult::Status::kOk) {
+      s << "no controller: " << synthesis::status_name(r.hinf.status) << "\n";
+      all_respected = false;
+      continue;
+    }
+    all_respected = all_respected && r.bound_respected;
+    s << pad(fixed(r.achieved, 5), 11) << pad(fixed(r.unconstrained_bound, 5), 8)
+      << pad(percent_gap(r.achieved, r.unconstrained_bound), 7) << "|  "
+      << pad(fixed(paper.achieved, 5), 16) << pad(fixed(paper.bound, 5), 8)
+      << pad(percent_gap(paper.achieved, paper.bound), 7) << "|  "
+      << pad(fixed(r.hinf.gamma, 5), 11) << pad(fixed(r.options.control_weight, 2), 8)
+      << r.controller.num_states() << "\n";
+  }
+  s << "  (bound: eqs. 11-14, no high-frequency constraint; ambra's B_CM comes from the model's\n"
+       "   p0 and z0, docs/limits.md)\n";
+  s << "\nConstraint 1 as each controller meets it: |T(jw)| <= rho (wc/w)^k for w >= wc\n";
+  s << "  design        k   wc [rad/s]    rho        T bandwidth [rad/s]  theorem     bound\n";
+  for (const BearingSynthesisResult& r : designs) {
+    if (r.hinf.status != synthesis::HinfSynthesisResult::Status::kOk) continue;
+    std::string label = synthesis::configuration_name(r.options.configuration);
+    label += std::string(" min ||") + synthesis::target_name(r.options.target) + "||";
+    s << "  " << pad(label, 14);
+    if (!r.measured) {
+      s << "no wc with rho <= 1 among the candidates\n";
+      continue;
+    }
+    const auto& c = r.measured->constraint;
+    s << pad(std::to_string(c.relative_degree), 4) << pad(fixed(c.bandwidth_rad_s), 14)
+      << pad(fixed(c.level), 11) << pad(fixed(r.measured->t_bandwidth_rad_s), 21)
+      << pad(r.theorem, 12) << fixed(bound_of(r), 5) << "\n";
+  }
+  s << "\nEvery achieved norm >= its bound: " << (all_respected ? "yes" : "NO (a bug: report it)")
+    << "\n";
+  return s.str();
+}
+
+std::vector<ReportFile> render_bearing_synthesis_files(
+    const std::string& name, const models::LevitationBearingParameters& bearing,
+    const std::vector<BearingSynthesisResult>& designs) {
+  std::vector<ReportFile> files;
+  HtmlTable table;
+  table.header = {
+      "configuration", "minimize", "achieved",       "bound", "gap_percent", "paper_achieved",
+      "paper_bound",   "gamma",    "control_weight", "order", "k",           "wc_rad_s",
+      "rho",           "theorem",  "theorem_bound"};
+  for (const BearingSynthesisResult& r : designs) {
+    if (r.hinf.status != synthesis::HinfSynthesisResult::Status::kOk) continue;
+    const PaperTable3Entry paper = paper_table3(r.options.configuration, r.options.target);
+    const bool measured = r.measured.has_value();
+    table.rows.push_back(
+        {synthesis::configuration_name(r.options.configuration),
+         synthesis::target_name(r.options.target), fixed(r.achieved, 8),
+         fixed(r.unconstrained_bound, 8), percent_gap(r.achieved, r.unconstrained_bound),
+         fixed(paper.achieved, 5), fixed(paper.bound, 5), fixed(r.hinf.gamma, 8),
+         fixed(r.options.control_weight, 3), std::to_string(r.controller.num_states()),
+         measured ? std::to_string(r.measured->constraint.relative_degree) : "",
+         measured ? fixed(r.measured->constraint.bandwidth_rad_s, 6) : "",
+         measured ? fixed(r.measured->constraint.level, 6) : "", r.theorem,
+         r.constrained_bound ? fixed(*r.constrained_bound, 8) : ""});
+
+    const std::string id = design_id(r);
+    const std::string what = std::string(synthesis::configuration_name(r.options.configuration)) +
+                             " configuration, minimizing ||" +
+                             synthesis::target_name(r.options.target) + "||";
+    const lti::StateSpace plant = plant_of(bearing, r.options.configuration);
+    const std::string header =
+        "ambra synthesize: " + name + ", " + what + " (paper 003, Table 3).\n" + "Achieved " +
+        fixed(r.achieved, 6) + " against the bound " + fixed(bound_of(r), 6) +
+        "; gamma = " + fixed(r.hinf.gamma, 6) + ", eps = " + fixed(r.options.control_weight, 3) +
+        ".\nNegative feedback V_c = -C(s) * measurement; SI units.";
+    files.push_back({id + "_controller.toml",
+                     format_lti_file(balanced(r.controller), name + "-" + id + "-controller",
+                                     "H-infinity controller, " + what, header)});
+    files.push_back(
+        {id + "_loop.toml",
+         format_lti_file(balanced(lti::rename(lti::series(r.controller, plant), {"e"}, {})),
+                         name + "-" + id + "-loop",
+                         "Loop L = P C of the synthesized design, " + what,
+                         header + "\nThe loop L = P C: `ambra lti` closes it as "
+                                  "u = r - y and reports its margins.")});
+
+    // |S| and |T| from p0/100 to 1000 times T's bandwidth, in Hz.
+    const double top = std::max(1e3 * r.pole_zero.p0_rad_s,
+                                1e3 * (r.measured ? r.measured->t_bandwidth_rad_s : 0.0));
+    std::vector<double> omega;
+    for (double w = r.pole_zero.p0_rad_s / 100.0; w <= top; w *= std::pow(10.0, 1.0 / 60.0)) {
+      omega.push_back(w);
+    }
+    const lti::FrequencyResponse fp = lti::frequency_response(plant, omega);
+    const lti::FrequencyResponse fc = lti::frequency_response(r.controller, omega);
+    PlotSeries s{"|S|", {}, {}}, t{"|T|", {}, {}}, envelope{"Constraint 1: rho (wc/w)^k", {}, {}};
+    envelope.dashed = true;
+    for (std::size_t i = 0; i < omega.size(); ++i) {
+      const double hz = omega[i] / kTwoPi;
+      if (fp.values[i].size() == 0 || fc.values[i].size() == 0) continue;
+      const std::complex<double> l = fp.values[i](0, 0) * fc.values[i](0, 0);
+      s.x.push_back(hz);
+      s.y.push_back(std::abs(1.0 / (1.0 + l)));
+      t.x.push_back(hz);
+      t.y.push_back(std::abs(l / (1.0 + l)));
+      if (r.measured && omega[i] >= r.measured->constraint.bandwidth_rad_s) {
+        const auto& c = r.measured->constraint;
+        envelope.x.push_back(hz);
+        envelope.y.push_back(c.level * std::pow(c.bandwidth_rad_s / omega[i], c.relative_degree));
+      }
+    }
+    std::vector<PlotSeries> series{s, t};
+    if (!envelope.x.empty()) series.push_back(envelope);
+    PlotOptions o =
+        internal::log_frequency_plot(name + ": " + what, "|S|, |T| [-]",
+                                     {{bound_of(r), "bound " + fixed(bound_of(r), 5)},
+                                      {r.hinf.gamma, "gamma " + fixed(r.hinf.gamma, 5)}});
+    o.y_min = 1e-4;
+    o.y_max = std::max(20.0, 1.5 * r.hinf.gamma);
+    o.id = id;
+    files.push_back({id + "_loop.svg", render_line_plot(series, o)});
+  }
+  files.insert(files.begin(), {"table3.csv", table_to_csv(table)});
+  return files;
+}
+
+}  // namespace ambra::io
