@@ -1,0 +1,81 @@
+// `ambra synthesize` as a user runs it: the JSON of one Table 3 design, the files, and the
+// round trip controller → system file → `ambra lti`, which must confirm the synthesized loop.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "support/run_cli.hpp"
+
+namespace {
+
+using ambra::testing::read_text;
+using ambra::testing::run_cli;
+using ambra::testing::scratch_dir;
+namespace fs = std::filesystem;
+
+const std::string kBearing = std::string(AMBRA_SOURCE_DIR) + "/examples/mbc500.toml";
+const std::string kMachine = std::string(AMBRA_SOURCE_DIR) + "/examples/lantto-compressor.toml";
+
+TEST(CliSynthesize, OneDesignJsonHasAchievedAndBound) {
+  const auto run = run_cli({"synthesize", kBearing, "--config", "CM", "--minimize", "S", "--json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["configuration"], "CM");
+  EXPECT_EQ(j["minimize"], "S");
+  const double achieved = j["achieved"].get<double>(), bound = j["bound"].get<double>();
+  EXPECT_GE(achieved, bound);
+  // Table 3: the paper's μ-synthesis came within 0.35 % of its bound; ambra must do as well.
+  EXPECT_LT((achieved - j["unconstrained_bound"].get<double>()) /
+                j["unconstrained_bound"].get<double>(),
+            (11.578 - 11.538) / 11.538);
+  EXPECT_TRUE(j["bound_respected"].get<bool>());
+  EXPECT_EQ(j["theorem"], "Theorem 5");
+  EXPECT_TRUE(j["constraint"]["wc_rad_s"].is_number());
+  EXPECT_EQ(j["synthesis"]["status"], "ok");
+  EXPECT_EQ(j["controller"]["order"], 3);
+  EXPECT_NE(run.err.find("CM configuration"), std::string::npos) << "progress on stderr";
+}
+
+TEST(CliSynthesize, ControllerFileRoundTripsThroughLti) {
+  const fs::path out = scratch_dir() / "synthesize_out";
+  fs::remove_all(out);
+  const auto run = run_cli({"synthesize", kBearing, "--out", out.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* f : {"summary.txt", "synthesis.json", "table3.csv", "CM_S_controller.toml",
+                        "CM_S_loop.toml", "CM_S_loop.svg", "PM_T_loop.toml"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  const nlohmann::json all = nlohmann::json::parse(read_text(out / "synthesis.json"));
+  ASSERT_EQ(all["designs"].size(), 4u);
+  for (const auto& d : all["designs"]) {
+    const std::string id = d["configuration"].get<std::string>() + "_" + d["minimize"].get<std::string>();
+    const auto lti = run_cli({"lti", (out / (id + "_loop.toml")).string(), "--json"});
+    ASSERT_EQ(lti.exit_code, 0) << id << lti.err;
+    const nlohmann::json l = nlohmann::json::parse(lti.out);
+    const auto& margins = l["loop"];
+    EXPECT_TRUE(margins["closed_loop_stable"].get<bool>()) << id;
+    // `ambra lti` evaluates the written loop independently (Hamiltonian peak of 1/(1 + L));
+    // 1e-6: both are H∞ norms to 1e-10 of the same loop, written to 17 digits.
+    const double s_peak = d["loop"]["sensitivity_peak"].get<double>();
+    EXPECT_NEAR(1.0 / margins["modulus_margin"].get<double>(), s_peak, 1e-6 * s_peak) << id;
+  }
+  // The controller file itself is a system `ambra lti` reads.
+  EXPECT_EQ(run_cli({"lti", (out / "CM_S_controller.toml").string()}).exit_code, 0);
+  EXPECT_NE(read_text(out / "summary.txt").find("Every achieved norm >= its bound: yes"),
+            std::string::npos);
+}
+
+TEST(CliSynthesize, BadArgumentsExitTwoWithOneLine) {
+  const auto config = run_cli({"synthesize", kBearing, "--config", "XY"});
+  EXPECT_EQ(config.exit_code, 2);
+  const auto eps = run_cli({"synthesize", kBearing, "--epsilon", "-1"});
+  EXPECT_EQ(eps.exit_code, 2);
+  EXPECT_NE(eps.err.find("control_weight"), std::string::npos) << eps.err;
+  const auto missing = run_cli({"synthesize", "no-such-file.toml"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+}
+
+}  // namespace
