@@ -14,11 +14,12 @@ namespace {
 using models::ControllerBlock;
 
 models::ControllerBlockKind read_block_kind(const TableReader& t) {
-  enum class Kind { kPid, kLowPass2, kLeadLag, kNotch, kTf, kSs };
+  enum class Kind { kPid, kLowPass2, kLeadLag, kNotch, kPoleZero, kTf, kSs };
   const Kind kind = t.require_enum<Kind>("type", {{"pid", Kind::kPid},
                                                   {"lowpass2", Kind::kLowPass2},
                                                   {"leadlag", Kind::kLeadLag},
                                                   {"notch", Kind::kNotch},
+                                                  {"polezero", Kind::kPoleZero},
                                                   {"tf", Kind::kTf},
                                                   {"ss", Kind::kSs}});
   switch (kind) {
@@ -46,6 +47,11 @@ models::ControllerBlockKind read_block_kind(const TableReader& t) {
       return models::NotchBlock{t.require_positive("omega_rad_s", "rad/s"),
                                 t.require_nonnegative("zeta_zero", "-"),
                                 t.require_positive("zeta_pole", "-")};
+    case Kind::kPoleZero:
+      return models::PoleZeroPairBlock{t.require_positive("zero_rad_s", "rad/s"),
+                                       t.require_nonnegative("zeta_zero", "-"),
+                                       t.require_positive("pole_rad_s", "rad/s"),
+                                       t.require_positive("zeta_pole", "-")};
     case Kind::kTf: {
       const std::vector<double> num = t.require_number_array("num", "-", NumberRange::Any(), 1);
       const std::vector<double> den = t.require_number_array("den", "-", NumberRange::Any(), 1);
@@ -179,15 +185,52 @@ AmbMachineFile build(TomlDocument& document, std::span<const Override> overrides
   }
 
   r.controller = root.require_table("controller");
-  m.controller.coupling = r.controller->require_matrix("coupling", "-");
+  enum class Structure { kDecentralized, kModal };
+  const Structure structure = r.controller->enum_or<Structure>(
+      "structure", Structure::kDecentralized,
+      {{"decentralized", Structure::kDecentralized}, {"modal", Structure::kModal}});
+  if (structure == Structure::kModal) {
+    // Paper 000's translatory/rotary controller: both matrices follow from B_b and C_S; a
+    // coupling or sensor_transform written as well would contradict them.
+    for (const char* key : {"coupling", "sensor_transform"}) {
+      if (r.controller->has(key)) {
+        r.controller->fail(key, "is computed from rotor.Bb and rotor.Cs when structure = "
+                                "\"modal\"; remove it (or use structure = \"decentralized\")");
+      }
+    }
+    try {
+      const models::ModalStructure modal =
+          models::modal_structure(m.rotor, models::rigid_body_modes(m.rotor));
+      m.controller.coupling = modal.coupling;
+      m.controller.sensor_transform = modal.sensor_transform;
+    } catch (const models::MachineFieldError& e) {
+      r.controller->fail("structure", e.expectation());
+    }
+    for (int mode : models::rigid_body_modes(m.rotor)) {
+      const auto& names = m.rotor.mode_names;
+      m.controller.channel_names.push_back(
+          mode < static_cast<int>(names.size()) ? names[static_cast<std::size_t>(mode)]
+                                                : "mode " + std::to_string(mode + 1));
+    }
+  } else {
+    m.controller.coupling = r.controller->require_matrix("coupling", "-");
+    if (auto t = r.controller->optional_matrix("sensor_transform", "-")) {
+      m.controller.sensor_transform = std::move(*t);
+    }
+  }
+  const int controller_channels = m.controller.num_channels(outputs / 2);
   r.blocks = r.controller->table_array("blocks");
   for (const TableReader& b : r.blocks) {
     ControllerBlock block{read_block_kind(b), {}};
     if (const auto channels =
             b.optional_number_array("channels", "-", NumberRange::Positive(), 1)) {
       for (double c : *channels) {
-        if (c != std::floor(c) || c > static_cast<double>(outputs / 2)) {
-          b.fail("channels", "expected sensor-plane numbers 1.." + std::to_string(outputs / 2));
+        if (c != std::floor(c) || c > static_cast<double>(controller_channels)) {
+          b.fail("channels", "expected controller-channel numbers 1.." +
+                                 std::to_string(controller_channels) +
+                                 (m.controller.sensor_transform.size() == 0
+                                      ? " (the sensor planes)"
+                                      : " (rows of the sensor transform)"));
         }
         block.channels.push_back(static_cast<int>(c) - 1);
       }

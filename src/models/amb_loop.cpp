@@ -58,7 +58,7 @@ MachineLoop::MachineLoop(const AmbMachine& machine, double speed_rad_s)
       speed_rad_s_(speed_rad_s),
       effective_stiffness_(effective_stiffness(machine)) {
   AMBRA_DEMAND(std::isfinite(speed_rad_s));
-  for (int j = 0; j < machine_.rotor.num_sensors(); ++j) {
+  for (int j = 0; j < machine_.controller.num_channels(machine_.rotor.num_sensors()); ++j) {
     std::vector<lti::RationalFunction> factors;
     for (const ControllerBlock& block : machine_.controller.blocks) {
       if (block.applies_to(j)) factors.push_back(block_transfer_function(block.kind));
@@ -117,8 +117,9 @@ Eigen::MatrixXcd MachineLoop::plant(cd s, lti::ResponseStatus* status) const {
 Eigen::MatrixXcd MachineLoop::controller(cd s, lti::ResponseStatus* status) const {
   const int ns = machine_.rotor.num_sensors();
   const int nb = machine_.rotor.num_bearings();
-  Eigen::VectorXcd c(ns);
-  for (int j = 0; j < ns; ++j) {
+  const int nc = machine_.controller.num_channels(ns);
+  Eigen::VectorXcd c(nc);
+  for (int j = 0; j < nc; ++j) {
     cd value = 1.0;
     for (const lti::RationalFunction& f : channel_factors_[j]) {
       if (at_pole(f.denominator, s)) {
@@ -129,7 +130,10 @@ Eigen::MatrixXcd MachineLoop::controller(cd s, lti::ResponseStatus* status) cons
     }
     c(j) = value;
   }
-  const Eigen::MatrixXcd one_direction = machine_.controller.coupling.cast<cd>() * c.asDiagonal();
+  Eigen::MatrixXcd one_direction = machine_.controller.coupling.cast<cd>() * c.asDiagonal();
+  if (machine_.controller.sensor_transform.size() != 0) {
+    one_direction = one_direction * machine_.controller.sensor_transform.cast<cd>();
+  }
   Eigen::MatrixXcd g = Eigen::MatrixXcd::Zero(2 * nb, 2 * ns);
   g.topLeftCorner(nb, ns) = one_direction;
   g.bottomRightCorner(nb, ns) = one_direction;
@@ -225,11 +229,14 @@ void evaluate_halves(const AmbMachine& m, const Eigen::MatrixXd& stiffness,
     forcing.col(j) *= b.current_stiffness_n_per_a * b.current_feedback_v_per_a / den;
   }
   Small controller = m.controller.coupling.cast<cd>();
-  for (int j = 0; j < ns; ++j) {
+  for (int j = 0; j < static_cast<int>(channel_factors.size()); ++j) {
     for (const lti::RationalFunction& f : channel_factors[j]) {
       if (at_pole(f.denominator, s)) return fail();
       controller.col(j) *= f.evaluate(s);
     }
+  }
+  if (m.controller.sensor_transform.size() != 0) {
+    controller = Small(controller * m.controller.sensor_transform.cast<cd>());
   }
   const Square diagonal =
       (s * s) * r.mass.cast<cd>() + s * r.damping.cast<cd>() + stiffness.cast<cd>();
@@ -342,8 +349,9 @@ lti::StateSpace plant_state_space(const AmbMachine& machine, double speed_rad_s)
 lti::StateSpace controller_state_space(const AmbMachine& machine) {
   validate_machine(machine);
   const int ns = machine.rotor.num_sensors();
+  const int nc = machine.controller.num_channels(ns);
   std::vector<lti::StateSpace> channels;
-  for (int j = 0; j < ns; ++j) {
+  for (int j = 0; j < nc; ++j) {
     lti::StateSpace chain = lti::StateSpace::Gain(Eigen::MatrixXd::Identity(1, 1));
     for (const ControllerBlock& block : machine.controller.blocks) {
       if (block.applies_to(j)) chain = lti::series(chain, block_state_space(block.kind));
@@ -351,8 +359,12 @@ lti::StateSpace controller_state_space(const AmbMachine& machine) {
     channels.push_back(chain);
   }
   const lti::StateSpace filters = lti::append(channels);
-  const lti::StateSpace one_direction =
+  lti::StateSpace one_direction =
       lti::series(filters, lti::StateSpace::Gain(machine.controller.coupling));
+  if (machine.controller.sensor_transform.size() != 0) {
+    one_direction =
+        lti::series(lti::StateSpace::Gain(machine.controller.sensor_transform), one_direction);
+  }
   const lti::StateSpace both = lti::append(one_direction, one_direction);
   return lti::rename(both, machine.sensor_channel_names(), machine.bearing_channel_names());
 }

@@ -136,14 +136,24 @@ void validate_machine(const AmbMachine& machine) {
   for (std::size_t j = 0; j < machine.sensor_gains.size(); ++j) {
     require_positive(machine.sensor_gains[j], "sensors.gains");
   }
-  require_shape(machine.controller.coupling, nb, r.num_sensors(), "controller.coupling");
+  const int nc = machine.controller.num_channels(r.num_sensors());
+  if (machine.controller.sensor_transform.size() != 0) {
+    if (nc < 1) reject("controller.sensor_transform", "expected at least one row");
+    require_shape(machine.controller.sensor_transform, nc, r.num_sensors(),
+                  "controller.sensor_transform");
+  }
+  require_shape(machine.controller.coupling, nb, nc, "controller.coupling");
   for (const ControllerBlock& block : machine.controller.blocks) {
     for (int c : block.channels) {
-      if (c < 0 || c >= r.num_sensors()) {
+      if (c < 0 || c >= nc) {
         reject("controller.blocks",
-               "expected sensor-plane indices between 1 and " + std::to_string(r.num_sensors()));
+               "expected controller-channel indices between 1 and " + std::to_string(nc));
       }
     }
+  }
+  if (!machine.controller.channel_names.empty() &&
+      static_cast<int>(machine.controller.channel_names.size()) != nc) {
+    reject("controller.channel_names", "expected " + std::to_string(nc) + " names");
   }
   const GainUncertainty& u = machine.uncertainty;
   if (!(u.gain_lower > 0.0 && u.gain_lower <= 1.0 && u.gain_upper >= 1.0 &&
@@ -173,6 +183,44 @@ void validate_machine(const AmbMachine& machine) {
   if (!(std::isfinite(machine.max_speed_rad_s) && machine.max_speed_rad_s >= 0.0)) {
     reject("machine.max_speed_rpm", "expected a finite non-negative speed");
   }
+}
+
+std::vector<int> rigid_body_modes(const ModalRotor& rotor) {
+  std::vector<int> modes;
+  for (Eigen::Index i = 0; i < rotor.stiffness.rows(); ++i) {
+    if (rotor.stiffness.row(i).cwiseAbs().maxCoeff() == 0.0 &&
+        rotor.stiffness.col(i).cwiseAbs().maxCoeff() == 0.0) {
+      modes.push_back(static_cast<int>(i));
+    }
+  }
+  return modes;
+}
+
+ModalStructure modal_structure(const ModalRotor& rotor, const std::vector<int>& rigid_modes) {
+  const int k = static_cast<int>(rigid_modes.size());
+  if (k != rotor.num_sensors() || k != rotor.num_bearings()) {
+    throw MachineFieldError(
+        "controller.structure",
+        "a modal controller needs as many rigid-body modes (zero rows of rotor.K) as sensor "
+        "planes and bearings; the rotor has " + std::to_string(k) + " rigid modes, " +
+            std::to_string(rotor.num_sensors()) + " sensor planes and " +
+            std::to_string(rotor.num_bearings()) + " bearings");
+  }
+  Eigen::MatrixXd cs(k, k), bb(k, k);
+  for (int j = 0; j < k; ++j) {
+    cs.col(j) = rotor.sensor_output.col(rigid_modes[static_cast<std::size_t>(j)]);
+    bb.row(j) = rotor.bearing_input.row(rigid_modes[static_cast<std::size_t>(j)]);
+  }
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu_cs(cs), lu_bb(bb);
+  // 1e-10: the rigid-body columns of C_S (rows of B_b) must be independent well above
+  // rounding, or the modal controller would amplify sensor noise without bound.
+  if (lu_cs.rcond() < 1e-10 || lu_bb.rcond() < 1e-10) {
+    throw MachineFieldError("controller.structure",
+                            "the rigid-body columns of rotor.Cs or rows of rotor.Bb are "
+                            "(nearly) dependent: the sensors or bearings cannot tell the rigid "
+                            "modes apart, so no modal controller exists");
+  }
+  return {lu_cs.inverse(), lu_bb.inverse()};
 }
 
 }  // namespace ambra::models

@@ -55,6 +55,13 @@ RationalFunction block_transfer_function(const ControllerBlockKind& block) {
             return RationalFunction{Polynomial({1.0, 2.0 * b.zero_damping * w, w * w}),
                                     Polynomial({1.0, 2.0 * b.pole_damping * w, w * w})};
           },
+          [](const PoleZeroPairBlock& b) {
+            const double wz = b.zero_frequency_rad_s, wp = b.pole_frequency_rad_s;
+            const double k = (wp * wp) / (wz * wz);
+            return RationalFunction{
+                Polynomial({k, k * 2.0 * b.zero_damping * wz, k * wz * wz}),
+                Polynomial({1.0, 2.0 * b.pole_damping * wp, wp * wp})};
+          },
           [](const TransferFunctionBlock& b) { return b.function; },
           [](const StateSpaceBlock& b) {
             return lti::to_transfer_function(b.system).channel(0, 0);
@@ -79,6 +86,7 @@ std::string block_kind_name(const ControllerBlockKind& block) {
                         [](const LowPass2Block&) { return std::string("lowpass2"); },
                         [](const LeadLagBlock&) { return std::string("leadlag"); },
                         [](const NotchBlock&) { return std::string("notch"); },
+                        [](const PoleZeroPairBlock&) { return std::string("polezero"); },
                         [](const TransferFunctionBlock&) { return std::string("tf"); },
                         [](const StateSpaceBlock&) { return std::string("ss"); },
                     },

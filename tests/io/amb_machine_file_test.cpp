@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,13 @@ using testing::expect_contains;
 using testing::expect_located;
 
 const std::string kExample = ambra::testing::lantto_compressor_path();
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 InputError error_with(const std::vector<std::string>& assignments) {
   return capture_input_error(
@@ -168,6 +177,52 @@ channels = [1]
         "one.toml");
   });
   expect_contains(c.what(), "channels");
+}
+
+// structure = "modal": the matrices come from the rigid-body modes (zero rows of K), the
+// channels are named after those modes, and the blocks address the modal channels.
+TEST(IoAmbMachineFile, ModalStructureAndPoleZeroPair) {
+  std::string text = read_text_file(kExample);
+  const std::size_t at = text.find("coupling = [[1.0, 0.36],");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, text.find("\n", text.find("[0.36, 1.0]]", at)) - at, "structure = \"modal\"");
+  text += R"(
+[[controller.blocks]]
+type = "polezero"
+zero_rad_s = 6300.0
+zeta_zero = 0.05
+pole_rad_s = 5600.0
+zeta_pole = 0.2
+channels = [2]
+)";
+  const AmbMachineFile f = parse_amb_machine_text(text, "modal.toml");
+  const models::CrossCoupledController& c = f.machine.controller;
+  EXPECT_EQ(c.channel_names, (std::vector<std::string>{"translation", "tilt"}));
+  const models::ModalStructure expected =
+      models::modal_structure(f.machine.rotor, models::rigid_body_modes(f.machine.rotor));
+  EXPECT_EQ(c.sensor_transform, expected.sensor_transform);
+  EXPECT_EQ(c.coupling, expected.coupling);
+  EXPECT_EQ(models::block_kind_name(c.blocks.back().kind), "polezero");
+  EXPECT_EQ(c.blocks.back().channels, std::vector<int>{1});
+  // Unit DC gain, and the pair's ratio (ω_p/ω_z)² at high frequency.
+  const lti::RationalFunction pz = models::block_transfer_function(c.blocks.back().kind);
+  EXPECT_NEAR(std::abs(pz.evaluate({0.0, 0.0})), 1.0, 1e-15);
+  EXPECT_NEAR(std::abs(pz.evaluate({0.0, 1e9})), (5600.0 / 6300.0) * (5600.0 / 6300.0), 1e-9);
+
+  const InputError both = capture_input_error([&] {
+    (void)parse_amb_machine_text(
+        std::string(text).replace(text.find("structure = \"modal\""), 20,
+                                  "structure = \"modal\"\ncoupling = [[1.0, 0.0], [0.0, 1.0]]"),
+        "modal.toml");
+  });
+  expect_contains(both.what(), "coupling");
+  expect_contains(both.what(), "computed from rotor.Bb");
+  const InputError channel = capture_input_error([&] {
+    (void)parse_amb_machine_text(text + "[[controller.blocks]]\ntype = \"lowpass2\"\n"
+                                        "omega_rad_s = 1.0\nzeta = 1.0\nchannels = [3]\n",
+                                 "modal.toml");
+  });
+  expect_contains(channel.what(), "controller-channel numbers 1..2");
 }
 
 }  // namespace

@@ -152,6 +152,69 @@ TEST(AmbLoop, BlockAndStateSpaceEvaluationsAgree) {
   }
 }
 
+// The compressor with paper 000's proposed translatory/rotary structure: T_S and the coupling
+// from its rigid-body modes, a PID per modal channel (different gains, the same shape) after the
+// common low-pass, and a complex pole–zero pair on the tilt channel.
+AmbMachine modal_compressor() {
+  AmbMachine m = testing::lantto_compressor();
+  const ModalStructure modal = modal_structure(m.rotor, rigid_body_modes(m.rotor));
+  m.controller.coupling = modal.coupling;
+  m.controller.sensor_transform = modal.sensor_transform;
+  m.controller.blocks = {
+      {PidBlock{49800.0, 0.15, 109.0, 0.0002}, {0}},
+      {PidBlock{1890.0, 0.2, 4.1, 0.0002}, {1}},
+      {LowPass2Block{3500.0, 0.15}, {}},
+      {PoleZeroPairBlock{2.0 * kPi * 1000.0, 0.1, 2.0 * kPi * 900.0, 0.2}, {1}}};
+  return m;
+}
+
+// Closed form of the modal structure: T_S inverts C_S's rigid-body columns and the coupling
+// inverts B_b's rigid-body rows (translation and tilt are modes 0 and 1 of the compressor).
+TEST(AmbLoop, ModalStructureInvertsTheRigidBodyColumnsAndRows) {
+  const AmbMachine m = testing::lantto_compressor();
+  ASSERT_EQ(rigid_body_modes(m.rotor), (std::vector<int>{0, 1}));
+  const ModalStructure modal = modal_structure(m.rotor, {0, 1});
+  const Eigen::MatrixXd cs = m.rotor.sensor_output.leftCols(2);
+  const Eigen::MatrixXd bb = m.rotor.bearing_input.topRows(2);
+  // 1e-14: a 2×2 inverse of entries of order 1.
+  EXPECT_LT((modal.sensor_transform * cs - Eigen::MatrixXd::Identity(2, 2)).norm(), 1e-14);
+  EXPECT_LT((bb * modal.coupling - Eigen::MatrixXd::Identity(2, 2)).norm(), 1e-14);
+  EXPECT_THROW(modal_structure(m.rotor, {0}), MachineFieldError);
+}
+
+// The three evaluations of a modal controller (the block path, the isotropic halves and the
+// state space) agree as they do for the decentralized one.
+TEST(AmbLoop, ModalControllerEvaluationsAgree) {
+  const AmbMachine m = modal_compressor();
+  validate_machine(m);
+  constexpr double kAgreement = 1e-10;  // as BlockAndStateSpaceEvaluationsAgree
+  for (double rpm : {0.0, 50000.0}) {
+    const double speed = rpm_to_rad_s(rpm);
+    const MachineLoop loop(m, speed);
+    const lti::StateSpace ss = open_loop_state_space(m, speed, LoopBreakPoint::kBearingInput);
+    EXPECT_EQ(ss.num_states(), plant_state_space(m, speed).num_states() +
+                                   controller_state_space(m).num_states());
+    const lti::HessenbergRealization hess(ss);
+    for (double hz : {1.0, 40.0, 250.0, 900.0, 979.0, 1500.0}) {
+      const cd s(0, 2 * kPi * hz);
+      const Eigen::MatrixXcd a = loop.open_loop(s, LoopBreakPoint::kBearingInput);
+      lti::ResponseStatus status = lti::ResponseStatus::kAtPole;
+      const Eigen::MatrixXcd b = hess.evaluate(s, &status);
+      ASSERT_EQ(status, lti::ResponseStatus::kOk);
+      EXPECT_LT((a - b).norm(), kAgreement * b.norm()) << rpm << " rpm, " << hz << " Hz";
+      Eigen::MatrixXcd plus, minus;
+      loop.isotropic_open_loop(s, LoopBreakPoint::kBearingInput, plus, minus, &status);
+      ASSERT_EQ(status, lti::ResponseStatus::kOk);
+      const Eigen::Index nb = m.rotor.num_bearings();
+      // An isotropic loop is [[P, Q], [−Q, P]] and its forward half L₊ = P + iQ (the
+      // U-transform of IsotropicHalvesAreTheWhirlBlocksOfTheFullLoop, written out).
+      const Eigen::MatrixXcd expected_plus =
+          a.topLeftCorner(nb, nb) + cd(0, 1) * a.topRightCorner(nb, nb);
+      EXPECT_LT((plus - expected_plus).norm(), kAgreement * a.norm()) << rpm << " " << hz;
+    }
+  }
+}
+
 TEST(AmbLoop, IsotropicHalvesAreTheWhirlBlocksOfTheFullLoop) {
   // Uᴴ L0 U = blockdiag(L₊, L₋) with U = [[I, I], [iI, −iI]]/√2, computed independently here
   // from the 4×4 block path. Both paths solve systems with Z(s) (condition up to ~1e6 near the

@@ -57,16 +57,43 @@ struct RadialBearing {
 };
 
 /// Decentralized-plus-coupling controller of paper 000 eq. A4, per direction:
-///   i_ref,dir = −coupling · diag(c_1(s), …, c_{n_s}(s)) · p_dir      (dir = x, y)
-/// where c_j is the series product of the blocks that apply to sensor channel j. The overall
-/// controller is blockdiag(x, y); the minus sign is the negative feedback convention.
-/// Channels of the whole machine are ordered [x_1 … x_{n_s}, y_1 … y_{n_s}] for sensors and
-/// [x_1 … x_{n_b}, y_1 … y_{n_b}] for bearings, so channel j of the blocks is the sensor plane j
+///   i_ref,dir = −coupling · diag(c_1(s), …, c_{n_c}(s)) · T_S · p_dir      (dir = x, y)
+/// where c_j is the series product of the blocks that apply to controller channel j and T_S
+/// (n_c×n_s) maps the sensor planes to the controller's channels: the identity for the paper's
+/// decentralized controller (channel j = sensor plane j), the inverse of C_S's rigid-body
+/// columns for a modal (translatory/rotary) controller, whose coupling is then the inverse of
+/// B_b's rigid-body rows (paper 000, section 5: "separate the controller into translatory and
+/// rotary mode controllers"). The overall controller is blockdiag(x, y); the minus sign is the
+/// negative feedback convention. Channels of the whole machine are ordered
+/// [x_1 … x_{n_s}, y_1 … y_{n_s}] for sensors and [x_1 … x_{n_b}, y_1 … y_{n_b}] for bearings
 /// (the same blocks in x and y).
 struct CrossCoupledController {
   std::vector<ControllerBlock> blocks;  ///< in series, input side first
-  Eigen::MatrixXd coupling;             ///< n_b×n_s static matrix (A4: [[1, 0.36], [0.36, 1]])
+  Eigen::MatrixXd coupling;             ///< n_b×n_c static matrix (A4: [[1, 0.36], [0.36, 1]])
+  Eigen::MatrixXd sensor_transform;     ///< T_S, n_c×n_s; empty: the identity (n_c = n_s)
+  /// Names of the controller channels for reports ("translation", "tilt"); may be empty.
+  std::vector<std::string> channel_names;
+  int num_channels(int num_sensors) const {
+    return sensor_transform.size() == 0 ? num_sensors : static_cast<int>(sensor_transform.rows());
+  }
 };
+
+/// The modal (translatory/rotary) structure for the rotor's rigid-body modes: T_S = inverse of
+/// the columns of C_S of those modes (sensor planes → modal displacements [m, rad]) and
+/// coupling = inverse of the rows of B_b of those modes (modal force demands → bearing
+/// currents), so that channel j of the blocks controls rigid mode j alone (to the extent the
+/// flexible modes stay out of the sensors). `rigid_modes` are mode indices (0-based); their
+/// number must equal n_s and n_b. Throws MachineFieldError("controller.structure") when the
+/// counts differ or either matrix is singular.
+struct ModalStructure {
+  Eigen::MatrixXd sensor_transform;
+  Eigen::MatrixXd coupling;
+};
+ModalStructure modal_structure(const ModalRotor& rotor, const std::vector<int>& rigid_modes);
+
+/// The modes with zero modal stiffness (K's row and column zero): the rigid-body modes of a
+/// free-free modal rotor.
+std::vector<int> rigid_body_modes(const ModalRotor& rotor);
 
 /// The uncertainty of paper 000 section 3, for the generalized Nyquist diagram:
 /// K_B (bearing input) almost diagonal and real — diagonal factors in [gain_lower, gain_upper],
@@ -122,7 +149,8 @@ class MachineFieldError : public std::invalid_argument {
 
 /// Checks dimensions and physics: M symmetric positive definite, D and K symmetric positive
 /// semidefinite, G symmetric, B_b n×n_b, C_S n_s×n, n_b bearings with positive k_C, L_dyn, k_I
-/// and non-negative k_p, 2·n_s positive finite sensor gains, a coupling of n_b×n_s, finite
+/// and non-negative k_p, 2·n_s positive finite sensor gains, a sensor transform of n_c×n_s (or
+/// none) and a coupling of n_b×n_c, block channels below n_c, finite
 /// entries everywhere, and non-negative speeds. Throws MachineFieldError naming the field.
 void validate_machine(const AmbMachine& machine);
 

@@ -43,6 +43,18 @@ struct NotchBlock {
   double pole_damping = 0.0;
 };
 
+/// A complex pole–zero pair with unit DC gain,
+///   (ω_p²/ω_z²) (s² + 2ζ_z ω_z s + ω_z²)/(s² + 2ζ_p ω_p s + ω_p²),
+/// the phase shaper paper 000 proposes for the bending mode ("introduce a complex pole zero pair
+/// into the controller"): with ω_p < ω_z it lowers the phase between the two frequencies (and
+/// the high-frequency gain by ω_p²/ω_z²), with ω_p > ω_z it raises it. ω [rad/s] > 0, ζ ≥ 0
+/// (ζ_p > 0, so the block is stable).
+struct PoleZeroPairBlock {
+  double zero_frequency_rad_s = 0.0;
+  double zero_damping = 0.0;
+  double pole_frequency_rad_s = 0.0;
+  double pole_damping = 0.0;
+};
 /// Any proper SISO transfer function num(s)/den(s).
 struct TransferFunctionBlock {
   lti::RationalFunction function;
@@ -55,7 +67,7 @@ struct StateSpaceBlock {
 
 /// One SISO element of a controller channel.
 using ControllerBlockKind = std::variant<PidBlock, LowPass2Block, LeadLagBlock, NotchBlock,
-                                         TransferFunctionBlock, StateSpaceBlock>;
+                                         PoleZeroPairBlock, TransferFunctionBlock, StateSpaceBlock>;
 
 /// A block applied to the listed sensor channels (all channels when `channels` is empty), in
 /// series with the blocks before it.
