@@ -27,6 +27,8 @@ find_library(DSDP_LIBRARY dsdp REQUIRED)
 # SLICOT 5.0 (libslicot-dev) for H-infinity synthesis (SB10FD) and balanced truncation (AB09MD);
 # a Fortran library without headers or CMake config: ambra declares the routines it calls.
 find_library(SLICOT_LIBRARY slicot REQUIRED)
+# NLopt (libnlopt-cxx-dev): derivative-free search for the structured (modal) controller tuning.
+find_package(NLopt 2.7 REQUIRED)
 
 # Warnings as errors on our own targets only; third-party headers are included as SYSTEM.
 add_library(ambra_warnings INTERFACE)

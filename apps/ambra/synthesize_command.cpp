@@ -1,16 +1,20 @@
 // `ambra synthesize`: H-infinity controllers. For a bearing file (paper 003): the Table 3
 // designs, PM/CM configuration minimizing ||S|| or ||T||, against the paper's bounds.
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "ambra/io/amb_machine_file.hpp"
 #include "ambra/io/input_kind.hpp"
 #include "ambra/io/levitation_bearing_file.hpp"
 #include "ambra/io/overrides.hpp"
 #include "ambra/io/synthesis_report.hpp"
 #include "ambra/synthesis/bearing_synthesis.hpp"
+#include "ambra/synthesis/modal_tuning.hpp"
 #include "commands.hpp"
 
 namespace ambra::cli {
@@ -24,6 +28,8 @@ struct SynthesizeArguments {
   std::string minimize = "both";
   std::optional<double> control_weight;
   std::optional<int> order;
+  int evaluations = synthesis::ModalTuningOptions{}.max_evaluations;
+  std::vector<double> speeds_rpm;
   bool json = false;
   std::string out_dir;
   std::string format = "svg";
@@ -77,13 +83,67 @@ int run_bearing_synthesis(const SynthesizeArguments& args) {
   return deliver(output, args.out_dir, "synthesis.json", args.json, args.format);
 }
 
+std::string read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int run_machine_redesign(const SynthesizeArguments& args) {
+  if (args.configuration != "both" || args.minimize != "both" || args.control_weight ||
+      args.order) {
+    throw UsageError(
+        "--config, --minimize, --epsilon and --order are for bearing files (paper "
+        "003); a machine file gets the modal redesign (--evaluations, --speed)");
+  }
+  const std::vector<io::Override> overrides = io::parse_overrides(args.assignments);
+  const io::AmbMachineFile file = io::read_amb_machine_file(args.file, overrides);
+  synthesis::ModalTuningOptions options;
+  if (args.evaluations < 1) throw UsageError("--evaluations must be >= 1");
+  options.max_evaluations = args.evaluations;
+  options.targets.speeds_rpm = args.speeds_rpm;
+  if (options.targets.speeds_rpm.empty()) {
+    options.targets.speeds_rpm = {0.0, models::rad_s_to_rpm(file.machine.max_speed_rad_s)};
+  }
+  options.progress = [](int evaluation, double best) {
+    if (evaluation % 100 == 0) {
+      std::cerr << "ambra synthesize: " << evaluation << " evaluations, best score " << best
+                << "\n";
+    }
+  };
+  std::cerr << "ambra synthesize: tuning the modal controller of " << file.machine.name << "\n";
+  synthesis::ModalTuningResult result;
+  try {
+    result = synthesis::tune_modal_controller(file.machine, options);
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(args.file + ": " + error.what());
+  }
+  const std::string sections =
+      io::format_controller_section(result.redesign.controller, true, &options.targets.uncertainty);
+  nlohmann::json json = synthesis::to_json(result);
+  json["name"] = file.machine.name;
+  json["ambra_version"] = AMBRA_VERSION;
+  json["source"] = file.source;
+  CommandOutput output{io::format_modal_tuning_summary(file.machine.name, result, options.targets),
+                       json.dump(2) + "\n",
+                       {}};
+  output.files.emplace_back("controller.toml", sections);
+  std::string redesign = "# ambra synthesize: the modal redesign of " + file.source +
+                         " (controller and uncertainty replaced;\n# `ambra nyquist` on this file "
+                         "reproduces the redesign's numbers of summary.txt).\n";
+  redesign += io::replace_controller_section(read_whole_file(file.source), sections);
+  output.files.emplace_back("redesign.toml", redesign);
+  return deliver(output, args.out_dir, "synthesis.json", args.json, args.format);
+}
+
 int run_synthesize(const SynthesizeArguments& args) {
   return run_reporting_input_errors([&] {
-    if (io::detect_input_kind(args.file) != io::InputKind::kLevitationBearing) {
-      throw UsageError(args.file +
-                       ": ambra synthesize needs a bearing file ([bearing] table, paper 003)");
+    if (io::detect_input_kind(args.file) == io::InputKind::kLevitationBearing) {
+      if (!args.speeds_rpm.empty()) throw UsageError("--speed is for machine files");
+      return run_bearing_synthesis(args);
     }
-    return run_bearing_synthesis(args);
+    return run_machine_redesign(args);
   });
 }
 
@@ -93,10 +153,13 @@ std::function<int()> add_synthesize_command(CLI::App& app) {
   auto args = std::make_shared<SynthesizeArguments>();
   CLI::App* command = app.add_subcommand(
       "synthesize",
-      "H-infinity controller synthesis. For a bearing file (paper 003): controllers in PM and CM "
+      "Controller synthesis. For a bearing file (paper 003): H-infinity controllers in PM and CM "
       "configuration minimizing ||S|| or ||T||, each compared with the paper's lower bounds "
-      "(Table 3) and with the Theorem 3-6 bound its own roll-off implies.");
-  command->add_option("FILE", args->file, "Bearing file (TOML), e.g. examples/mbc500.toml")
+      "(Table 3) and with the Theorem 3-6 bound its own roll-off implies. For a machine file "
+      "(paper 000): a modal (translatory/rotary) controller with a pole-zero pair at the bending "
+      "mode, tuned against the generalized Nyquist diagram's certified margins.");
+  command
+      ->add_option("FILE", args->file, "Bearing or machine file (TOML), e.g. examples/mbc500.toml")
       ->required();
   command
       ->add_option("--set", args->assignments,
@@ -114,6 +177,15 @@ std::function<int()> add_synthesize_command(CLI::App& app) {
   command->add_option("--order", args->order,
                       "Reduce the controller to this many states (balanced truncation); every "
                       "number is then the reduced controller's");
+  command
+      ->add_option("--evaluations", args->evaluations,
+                   "Machine files: objective evaluations of the modal tuning (default 3000)")
+      ->type_name("N");
+  command
+      ->add_option("--speed", args->speeds_rpm,
+                   "Machine files: speeds [1/min] the redesign must hold at, repeatable "
+                   "(default: 0 and machine.max_speed_rpm)")
+      ->type_name("RPM");
   command->add_flag("--json", args->json, "Print one JSON document instead of the summary");
   command
       ->add_option("--out", args->out_dir,

@@ -48,10 +48,9 @@ models::ControllerBlockKind read_block_kind(const TableReader& t) {
                                 t.require_nonnegative("zeta_zero", "-"),
                                 t.require_positive("zeta_pole", "-")};
     case Kind::kPoleZero:
-      return models::PoleZeroPairBlock{t.require_positive("zero_rad_s", "rad/s"),
-                                       t.require_nonnegative("zeta_zero", "-"),
-                                       t.require_positive("pole_rad_s", "rad/s"),
-                                       t.require_positive("zeta_pole", "-")};
+      return models::PoleZeroPairBlock{
+          t.require_positive("zero_rad_s", "rad/s"), t.require_nonnegative("zeta_zero", "-"),
+          t.require_positive("pole_rad_s", "rad/s"), t.require_positive("zeta_pole", "-")};
     case Kind::kTf: {
       const std::vector<double> num = t.require_number_array("num", "-", NumberRange::Any(), 1);
       const std::vector<double> den = t.require_number_array("den", "-", NumberRange::Any(), 1);
@@ -194,8 +193,9 @@ AmbMachineFile build(TomlDocument& document, std::span<const Override> overrides
     // coupling or sensor_transform written as well would contradict them.
     for (const char* key : {"coupling", "sensor_transform"}) {
       if (r.controller->has(key)) {
-        r.controller->fail(key, "is computed from rotor.Bb and rotor.Cs when structure = "
-                                "\"modal\"; remove it (or use structure = \"decentralized\")");
+        r.controller->fail(key,
+                           "is computed from rotor.Bb and rotor.Cs when structure = "
+                           "\"modal\"; remove it (or use structure = \"decentralized\")");
       }
     }
     try {
@@ -208,9 +208,9 @@ AmbMachineFile build(TomlDocument& document, std::span<const Override> overrides
     }
     for (int mode : models::rigid_body_modes(m.rotor)) {
       const auto& names = m.rotor.mode_names;
-      m.controller.channel_names.push_back(
-          mode < static_cast<int>(names.size()) ? names[static_cast<std::size_t>(mode)]
-                                                : "mode " + std::to_string(mode + 1));
+      m.controller.channel_names.push_back(mode < static_cast<int>(names.size())
+                                               ? names[static_cast<std::size_t>(mode)]
+                                               : "mode " + std::to_string(mode + 1));
     }
   } else {
     m.controller.coupling = r.controller->require_matrix("coupling", "-");
@@ -226,11 +226,11 @@ AmbMachineFile build(TomlDocument& document, std::span<const Override> overrides
             b.optional_number_array("channels", "-", NumberRange::Positive(), 1)) {
       for (double c : *channels) {
         if (c != std::floor(c) || c > static_cast<double>(controller_channels)) {
-          b.fail("channels", "expected controller-channel numbers 1.." +
-                                 std::to_string(controller_channels) +
-                                 (m.controller.sensor_transform.size() == 0
-                                      ? " (the sensor planes)"
-                                      : " (rows of the sensor transform)"));
+          b.fail(
+              "channels",
+              "expected controller-channel numbers 1.." + std::to_string(controller_channels) +
+                  (m.controller.sensor_transform.size() == 0 ? " (the sensor planes)"
+                                                             : " (rows of the sensor transform)"));
         }
         block.channels.push_back(static_cast<int>(c) - 1);
       }

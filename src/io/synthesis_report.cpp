@@ -1,9 +1,12 @@
 #include "ambra/io/synthesis_report.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <sstream>
+#include <variant>
 
 #include "ambra/io/html_report.hpp"
 #include "ambra/io/lti_file.hpp"
@@ -203,6 +206,197 @@ std::vector<ReportFile> render_bearing_synthesis_files(
   }
   files.insert(files.begin(), {"table3.csv", table_to_csv(table)});
   return files;
+}
+
+namespace {
+
+std::string toml_number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  std::string t = buffer;
+  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
+  return t;
+}
+
+std::string toml_matrix(const Eigen::MatrixXd& m) {
+  std::string t = "[";
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    t += i == 0 ? "[" : ", [";
+    for (Eigen::Index j = 0; j < m.cols(); ++j) {
+      if (j > 0) t += ", ";
+      t += toml_number(m(i, j));
+    }
+    t += "]";
+  }
+  return t + "]";
+}
+
+}  // namespace
+
+std::string format_controller_section(const models::CrossCoupledController& c, bool modal,
+                                      const models::GainUncertainty* u) {
+  std::ostringstream s;
+  s << "[controller]\n";
+  if (modal) {
+    s << "structure = \"modal\"   # T_S and coupling from the rigid-body modes of rotor.Cs, "
+         "rotor.Bb\n";
+  } else {
+    s << "coupling = " << toml_matrix(c.coupling) << "\n";
+    if (c.sensor_transform.size() != 0) {
+      s << "sensor_transform = " << toml_matrix(c.sensor_transform) << "\n";
+    }
+  }
+  for (const models::ControllerBlock& b : c.blocks) {
+    s << "\n[[controller.blocks]]\ntype = \"" << models::block_kind_name(b.kind) << "\"\n";
+    if (!b.channels.empty()) {
+      s << "channels = [";
+      for (std::size_t i = 0; i < b.channels.size(); ++i) {
+        s << (i > 0 ? ", " : "") << b.channels[i] + 1;
+      }
+      s << "]";
+      if (b.channels.size() == 1 && b.channels[0] < static_cast<int>(c.channel_names.size())) {
+        s << "   # " << c.channel_names[static_cast<std::size_t>(b.channels[0])];
+      }
+      s << "\n";
+    }
+    if (const auto* p = std::get_if<models::PidBlock>(&b.kind)) {
+      s << "kp = " << toml_number(p->proportional_gain)
+        << "\nTi = " << toml_number(p->integral_time_s)
+        << "\nkd = " << toml_number(p->derivative_gain)
+        << "\nTf = " << toml_number(p->derivative_filter_time_s) << "\n";
+    } else if (const auto* l = std::get_if<models::LowPass2Block>(&b.kind)) {
+      s << "omega_rad_s = " << toml_number(l->natural_frequency_rad_s)
+        << "\nzeta = " << toml_number(l->damping_ratio) << "\n";
+    } else if (const auto* ll = std::get_if<models::LeadLagBlock>(&b.kind)) {
+      s << "gain = " << toml_number(ll->gain)
+        << "\nzero_rad_s = " << toml_number(ll->zero_frequency_rad_s)
+        << "\npole_rad_s = " << toml_number(ll->pole_frequency_rad_s) << "\n";
+    } else if (const auto* n = std::get_if<models::NotchBlock>(&b.kind)) {
+      s << "omega_rad_s = " << toml_number(n->frequency_rad_s)
+        << "\nzeta_zero = " << toml_number(n->zero_damping)
+        << "\nzeta_pole = " << toml_number(n->pole_damping) << "\n";
+    } else if (const auto* pz = std::get_if<models::PoleZeroPairBlock>(&b.kind)) {
+      s << "zero_rad_s = " << toml_number(pz->zero_frequency_rad_s)
+        << "\nzeta_zero = " << toml_number(pz->zero_damping)
+        << "\npole_rad_s = " << toml_number(pz->pole_frequency_rad_s)
+        << "\nzeta_pole = " << toml_number(pz->pole_damping) << "\n";
+    } else {
+      std::string message = "format_controller_section: a ";
+      message += models::block_kind_name(b.kind);
+      message += " block cannot be written to a machine file by ambra";
+      throw std::invalid_argument(message);
+    }
+  }
+  if (u != nullptr) {
+    const double deg = 180.0 / std::numbers::pi;
+    s << "\n[uncertainty]\n"
+      << "bearing_gain = [" << toml_number(u->gain_lower) << ", " << toml_number(u->gain_upper)
+      << "]\nbearing_phase_deg = " << toml_number(u->phase_rad * deg)
+      << "\nbearing_cross_coupling = " << toml_number(u->cross_coupling) << "\nsensor_gain = ["
+      << toml_number(u->sensor_lower) << ", " << toml_number(u->sensor_upper)
+      << "]\nstructured_band_hz = [" << toml_number(u->structured_min_hz) << ", "
+      << toml_number(u->structured_max_hz)
+      << "]\nperformance_radius = " << toml_number(u->performance_radius) << "\n";
+  }
+  return s.str();
+}
+
+std::string replace_controller_section(const std::string& text, const std::string& sections) {
+  // Keep every line outside [controller], [[controller.blocks]] and [uncertainty]; put the new
+  // sections where [controller] was.
+  std::istringstream in(text);
+  std::string line, out;
+  bool skipping = false, inserted = false;
+  while (std::getline(in, line)) {
+    std::string trimmed = line.substr(0, line.find('#'));
+    trimmed.erase(0, trimmed.find_first_not_of(" \t"));
+    // A table header starts with [ or [[ and a key; a continuation line of a multi-line array
+    // ("            [0.36, 1.0]]") starts with [ and a number.
+    const std::size_t key_at = trimmed.rfind("[[", 0) == 0 ? 2 : 1;
+    const bool header = !trimmed.empty() && trimmed[0] == '[' && trimmed.size() > key_at &&
+                        (std::isalpha(static_cast<unsigned char>(trimmed[key_at])) ||
+                         trimmed[key_at] == '"' || trimmed[key_at] == '_');
+    if (header) {
+      const bool ours = trimmed.rfind("[controller]", 0) == 0 ||
+                        trimmed.rfind("[[controller.", 0) == 0 ||
+                        trimmed.rfind("[uncertainty]", 0) == 0;
+      if (ours && !inserted) {
+        out += sections;
+        out += "\n";
+        inserted = true;
+      }
+      skipping = ours;
+    }
+    if (!skipping) {
+      out += line;
+      out += "\n";
+    }
+  }
+  if (!inserted) {
+    out += "\n";
+    out += sections;
+  }
+  return out;
+}
+
+std::string format_modal_tuning_summary(const std::string& name,
+                                        const synthesis::ModalTuningResult& r,
+                                        const synthesis::ModalTuningTargets& t) {
+  std::ostringstream s;
+  const double deg = 180.0 / std::numbers::pi;
+  s << "Modal controller redesign: " << name << " (paper 000, section 5)\n";
+  s << "  targets: certified current-stiffness interval >= [" << fixed(t.uncertainty.gain_lower)
+    << ", " << fixed(t.uncertainty.gain_upper) << "] with +-"
+    << fixed(t.uncertainty.phase_rad * deg) << " deg phase and sensors ["
+    << fixed(t.uncertainty.sensor_lower) << ", " << fixed(t.uncertainty.sensor_upper)
+    << "]; regions outside the circle r = " << fixed(t.uncertainty.performance_radius)
+    << " around -1;\n"
+    << "           bending phase tolerance (" << fixed(t.bending_band_min_hz) << "-"
+    << fixed(t.bending_band_max_hz) << " Hz, D-scaled) above the original's\n";
+  s << "  search: NLopt subplex, " << r.evaluations << " evaluations, score "
+    << fixed(r.start_score) << " (modal equivalent) -> " << fixed(r.score)
+    << " (>= 0: every target met)\n\n";
+  s << "  speed [1/min]  design            certified interval    circle penetration  bending "
+       "+-phase [deg]\n";
+  const auto rows = [&](const char* label, const std::vector<synthesis::ModalMargins>& ms) {
+    for (const auto& m : ms) {
+      s << "  " << pad(fixed(m.speed_rpm), 15) << pad(label, 18);
+      if (!m.nominal_stable) {
+        s << "nominal loop unstable\n";
+        continue;
+      }
+      std::string interval = "[";
+      interval += fixed(m.gain_lower);
+      interval += ", ";
+      interval += fixed(m.gain_upper);
+      interval += "]";
+      s << pad(interval, 22) << pad(fixed(m.penetration), 20) << fixed(m.bending_phase_deg) << "\n";
+    }
+  };
+  rows("original", r.original_margins);
+  rows("modal equivalent", r.start_margins);
+  rows("redesign", r.redesign_margins);
+  s << "  (penetration > 0: inside the circle; the interval must contain ["
+    << fixed(t.uncertainty.gain_lower) << ", " << fixed(t.uncertainty.gain_upper) << "])\n";
+  s << "\nTargets met: " << (r.targets_met ? "yes" : "NO") << "\n";
+  if (!r.targets_met) {
+    for (const auto& m : r.redesign_margins) {
+      if (m.gain_lower > t.uncertainty.gain_lower) {
+        s << "  at " << fixed(m.speed_rpm) << " 1/min the certificate stops at "
+          << fixed(m.gain_lower) << " x the current stiffness, above "
+          << fixed(t.uncertainty.gain_lower) << "\n";
+      }
+      if (m.gain_upper < t.uncertainty.gain_upper) {
+        s << "  at " << fixed(m.speed_rpm) << " 1/min it stops at " << fixed(m.gain_upper)
+          << ", below " << fixed(t.uncertainty.gain_upper) << "\n";
+      }
+      if (m.penetration > -t.performance_clearance) {
+        s << "  at " << fixed(m.speed_rpm) << " 1/min the regions enter the circle by "
+          << fixed(m.penetration) << "\n";
+      }
+    }
+  }
+  return s.str();
 }
 
 }  // namespace ambra::io

@@ -202,9 +202,9 @@ ModalStructure modal_structure(const ModalRotor& rotor, const std::vector<int>& 
     throw MachineFieldError(
         "controller.structure",
         "a modal controller needs as many rigid-body modes (zero rows of rotor.K) as sensor "
-        "planes and bearings; the rotor has " + std::to_string(k) + " rigid modes, " +
-            std::to_string(rotor.num_sensors()) + " sensor planes and " +
-            std::to_string(rotor.num_bearings()) + " bearings");
+        "planes and bearings; the rotor has " +
+            std::to_string(k) + " rigid modes, " + std::to_string(rotor.num_sensors()) +
+            " sensor planes and " + std::to_string(rotor.num_bearings()) + " bearings");
   }
   Eigen::MatrixXd cs(k, k), bb(k, k);
   for (int j = 0; j < k; ++j) {

@@ -58,9 +58,8 @@ RationalFunction block_transfer_function(const ControllerBlockKind& block) {
           [](const PoleZeroPairBlock& b) {
             const double wz = b.zero_frequency_rad_s, wp = b.pole_frequency_rad_s;
             const double k = (wp * wp) / (wz * wz);
-            return RationalFunction{
-                Polynomial({k, k * 2.0 * b.zero_damping * wz, k * wz * wz}),
-                Polynomial({1.0, 2.0 * b.pole_damping * wp, wp * wp})};
+            return RationalFunction{Polynomial({k, k * 2.0 * b.zero_damping * wz, k * wz * wz}),
+                                    Polynomial({1.0, 2.0 * b.pole_damping * wp, wp * wp})};
           },
           [](const TransferFunctionBlock& b) { return b.function; },
           [](const StateSpaceBlock& b) {

@@ -2,6 +2,8 @@
 // round trip controller → system file → `ambra lti`, which must confirm the synthesized loop.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -27,9 +29,9 @@ TEST(CliSynthesize, OneDesignJsonHasAchievedAndBound) {
   const double achieved = j["achieved"].get<double>(), bound = j["bound"].get<double>();
   EXPECT_GE(achieved, bound);
   // Table 3: the paper's μ-synthesis came within 0.35 % of its bound; ambra must do as well.
-  EXPECT_LT((achieved - j["unconstrained_bound"].get<double>()) /
-                j["unconstrained_bound"].get<double>(),
-            (11.578 - 11.538) / 11.538);
+  EXPECT_LT(
+      (achieved - j["unconstrained_bound"].get<double>()) / j["unconstrained_bound"].get<double>(),
+      (11.578 - 11.538) / 11.538);
   EXPECT_TRUE(j["bound_respected"].get<bool>());
   EXPECT_EQ(j["theorem"], "Theorem 5");
   EXPECT_TRUE(j["constraint"]["wc_rad_s"].is_number());
@@ -50,7 +52,8 @@ TEST(CliSynthesize, ControllerFileRoundTripsThroughLti) {
   const nlohmann::json all = nlohmann::json::parse(read_text(out / "synthesis.json"));
   ASSERT_EQ(all["designs"].size(), 4u);
   for (const auto& d : all["designs"]) {
-    const std::string id = d["configuration"].get<std::string>() + "_" + d["minimize"].get<std::string>();
+    const std::string id =
+        d["configuration"].get<std::string>() + "_" + d["minimize"].get<std::string>();
     const auto lti = run_cli({"lti", (out / (id + "_loop.toml")).string(), "--json"});
     ASSERT_EQ(lti.exit_code, 0) << id << lti.err;
     const nlohmann::json l = nlohmann::json::parse(lti.out);
@@ -65,6 +68,43 @@ TEST(CliSynthesize, ControllerFileRoundTripsThroughLti) {
   EXPECT_EQ(run_cli({"lti", (out / "CM_S_controller.toml").string()}).exit_code, 0);
   EXPECT_NE(read_text(out / "summary.txt").find("Every achieved norm >= its bound: yes"),
             std::string::npos);
+}
+
+// The machine path: a short modal tuning, then `ambra nyquist` on the written redesign.toml must
+// give the numbers synthesis.json claims for it (1e-6 relative: the file stores 10 digits).
+TEST(CliSynthesize, MachineRedesignIsConfirmedByNyquist) {
+  const fs::path out = scratch_dir() / "redesign_out";
+  fs::remove_all(out);
+  const auto run = run_cli({"synthesize", kMachine, "--evaluations", "15", "--out", out.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("tuning the modal controller"), std::string::npos);
+  const nlohmann::json claims = nlohmann::json::parse(read_text(out / "synthesis.json"));
+  const std::string redesign = (out / "redesign.toml").string();
+  const auto full = run_cli({"nyquist", redesign, "--speed", "0", "--speed", "50000", "--json"});
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  const auto band = run_cli({"nyquist", redesign, "--speed", "0", "--speed", "50000", "--json",
+                             "--fmin", "700", "--fmax", "1200", "--structured"});
+  ASSERT_EQ(band.exit_code, 0) << band.err;
+  const nlohmann::json f = nlohmann::json::parse(full.out), b = nlohmann::json::parse(band.out);
+  ASSERT_EQ(claims["redesign"].size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& c = claims["redesign"][i];
+    const auto& n = f["speeds"][i];
+    const auto near = [](double a, double e) {
+      return std::abs(a - e) <= 1e-6 * std::max(1.0, std::abs(e));
+    };
+    EXPECT_TRUE(near(n["robust_gain"]["lower"].get<double>(), c["gain_lower"].get<double>())) << i;
+    EXPECT_TRUE(near(n["robust_gain"]["upper"].get<double>(), c["gain_upper"].get<double>())) << i;
+    EXPECT_TRUE(near(n["performance"][0]["penetration"].get<double>(),
+                     c["performance_penetration"].get<double>()))
+        << i;
+    EXPECT_TRUE(near(b["speeds"][i]["robust_phase_deg"].get<double>(),
+                     c["bending_phase_deg"].get<double>()))
+        << i;
+  }
+  EXPECT_NE(read_text(out / "controller.toml").find("structure = \"modal\""), std::string::npos);
+  // Bearing-only options are refused for a machine file.
+  EXPECT_EQ(run_cli({"synthesize", kMachine, "--config", "CM"}).exit_code, 2);
 }
 
 TEST(CliSynthesize, BadArgumentsExitTwoWithOneLine) {

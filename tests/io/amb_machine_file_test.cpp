@@ -218,8 +218,9 @@ channels = [2]
   expect_contains(both.what(), "coupling");
   expect_contains(both.what(), "computed from rotor.Bb");
   const InputError channel = capture_input_error([&] {
-    (void)parse_amb_machine_text(text + "[[controller.blocks]]\ntype = \"lowpass2\"\n"
-                                        "omega_rad_s = 1.0\nzeta = 1.0\nchannels = [3]\n",
+    (void)parse_amb_machine_text(text +
+                                     "[[controller.blocks]]\ntype = \"lowpass2\"\n"
+                                     "omega_rad_s = 1.0\nzeta = 1.0\nchannels = [3]\n",
                                  "modal.toml");
   });
   expect_contains(channel.what(), "controller-channel numbers 1..2");

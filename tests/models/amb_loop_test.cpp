@@ -160,11 +160,10 @@ AmbMachine modal_compressor() {
   const ModalStructure modal = modal_structure(m.rotor, rigid_body_modes(m.rotor));
   m.controller.coupling = modal.coupling;
   m.controller.sensor_transform = modal.sensor_transform;
-  m.controller.blocks = {
-      {PidBlock{49800.0, 0.15, 109.0, 0.0002}, {0}},
-      {PidBlock{1890.0, 0.2, 4.1, 0.0002}, {1}},
-      {LowPass2Block{3500.0, 0.15}, {}},
-      {PoleZeroPairBlock{2.0 * kPi * 1000.0, 0.1, 2.0 * kPi * 900.0, 0.2}, {1}}};
+  m.controller.blocks = {{PidBlock{49800.0, 0.15, 109.0, 0.0002}, {0}},
+                         {PidBlock{1890.0, 0.2, 4.1, 0.0002}, {1}},
+                         {LowPass2Block{3500.0, 0.15}, {}},
+                         {PoleZeroPairBlock{2.0 * kPi * 1000.0, 0.1, 2.0 * kPi * 900.0, 0.2}, {1}}};
   return m;
 }
 
@@ -192,8 +191,8 @@ TEST(AmbLoop, ModalControllerEvaluationsAgree) {
     const double speed = rpm_to_rad_s(rpm);
     const MachineLoop loop(m, speed);
     const lti::StateSpace ss = open_loop_state_space(m, speed, LoopBreakPoint::kBearingInput);
-    EXPECT_EQ(ss.num_states(), plant_state_space(m, speed).num_states() +
-                                   controller_state_space(m).num_states());
+    EXPECT_EQ(ss.num_states(),
+              plant_state_space(m, speed).num_states() + controller_state_space(m).num_states());
     const lti::HessenbergRealization hess(ss);
     for (double hz : {1.0, 40.0, 250.0, 900.0, 979.0, 1500.0}) {
       const cd s(0, 2 * kPi * hz);

@@ -6,6 +6,7 @@
 #include "ambra/io/limits_report.hpp"
 #include "ambra/models/levitation_bearing.hpp"
 #include "ambra/synthesis/bearing_synthesis.hpp"
+#include "ambra/synthesis/modal_tuning.hpp"
 
 namespace ambra::io {
 
@@ -33,5 +34,24 @@ std::string format_bearing_synthesis_summary(
 std::vector<ReportFile> render_bearing_synthesis_files(
     const std::string& name, const models::LevitationBearingParameters& bearing,
     const std::vector<synthesis::BearingSynthesisResult>& designs);
+
+/// A machine file's [controller] section (and [uncertainty], when `uncertainty` is given) for a
+/// controller of PID, low-pass, lead-lag, notch and pole–zero blocks: structure = "modal" when
+/// `modal`, else the coupling and sensor transform written out. Throws std::invalid_argument
+/// for a block kind it cannot write (tf, ss).
+std::string format_controller_section(const models::CrossCoupledController& controller, bool modal,
+                                      const models::GainUncertainty* uncertainty = nullptr);
+
+/// `original_text` (a machine file) with its [controller] and [uncertainty] sections replaced by
+/// format_controller_section(): the redesigned machine as a file `ambra nyquist` reads.
+std::string replace_controller_section(const std::string& original_text,
+                                       const std::string& new_sections);
+
+/// The human summary of `ambra synthesize` on a machine file: original, its modal equivalent
+/// and the redesign side by side per speed (certified gain interval, performance circle,
+/// bending phase tolerance) against the targets, and the tuned parameters.
+std::string format_modal_tuning_summary(const std::string& name,
+                                        const synthesis::ModalTuningResult& result,
+                                        const synthesis::ModalTuningTargets& targets);
 
 }  // namespace ambra::io

@@ -1,0 +1,97 @@
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "ambra/analysis/generalized_nyquist.hpp"
+#include "ambra/models/amb_machine.hpp"
+
+namespace ambra::synthesis {
+
+/// What a redesign of a paper-000 machine must achieve, judged by the generalized Nyquist
+/// diagram at every speed of `speeds_rpm` (paper 000, section 5 and its conclusions).
+struct ModalTuningTargets {
+  std::vector<double> speeds_rpm = {0.0, 50000.0};
+  /// The uncertainty the certificate must cover: the paper's current-stiffness factors
+  /// [0.5, 1.5] with a ±5° phase error and sensors ±10 % (no x–y coupling: ambra's gain sets
+  /// carry a phase error only on diagonal K_B).
+  models::GainUncertainty uncertainty{
+      0.5, 1.5, 5.0 * 3.14159265358979323846 / 180.0, 0.0, 0.9, 1.1, 800.0, 1100.0, 0.5};
+  /// The regions at loop scale 1 must stay this far outside the performance circle (r from
+  /// the uncertainty): penetration ≤ -clearance.
+  double performance_clearance = 0.0;
+  /// The band around the bending mode where the phase tolerance is measured [Hz]
+  /// (D-scaled regions, unit-gain K_B rotated by ±ψ).
+  double bending_band_min_hz = 700.0;
+  double bending_band_max_hz = 1200.0;
+};
+
+/// Options of tune_modal_controller().
+struct ModalTuningOptions {
+  ModalTuningTargets targets;
+  int max_evaluations = 3000;  ///< objective evaluations of the derivative-free search in all
+  int restarts = 3;            ///< new searches from the best point when one has converged
+  /// Progress callback (evaluation count, best score so far); may be empty.
+  std::function<void(int, double)> progress;
+};
+
+/// The margins of one controller at one speed, as the tuning scores them.
+struct ModalMargins {
+  double speed_rpm = 0.0;
+  bool nominal_stable = false;
+  double gain_lower = 1.0;         ///< certified current-stiffness interval, lower end
+  double gain_upper = 1.0;         ///< upper end
+  double penetration = 0.0;        ///< into the performance circle at loop scale 1
+  double bending_phase_deg = 0.0;  ///< certified ±ψ in the bending band
+};
+
+/// The parameters the tuning varies: a PID per modal channel (translation, tilt), a common
+/// second-order low-pass, and a complex pole–zero pair on both channels near the bending mode.
+struct ModalControllerParameters {
+  double translation_kp = 0.0, translation_ti_s = 0.0, translation_td_s = 0.0;
+  double tilt_kp = 0.0, tilt_ti_s = 0.0, tilt_td_s = 0.0;
+  double derivative_filter_s = 0.0;
+  double lowpass_rad_s = 0.0, lowpass_zeta = 0.0;
+  double pair_zero_rad_s = 0.0, pair_zero_zeta = 0.0, pair_pole_rad_s = 0.0, pair_pole_zeta = 0.0;
+};
+
+/// The machine with its controller replaced by the modal structure and these blocks.
+models::AmbMachine with_modal_controller(const models::AmbMachine& machine,
+                                         const ModalControllerParameters& p);
+
+/// The modal controller closest to a decentralized one (paper 000 A4): each modal channel gets
+/// the PID of the original scaled by the rigid-body diagonal of B_b·coupling·C_S, the same
+/// low-pass, and a neutral pole–zero pair (zero = pole) at the bending mode's frequency.
+/// Throws std::invalid_argument when the machine's controller is not a PID and a low-pass.
+ModalControllerParameters modal_equivalent(const models::AmbMachine& machine);
+
+/// The margins of `machine` at every target speed.
+std::vector<ModalMargins> modal_margins(const models::AmbMachine& machine,
+                                        const ModalTuningTargets& targets);
+
+/// Result of tune_modal_controller().
+struct ModalTuningResult {
+  ModalControllerParameters start, tuned;
+  models::AmbMachine original, redesign;  ///< redesign = original with the tuned controller
+  std::vector<ModalMargins> original_margins, start_margins, redesign_margins;
+  double start_score = 0.0, score = 0.0;  ///< min over the normalized slacks (> 0: all met)
+  int evaluations = 0;
+  bool targets_met = false;  ///< every slack of the redesign ≥ 0
+};
+
+/// Tunes the modal controller of paper 000's proposed structure against the generalized
+/// Nyquist diagram's certified margins: maximizes the smallest of the normalized slacks
+///   log(0.5/lower)/0.1, log(upper/1.5)/0.1, (-penetration - clearance)/0.05,
+///   (ψ_bending - ψ_bending,original)/10°
+/// over all target speeds (a maximin by the subplex method, NLopt LN_SBPLX, in log-parameters
+/// from modal_equivalent()). Every number in the result is recomputed on the final controller.
+ModalTuningResult tune_modal_controller(const models::AmbMachine& machine,
+                                        const ModalTuningOptions& options = {});
+
+nlohmann::json to_json(const ModalMargins& m);
+nlohmann::json to_json(const ModalControllerParameters& p);
+nlohmann::json to_json(const ModalTuningResult& r);
+
+}  // namespace ambra::synthesis
