@@ -5,6 +5,7 @@
 #include <cmath>
 #include <variant>
 
+#include "ambra/io/amb_machine_file.hpp"
 #include "support/lantto_compressor.hpp"
 
 namespace ambra::synthesis {
@@ -59,6 +60,32 @@ TEST(ModalTuning, ShortSearchKeepsTheBestAndRecomputesItsMargins) {
   gn.compare_with_eigenvalues = false;
   const auto direct = analysis::analyze_generalized_nyquist(judged, 0.0, gn);
   EXPECT_EQ(direct.robust_gain.lower, r.original_margins[0].gain_lower);
+}
+
+// The committed redesign (examples/lantto-compressor-redesign.toml, written by `ambra
+// synthesize`) against the original under the same uncertainty, as docs/synthesis.md states it:
+// less than half the penetration of the performance circle, 20° more bending phase tolerance,
+// the upper end still above 1.5; the lower end improves at top speed (0.589 -> 0.557) and gives
+// up a little at standstill (0.512 -> 0.524): neither reaches the 0.5 of the target.
+TEST(ModalTuning, CommittedRedesignImprovesOnTheOriginal) {
+  const models::AmbMachine original = testing::lantto_compressor();
+  const models::AmbMachine redesign =
+      io::read_amb_machine_file(std::string(AMBRA_SOURCE_DIR) +
+                                "/examples/lantto-compressor-redesign.toml")
+          .machine;
+  const ModalTuningTargets targets;
+  const std::vector<ModalMargins> a = modal_margins(original, targets);
+  const std::vector<ModalMargins> b = modal_margins(redesign, targets);
+  ASSERT_EQ(a.size(), 2u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_TRUE(b[i].nominal_stable);
+    EXPECT_LT(b[i].penetration, 0.5 * a[i].penetration) << i;
+    EXPECT_GT(b[i].bending_phase_deg, a[i].bending_phase_deg + 20.0) << i;
+    EXPECT_LT(b[i].gain_lower, 0.56) << i;
+    EXPECT_GT(b[i].gain_lower, targets.uncertainty.gain_lower) << "the target is not met yet";
+    EXPECT_GT(b[i].gain_upper, targets.uncertainty.gain_upper) << i;
+  }
+  EXPECT_LT(b[1].gain_lower, a[1].gain_lower);
 }
 
 TEST(ModalTuning, RejectsAControllerItCannotStartFrom) {
