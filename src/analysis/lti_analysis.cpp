@@ -27,15 +27,7 @@ Frequency make_frequency(double omega_rad_s) {
 
 nlohmann::json number(double x) { return json_number(x); }
 
-nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(number(m(i, j)));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
+nlohmann::json matrix_json(const Eigen::MatrixXd& m) { return json_matrix(m); }
 
 const char* hinf_status_name(lti::HinfNorm::Status status) {
   switch (status) {

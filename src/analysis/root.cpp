@@ -29,6 +29,16 @@ nlohmann::json json_number(double x) {
   return x;
 }
 
+nlohmann::json json_matrix(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(json_number(m(i, j)));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 nlohmann::json roots_json(const std::vector<Root>& roots) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& root : roots) {

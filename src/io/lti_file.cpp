@@ -1,12 +1,12 @@
 #include "ambra/io/lti_file.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <optional>
 #include <stdexcept>
 
 #include "ambra/io/input_error.hpp"
 #include "ambra/io/toml_reader.hpp"
+#include "io/text_format.hpp"
 
 namespace ambra::io {
 
@@ -205,17 +205,9 @@ LtiModel read_lti_file(const std::filesystem::path& path, std::span<const Overri
 
 namespace {
 
-// toml++ formats a table for us but rounds doubles to its own precision; the matrices are
-// written by hand so that a controller read back is bit-for-bit the one synthesized.
-std::string shortest(double v) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  std::string text(buffer, r.ptr);
-  // TOML needs a '.' or an exponent for a float: "2" would read back as an integer.
-  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
-  return text;
-}
-
+// toml++ would format the tables for us but rounds doubles to its own precision; the matrices
+// are written by hand (internal::toml_matrix, shortest round-trip digits) so that a controller
+// read back is bit-for-bit the one synthesized.
 std::string quoted(const std::string& text) {
   std::string q = "\"";
   for (char c : text) {
@@ -231,17 +223,7 @@ std::string quoted(const std::string& text) {
 }
 
 std::string matrix_text(const Eigen::MatrixXd& m) {
-  std::string t = "[";
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    t += i == 0 ? "\n  [" : ",\n  [";
-    for (Eigen::Index j = 0; j < m.cols(); ++j) {
-      if (j > 0) t += ", ";
-      t += shortest(m(i, j));
-    }
-    t += "]";
-  }
-  t += "\n]";
-  return t;
+  return internal::toml_matrix(m, "\n  ", "\n]");
 }
 
 std::string names_text(const std::vector<std::string>& names) {

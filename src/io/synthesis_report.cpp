@@ -208,31 +208,6 @@ std::vector<ReportFile> render_bearing_synthesis_files(
   return files;
 }
 
-namespace {
-
-std::string toml_number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  std::string t = buffer;
-  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
-  return t;
-}
-
-std::string toml_matrix(const Eigen::MatrixXd& m) {
-  std::string t = "[";
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    t += i == 0 ? "[" : ", [";
-    for (Eigen::Index j = 0; j < m.cols(); ++j) {
-      if (j > 0) t += ", ";
-      t += toml_number(m(i, j));
-    }
-    t += "]";
-  }
-  return t + "]";
-}
-
-}  // namespace
-
 std::string format_controller_section(const models::CrossCoupledController& c, bool modal,
                                       const models::GainUncertainty* u) {
   std::ostringstream s;
@@ -241,9 +216,9 @@ std::string format_controller_section(const models::CrossCoupledController& c, b
     s << "structure = \"modal\"   # T_S and coupling from the rigid-body modes of rotor.Cs, "
          "rotor.Bb\n";
   } else {
-    s << "coupling = " << toml_matrix(c.coupling) << "\n";
+    s << "coupling = " << internal::toml_matrix(c.coupling) << "\n";
     if (c.sensor_transform.size() != 0) {
-      s << "sensor_transform = " << toml_matrix(c.sensor_transform) << "\n";
+      s << "sensor_transform = " << internal::toml_matrix(c.sensor_transform) << "\n";
     }
   }
   for (const models::ControllerBlock& b : c.blocks) {
@@ -260,26 +235,26 @@ std::string format_controller_section(const models::CrossCoupledController& c, b
       s << "\n";
     }
     if (const auto* p = std::get_if<models::PidBlock>(&b.kind)) {
-      s << "kp = " << toml_number(p->proportional_gain)
-        << "\nTi = " << toml_number(p->integral_time_s)
-        << "\nkd = " << toml_number(p->derivative_gain)
-        << "\nTf = " << toml_number(p->derivative_filter_time_s) << "\n";
+      s << "kp = " << internal::toml_float(p->proportional_gain)
+        << "\nTi = " << internal::toml_float(p->integral_time_s)
+        << "\nkd = " << internal::toml_float(p->derivative_gain)
+        << "\nTf = " << internal::toml_float(p->derivative_filter_time_s) << "\n";
     } else if (const auto* l = std::get_if<models::LowPass2Block>(&b.kind)) {
-      s << "omega_rad_s = " << toml_number(l->natural_frequency_rad_s)
-        << "\nzeta = " << toml_number(l->damping_ratio) << "\n";
+      s << "omega_rad_s = " << internal::toml_float(l->natural_frequency_rad_s)
+        << "\nzeta = " << internal::toml_float(l->damping_ratio) << "\n";
     } else if (const auto* ll = std::get_if<models::LeadLagBlock>(&b.kind)) {
-      s << "gain = " << toml_number(ll->gain)
-        << "\nzero_rad_s = " << toml_number(ll->zero_frequency_rad_s)
-        << "\npole_rad_s = " << toml_number(ll->pole_frequency_rad_s) << "\n";
+      s << "gain = " << internal::toml_float(ll->gain)
+        << "\nzero_rad_s = " << internal::toml_float(ll->zero_frequency_rad_s)
+        << "\npole_rad_s = " << internal::toml_float(ll->pole_frequency_rad_s) << "\n";
     } else if (const auto* n = std::get_if<models::NotchBlock>(&b.kind)) {
-      s << "omega_rad_s = " << toml_number(n->frequency_rad_s)
-        << "\nzeta_zero = " << toml_number(n->zero_damping)
-        << "\nzeta_pole = " << toml_number(n->pole_damping) << "\n";
+      s << "omega_rad_s = " << internal::toml_float(n->frequency_rad_s)
+        << "\nzeta_zero = " << internal::toml_float(n->zero_damping)
+        << "\nzeta_pole = " << internal::toml_float(n->pole_damping) << "\n";
     } else if (const auto* pz = std::get_if<models::PoleZeroPairBlock>(&b.kind)) {
-      s << "zero_rad_s = " << toml_number(pz->zero_frequency_rad_s)
-        << "\nzeta_zero = " << toml_number(pz->zero_damping)
-        << "\npole_rad_s = " << toml_number(pz->pole_frequency_rad_s)
-        << "\nzeta_pole = " << toml_number(pz->pole_damping) << "\n";
+      s << "zero_rad_s = " << internal::toml_float(pz->zero_frequency_rad_s)
+        << "\nzeta_zero = " << internal::toml_float(pz->zero_damping)
+        << "\npole_rad_s = " << internal::toml_float(pz->pole_frequency_rad_s)
+        << "\nzeta_pole = " << internal::toml_float(pz->pole_damping) << "\n";
     } else {
       std::string message = "format_controller_section: a ";
       message += models::block_kind_name(b.kind);
@@ -290,13 +265,15 @@ std::string format_controller_section(const models::CrossCoupledController& c, b
   if (u != nullptr) {
     const double deg = 180.0 / std::numbers::pi;
     s << "\n[uncertainty]\n"
-      << "bearing_gain = [" << toml_number(u->gain_lower) << ", " << toml_number(u->gain_upper)
-      << "]\nbearing_phase_deg = " << toml_number(u->phase_rad * deg)
-      << "\nbearing_cross_coupling = " << toml_number(u->cross_coupling) << "\nsensor_gain = ["
-      << toml_number(u->sensor_lower) << ", " << toml_number(u->sensor_upper)
-      << "]\nstructured_band_hz = [" << toml_number(u->structured_min_hz) << ", "
-      << toml_number(u->structured_max_hz)
-      << "]\nperformance_radius = " << toml_number(u->performance_radius) << "\n";
+      << "bearing_gain = [" << internal::toml_float(u->gain_lower) << ", "
+      << internal::toml_float(u->gain_upper)
+      << "]\nbearing_phase_deg = " << internal::toml_float(u->phase_rad * deg)
+      << "\nbearing_cross_coupling = " << internal::toml_float(u->cross_coupling)
+      << "\nsensor_gain = [" << internal::toml_float(u->sensor_lower) << ", "
+      << internal::toml_float(u->sensor_upper) << "]\nstructured_band_hz = ["
+      << internal::toml_float(u->structured_min_hz) << ", "
+      << internal::toml_float(u->structured_max_hz)
+      << "]\nperformance_radius = " << internal::toml_float(u->performance_radius) << "\n";
   }
   return s.str();
 }

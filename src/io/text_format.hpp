@@ -2,6 +2,8 @@
 
 // Internal to the library: number and row formatting shared by the text summaries.
 
+#include <Eigen/Dense>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -52,6 +54,35 @@ inline std::string row(const std::string& label, const std::string& value,
   line += value;
   if (!unit.empty()) line += " " + unit;
   return line + "\n";
+}
+
+/// The shortest decimal form of v that reads back to the same double, as a TOML float (with a
+/// '.' or an exponent: "2" would read back as an integer).
+inline std::string toml_float(double v) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  std::string text(buffer, r.ptr);
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  return text;
+}
+
+/// A matrix as a TOML array of rows of toml_float(); `row_prefix` starts every row (e.g. "\n  "
+/// for one row per line, "" for one line), `close` ends the array.
+inline std::string toml_matrix(const Eigen::MatrixXd& m, const char* row_prefix = "",
+                               const char* close = "]") {
+  std::string t = "[";
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    if (i > 0) t += row_prefix[0] == '\0' ? ", " : ",";
+    t += row_prefix;
+    t += "[";
+    for (Eigen::Index j = 0; j < m.cols(); ++j) {
+      if (j > 0) t += ", ";
+      t += toml_float(m(i, j));
+    }
+    t += "]";
+  }
+  t += close;
+  return t;
 }
 
 }  // namespace ambra::io::internal

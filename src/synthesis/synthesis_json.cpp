@@ -9,17 +9,8 @@ namespace ambra::synthesis {
 
 namespace {
 
+using analysis::json_matrix;
 using analysis::json_number;
-
-nlohmann::json matrix(const Eigen::MatrixXd& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(json_number(m(i, j)));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
 
 }  // namespace
 
@@ -29,8 +20,8 @@ nlohmann::json state_space_json(const lti::StateSpace& g) {
     poles.push_back({json_number(p.real()), json_number(p.imag())});
   }
   return {{"order", g.num_states()}, {"inputs", g.input_names()}, {"outputs", g.output_names()},
-          {"a", matrix(g.a())},      {"b", matrix(g.b())},        {"c", matrix(g.c())},
-          {"d", matrix(g.d())},      {"poles_rad_s", poles}};
+          {"a", json_matrix(g.a())}, {"b", json_matrix(g.b())},   {"c", json_matrix(g.c())},
+          {"d", json_matrix(g.d())}, {"poles_rad_s", poles}};
 }
 
 nlohmann::json to_json(const HinfSynthesisResult& r) {
