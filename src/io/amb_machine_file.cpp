@@ -203,14 +203,9 @@ AmbMachineFile build(TomlDocument& document, std::span<const Override> overrides
           models::modal_structure(m.rotor, models::rigid_body_modes(m.rotor));
       m.controller.coupling = modal.coupling;
       m.controller.sensor_transform = modal.sensor_transform;
+      m.controller.channel_names = modal.channel_names;
     } catch (const models::MachineFieldError& e) {
       r.controller->fail("structure", e.expectation());
-    }
-    for (int mode : models::rigid_body_modes(m.rotor)) {
-      const auto& names = m.rotor.mode_names;
-      m.controller.channel_names.push_back(mode < static_cast<int>(names.size())
-                                               ? names[static_cast<std::size_t>(mode)]
-                                               : "mode " + std::to_string(mode + 1));
     }
   } else {
     m.controller.coupling = r.controller->require_matrix("coupling", "-");

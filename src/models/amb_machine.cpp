@@ -220,7 +220,13 @@ ModalStructure modal_structure(const ModalRotor& rotor, const std::vector<int>& 
                             "(nearly) dependent: the sensors or bearings cannot tell the rigid "
                             "modes apart, so no modal controller exists");
   }
-  return {lu_cs.inverse(), lu_bb.inverse()};
+  ModalStructure modal{lu_cs.inverse(), lu_bb.inverse(), {}};
+  for (int mode : rigid_modes) {
+    modal.channel_names.push_back(mode < static_cast<int>(rotor.mode_names.size())
+                                      ? rotor.mode_names[static_cast<std::size_t>(mode)]
+                                      : "mode " + std::to_string(mode + 1));
+  }
+  return modal;
 }
 
 }  // namespace ambra::models

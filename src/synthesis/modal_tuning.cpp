@@ -77,16 +77,11 @@ double score_of(const std::vector<ModalMargins>& margins, const std::vector<Moda
 models::AmbMachine with_modal_controller(const models::AmbMachine& machine,
                                          const ModalControllerParameters& p) {
   models::AmbMachine m = machine;
-  const std::vector<int> rigid = models::rigid_body_modes(m.rotor);
-  const models::ModalStructure modal = models::modal_structure(m.rotor, rigid);
+  const models::ModalStructure modal =
+      models::modal_structure(m.rotor, models::rigid_body_modes(m.rotor));
   m.controller.coupling = modal.coupling;
   m.controller.sensor_transform = modal.sensor_transform;
-  m.controller.channel_names.clear();
-  for (int mode : rigid) {
-    m.controller.channel_names.push_back(mode < static_cast<int>(m.rotor.mode_names.size())
-                                             ? m.rotor.mode_names[static_cast<std::size_t>(mode)]
-                                             : "mode " + std::to_string(mode + 1));
-  }
+  m.controller.channel_names = modal.channel_names;
   m.controller.blocks = {
       {models::PidBlock{p.translation_kp, p.translation_ti_s, p.translation_kp * p.translation_td_s,
                         p.derivative_filter_s},

@@ -224,6 +224,15 @@ channels = [2]
                                  "modal.toml");
   });
   expect_contains(channel.what(), "controller-channel numbers 1..2");
+  // An explicit sensor transform must be n_c×n_s (here 2 sensor planes): one of 2×3 is refused
+  // at its field, for its shape (not as an unknown key).
+  std::string wrong = read_text_file(kExample);
+  wrong.replace(wrong.find("[controller]"), 12,
+                "[controller]\nsensor_transform = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]");
+  const InputError shape =
+      capture_input_error([&] { (void)parse_amb_machine_text(wrong, "wrong.toml"); });
+  expect_contains(shape.what(), "controller.sensor_transform");
+  expect_contains(shape.what(), "3");
 }
 
 }  // namespace

@@ -88,6 +88,7 @@ struct CrossCoupledController {
 struct ModalStructure {
   Eigen::MatrixXd sensor_transform;
   Eigen::MatrixXd coupling;
+  std::vector<std::string> channel_names;  ///< the rigid modes' names ("mode 3" when unnamed)
 };
 ModalStructure modal_structure(const ModalRotor& rotor, const std::vector<int>& rigid_modes);
 
