@@ -1,5 +1,6 @@
 // `ambra synthesize`: H-infinity controllers. For a bearing file (paper 003): the Table 3
 // designs, PM/CM configuration minimizing ||S|| or ||T||, against the paper's bounds.
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -30,6 +31,7 @@ struct SynthesizeArguments {
   std::optional<int> order;
   int evaluations = synthesis::ModalTuningOptions{}.max_evaluations;
   std::vector<double> speeds_rpm;
+  std::optional<double> controller_gain_ratio;
   bool json = false;
   std::string out_dir;
   std::string format = "svg";
@@ -95,7 +97,8 @@ int run_machine_redesign(const SynthesizeArguments& args) {
       args.order) {
     throw UsageError(
         "--config, --minimize, --epsilon and --order are for bearing files (paper "
-        "003); a machine file gets the modal redesign (--evaluations, --speed)");
+        "003); a machine file gets the modal redesign (--evaluations, --speed, "
+        "--controller-gain-ratio)");
   }
   const std::vector<io::Override> overrides = io::parse_overrides(args.assignments);
   const io::AmbMachineFile file = io::read_amb_machine_file(args.file, overrides);
@@ -105,6 +108,12 @@ int run_machine_redesign(const SynthesizeArguments& args) {
   options.targets.speeds_rpm = args.speeds_rpm;
   if (options.targets.speeds_rpm.empty()) {
     options.targets.speeds_rpm = {0.0, models::rad_s_to_rpm(file.machine.max_speed_rad_s)};
+  }
+  if (args.controller_gain_ratio) {
+    if (!(*args.controller_gain_ratio > 0.0) || !std::isfinite(*args.controller_gain_ratio)) {
+      throw UsageError("--controller-gain-ratio must be a finite number > 0");
+    }
+    options.targets.controller_gain_ratio = *args.controller_gain_ratio;
   }
   options.progress = [](int evaluation, double best) {
     if (evaluation % 100 == 0) {
@@ -140,7 +149,9 @@ int run_machine_redesign(const SynthesizeArguments& args) {
 int run_synthesize(const SynthesizeArguments& args) {
   return run_reporting_input_errors([&] {
     if (io::detect_input_kind(args.file) == io::InputKind::kLevitationBearing) {
-      if (!args.speeds_rpm.empty()) throw UsageError("--speed is for machine files");
+      if (!args.speeds_rpm.empty() || args.controller_gain_ratio) {
+        throw UsageError("--speed and --controller-gain-ratio are for machine files");
+      }
       return run_bearing_synthesis(args);
     }
     return run_machine_redesign(args);
@@ -179,13 +190,19 @@ std::function<int()> add_synthesize_command(CLI::App& app) {
                       "number is then the reduced controller's");
   command
       ->add_option("--evaluations", args->evaluations,
-                   "Machine files: objective evaluations of the modal tuning (default 3000)")
+                   "Machine files: objective evaluations of the modal tuning (default 6000)")
       ->type_name("N");
   command
       ->add_option("--speed", args->speeds_rpm,
                    "Machine files: speeds [1/min] the redesign must hold at, repeatable "
                    "(default: 0 and machine.max_speed_rpm)")
       ->type_name("RPM");
+  command
+      ->add_option("--controller-gain-ratio", args->controller_gain_ratio,
+                   "Machine files: the redesign's largest controller gain above the rigid-body "
+                   "crossover (100-5000 Hz) may be at most this many times the original's "
+                   "(noise and amplifier headroom; default: no limit, the peak is reported)")
+      ->type_name("R");
   command->add_flag("--json", args->json, "Print one JSON document instead of the summary");
   command
       ->add_option("--out", args->out_dir,

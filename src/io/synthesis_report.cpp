@@ -329,12 +329,19 @@ std::string format_modal_tuning_summary(const std::string& name,
     << "]; regions outside the circle r = " << fixed(t.uncertainty.performance_radius)
     << " around -1;\n"
     << "           bending phase tolerance (" << fixed(t.bending_band_min_hz) << "-"
-    << fixed(t.bending_band_max_hz) << " Hz, D-scaled) above the original's\n";
+    << fixed(t.bending_band_max_hz) << " Hz, D-scaled) above the original's;\n"
+    << "           controller gain max sigma(G_C) over " << fixed(t.controller_band_min_hz) << "-"
+    << fixed(t.controller_band_max_hz) << " Hz ";
+  if (std::isfinite(t.controller_gain_ratio)) {
+    s << "at most " << fixed(t.controller_gain_ratio) << " x the original's\n";
+  } else {
+    s << "reported, not limited (--controller-gain-ratio)\n";
+  }
   s << "  search: NLopt subplex, " << r.evaluations << " evaluations, score "
     << fixed(r.start_score) << " (modal equivalent) -> " << fixed(r.score)
     << " (>= 0: every target met)\n\n";
   s << "  speed [1/min]  design            certified interval    circle penetration  bending "
-       "+-phase [deg]\n";
+       "+-phase [deg]  controller peak [A/m]\n";
   const auto rows = [&](const char* label, const std::vector<synthesis::ModalMargins>& ms) {
     for (const auto& m : ms) {
       s << "  " << pad(fixed(m.speed_rpm), 15) << pad(label, 18);
@@ -347,7 +354,12 @@ std::string format_modal_tuning_summary(const std::string& name,
       interval += ", ";
       interval += fixed(m.gain_upper);
       interval += "]";
-      s << pad(interval, 22) << pad(fixed(m.penetration), 20) << fixed(m.bending_phase_deg) << "\n";
+      std::string peak = fixed(m.controller_peak_a_per_m);
+      peak += " at ";
+      peak += fixed(m.controller_peak_hz);
+      peak += " Hz";
+      s << pad(interval, 22) << pad(fixed(m.penetration), 20) << pad(fixed(m.bending_phase_deg), 23)
+        << peak << "\n";
     }
   };
   rows("original", r.original_margins);
@@ -357,7 +369,13 @@ std::string format_modal_tuning_summary(const std::string& name,
     << fixed(t.uncertainty.gain_lower) << ", " << fixed(t.uncertainty.gain_upper) << "])\n";
   s << "\nTargets met: " << (r.targets_met ? "yes" : "NO") << "\n";
   if (!r.targets_met) {
-    for (const auto& m : r.redesign_margins) {
+    for (std::size_t i = 0; i < r.redesign_margins.size(); ++i) {
+      const synthesis::ModalMargins& m = r.redesign_margins[i];
+      const synthesis::ModalMargins& o = r.original_margins[i];
+      if (!m.nominal_stable) {
+        s << "  at " << fixed(m.speed_rpm) << " 1/min the nominal loop is unstable\n";
+        continue;
+      }
       if (m.gain_lower > t.uncertainty.gain_lower) {
         s << "  at " << fixed(m.speed_rpm) << " 1/min the certificate stops at "
           << fixed(m.gain_lower) << " x the current stiffness, above "
@@ -370,6 +388,17 @@ std::string format_modal_tuning_summary(const std::string& name,
       if (m.penetration > -t.performance_clearance) {
         s << "  at " << fixed(m.speed_rpm) << " 1/min the regions enter the circle by "
           << fixed(m.penetration) << "\n";
+      }
+      if (m.bending_phase_deg < o.bending_phase_deg) {
+        s << "  at " << fixed(m.speed_rpm) << " 1/min the bending phase tolerance "
+          << fixed(m.bending_phase_deg) << " deg is below the original's "
+          << fixed(o.bending_phase_deg) << "\n";
+      }
+      if (i == 0 &&
+          m.controller_peak_a_per_m > t.controller_gain_ratio * o.controller_peak_a_per_m) {
+        s << "  the controller's peak gain " << fixed(m.controller_peak_a_per_m) << " A/m exceeds "
+          << fixed(t.controller_gain_ratio) << " x the original's "
+          << fixed(o.controller_peak_a_per_m) << "\n";
       }
     }
   }

@@ -1,13 +1,19 @@
 #include "ambra/synthesis/modal_tuning.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <nlopt.hpp>
+#include <numbers>
 #include <stdexcept>
+#include <utility>
 #include <variant>
 
 #include "ambra/analysis/root.hpp"
+#include "ambra/models/amb_loop.hpp"
+#include "numerics/golden_section.hpp"
 
 namespace ambra::synthesis {
 
@@ -20,28 +26,42 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 // stable one can have, so the search always prefers stability.
 constexpr double kUnstableScore = -100.0;
 
-std::vector<double> to_vector(const ModalControllerParameters& p) {
-  return {p.translation_kp, p.translation_ti_s, p.translation_td_s,    p.tilt_kp,
-          p.tilt_ti_s,      p.tilt_td_s,        p.derivative_filter_s, p.lowpass_rad_s,
-          p.lowpass_zeta,   p.pair_zero_rad_s,  p.pair_zero_zeta,      p.pair_pole_rad_s,
-          p.pair_pole_zeta};
+// The log-parameter vector of the search: per channel kp, Ti, Td, lowpass ω, ζ, pair ω_z, ζ_z,
+// ω_p, ζ_p (kChannelSize entries, translation then tilt), then the shared T_f.
+constexpr std::size_t kChannelSize = 9;
+constexpr std::size_t kParameterCount = 2 * kChannelSize + 1;
+
+std::array<double*, kChannelSize> fields_of(ModalChannelParameters& c) {
+  return {&c.kp,
+          &c.ti_s,
+          &c.td_s,
+          &c.lowpass_rad_s,
+          &c.lowpass_zeta,
+          &c.pair_zero_rad_s,
+          &c.pair_zero_zeta,
+          &c.pair_pole_rad_s,
+          &c.pair_pole_zeta};
+}
+
+// Damping ratios among a channel's fields: searched in [0.02, 1], not around their start.
+bool is_damping(std::size_t field) { return field == 4 || field == 6 || field == 8; }
+
+std::vector<double> to_vector(ModalControllerParameters p) {
+  std::vector<double> v;
+  for (ModalChannelParameters* c : {&p.translation, &p.tilt}) {
+    for (double* f : fields_of(*c)) v.push_back(*f);
+  }
+  v.push_back(p.derivative_filter_s);
+  return v;
 }
 
 ModalControllerParameters from_vector(const std::vector<double>& v) {
   ModalControllerParameters p;
-  p.translation_kp = v[0];
-  p.translation_ti_s = v[1];
-  p.translation_td_s = v[2];
-  p.tilt_kp = v[3];
-  p.tilt_ti_s = v[4];
-  p.tilt_td_s = v[5];
-  p.derivative_filter_s = v[6];
-  p.lowpass_rad_s = v[7];
-  p.lowpass_zeta = v[8];
-  p.pair_zero_rad_s = v[9];
-  p.pair_zero_zeta = v[10];
-  p.pair_pole_rad_s = v[11];
-  p.pair_pole_zeta = v[12];
+  std::size_t i = 0;
+  for (ModalChannelParameters* c : {&p.translation, &p.tilt}) {
+    for (double* f : fields_of(*c)) *f = v[i++];
+  }
+  p.derivative_filter_s = v[i];
   return p;
 }
 
@@ -64,12 +84,52 @@ double score_of(const std::vector<ModalMargins>& margins, const std::vector<Moda
   for (std::size_t i = 0; i < margins.size(); ++i) {
     const ModalMargins& m = margins[i];
     if (!m.nominal_stable) return kUnstableScore;
-    score = std::min({score, std::log(t.uncertainty.gain_lower / m.gain_lower) / 0.1,
-                      std::log(m.gain_upper / t.uncertainty.gain_upper) / 0.1,
-                      (-m.penetration - t.performance_clearance) / 0.05,
-                      (m.bending_phase_deg - original[i].bending_phase_deg) / 10.0});
+    const double controller_slack =
+        std::isfinite(t.controller_gain_ratio)
+            ? std::log(t.controller_gain_ratio * original[i].controller_peak_a_per_m /
+                       m.controller_peak_a_per_m) /
+                  0.1
+            : std::numeric_limits<double>::infinity();
+    score =
+        std::min({score, std::log(t.uncertainty.gain_lower / m.gain_lower) / 0.1,
+                  std::log(m.gain_upper / t.uncertainty.gain_upper) / 0.1,
+                  (-m.penetration - t.performance_clearance) / 0.05,
+                  (m.bending_phase_deg - original[i].bending_phase_deg) / 10.0, controller_slack});
   }
   return score;
+}
+
+// max σ̄(G_C(j2πf)) on a log grid of the band (200 points per decade, then a golden-section
+// refinement around the largest sample); the controller does not depend on speed.
+std::pair<double, double> controller_peak(const models::AmbMachine& machine, double f_min_hz,
+                                          double f_max_hz) {
+  const models::MachineLoop loop(machine, 0.0);
+  auto gain = [&](double log_f) {
+    const double w = 2.0 * std::numbers::pi * std::pow(10.0, log_f);
+    lti::ResponseStatus status = lti::ResponseStatus::kOk;
+    const Eigen::MatrixXcd g = loop.controller({0.0, w}, &status);
+    if (status != lti::ResponseStatus::kOk) return std::numeric_limits<double>::infinity();
+    return Eigen::JacobiSVD<Eigen::MatrixXcd>(g).singularValues()(0);
+  };
+  const double a = std::log10(f_min_hz), b = std::log10(f_max_hz);
+  const int points = std::max(2, static_cast<int>(std::ceil(200.0 * (b - a))) + 1);
+  const double step = (b - a) / (points - 1);
+  double best = -1.0, best_x = a;
+  for (int k = 0; k < points; ++k) {
+    const double x = a + step * k, g = gain(x);
+    if (g > best) {
+      best = g;
+      best_x = x;
+    }
+  }
+  const numerics::GoldenMinimum refined = numerics::golden_section_minimum(
+      [&](double x) { return -gain(x); }, std::max(a, best_x - step), std::min(b, best_x + step),
+      1e-6, 60);
+  if (-refined.value > best) {
+    best = -refined.value;
+    best_x = refined.argument;
+  }
+  return {best, std::pow(10.0, best_x)};
 }
 
 }  // namespace
@@ -82,16 +142,18 @@ models::AmbMachine with_modal_controller(const models::AmbMachine& machine,
   m.controller.coupling = modal.coupling;
   m.controller.sensor_transform = modal.sensor_transform;
   m.controller.channel_names = modal.channel_names;
-  m.controller.blocks = {
-      {models::PidBlock{p.translation_kp, p.translation_ti_s, p.translation_kp * p.translation_td_s,
-                        p.derivative_filter_s},
-       {0}},
-      {models::PidBlock{p.tilt_kp, p.tilt_ti_s, p.tilt_kp * p.tilt_td_s, p.derivative_filter_s},
-       {1}},
-      {models::LowPass2Block{p.lowpass_rad_s, p.lowpass_zeta}, {}},
-      {models::PoleZeroPairBlock{p.pair_zero_rad_s, p.pair_zero_zeta, p.pair_pole_rad_s,
-                                 p.pair_pole_zeta},
-       {}}};
+  m.controller.blocks.clear();
+  int channel = 0;
+  for (const ModalChannelParameters* c : {&p.translation, &p.tilt}) {
+    m.controller.blocks.push_back(
+        {models::PidBlock{c->kp, c->ti_s, c->kp * c->td_s, p.derivative_filter_s}, {channel}});
+    m.controller.blocks.push_back(
+        {models::LowPass2Block{c->lowpass_rad_s, c->lowpass_zeta}, {channel}});
+    m.controller.blocks.push_back({models::PoleZeroPairBlock{c->pair_zero_rad_s, c->pair_zero_zeta,
+                                                             c->pair_pole_rad_s, c->pair_pole_zeta},
+                                   {channel}});
+    ++channel;
+  }
   models::validate_machine(m);
   return m;
 }
@@ -131,16 +193,19 @@ ModalControllerParameters modal_equivalent(const models::AmbMachine& machine) {
       pid->proportional_gain != 0.0 ? pid->derivative_gain / pid->proportional_gain : 0.0;
   const double wb = first_flexible_frequency(machine.rotor);
   ModalControllerParameters p;
-  p.translation_kp = g(0, 0) * pid->proportional_gain;
-  p.tilt_kp = g(1, 1) * pid->proportional_gain;
-  p.translation_ti_s = p.tilt_ti_s = pid->integral_time_s;
-  p.translation_td_s = p.tilt_td_s = td;
+  for (ModalChannelParameters* c : {&p.translation, &p.tilt}) {
+    c->ti_s = pid->integral_time_s;
+    c->td_s = td;
+    c->lowpass_rad_s = lowpass->natural_frequency_rad_s;
+    c->lowpass_zeta = lowpass->damping_ratio;
+    c->pair_zero_rad_s = c->pair_pole_rad_s =
+        wb > 0.0 ? wb : 2.0 * lowpass->natural_frequency_rad_s;
+    c->pair_zero_zeta = c->pair_pole_zeta = 0.3;
+  }
+  p.translation.kp = g(0, 0) * pid->proportional_gain;
+  p.tilt.kp = g(1, 1) * pid->proportional_gain;
   p.derivative_filter_s = pid->derivative_filter_time_s;
-  p.lowpass_rad_s = lowpass->natural_frequency_rad_s;
-  p.lowpass_zeta = lowpass->damping_ratio;
-  p.pair_zero_rad_s = p.pair_pole_rad_s = wb > 0.0 ? wb : 2.0 * lowpass->natural_frequency_rad_s;
-  p.pair_zero_zeta = p.pair_pole_zeta = 0.3;
-  if (!(p.translation_kp > 0.0 && p.tilt_kp > 0.0 && p.translation_ti_s > 0.0 && td > 0.0 &&
+  if (!(p.translation.kp > 0.0 && p.tilt.kp > 0.0 && pid->integral_time_s > 0.0 && td > 0.0 &&
         p.derivative_filter_s > 0.0)) {
     throw std::invalid_argument(
         "modal_equivalent: the PID needs kp, Ti, kd and Tf > 0 and the "
@@ -153,6 +218,8 @@ std::vector<ModalMargins> modal_margins(const models::AmbMachine& machine,
                                         const ModalTuningTargets& targets) {
   models::AmbMachine m = machine;
   m.uncertainty = targets.uncertainty;
+  const auto [peak, peak_hz] =
+      controller_peak(m, targets.controller_band_min_hz, targets.controller_band_max_hz);
   std::vector<ModalMargins> out;
   for (double rpm : targets.speeds_rpm) {
     const double speed = models::rpm_to_rad_s(rpm);
@@ -163,6 +230,8 @@ std::vector<ModalMargins> modal_margins(const models::AmbMachine& machine,
         analysis::analyze_generalized_nyquist(m, speed, full);
     ModalMargins mm;
     mm.speed_rpm = rpm;
+    mm.controller_peak_a_per_m = peak;
+    mm.controller_peak_hz = peak_hz;
     mm.nominal_stable = r.nominal_stable && r.nominal_certified;
     mm.gain_lower = r.robust_gain.lower;
     mm.gain_upper = r.robust_gain.upper;
@@ -192,6 +261,7 @@ ModalTuningResult tune_modal_controller(const models::AmbMachine& machine,
 
   const std::vector<double> start = to_vector(r.start);
   const std::size_t n = start.size();
+  assert(n == kParameterCount);
   std::vector<double> x(n), lower(n), upper(n);
   for (std::size_t i = 0; i < n; ++i) {
     x[i] = std::log(start[i]);
@@ -200,55 +270,95 @@ ModalTuningResult tune_modal_controller(const models::AmbMachine& machine,
     lower[i] = x[i] - 2.0;
     upper[i] = x[i] + 2.0;
   }
-  for (std::size_t i : {std::size_t{8}, std::size_t{10}, std::size_t{12}}) {  // damping ratios
-    lower[i] = std::log(0.02);
-    upper[i] = std::log(1.0);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    // Integral times up to 20 s: the integrator only has to remove a static load offset, and
+    // every search so far drove T_i to the top of a narrower range (its phase lag at the lower
+    // gain limit costs more than its gain buys).
+    if (i % kChannelSize == 1) upper[i] = std::max(upper[i], std::log(20.0));
+    if (is_damping(i % kChannelSize)) {
+      lower[i] = std::log(0.02);
+      upper[i] = std::log(1.0);
+    }
   }
+  // Stage 1 searches with the tilt channel's low-pass and pair tied to the translation
+  // channel's (13 free parameters), stage 2 frees them (19): the untied search started from the
+  // modal equivalent wanders along the kinks of the maximin and ends lower than the same budget
+  // spent first on the smaller problem.
+  std::vector<std::size_t> tied_free;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool tilt_filter = i >= kChannelSize + 3 && i < 2 * kChannelSize;
+    if (!tilt_filter) tied_free.push_back(i);
+  }
+  std::vector<std::size_t> all_free(n);
+  for (std::size_t i = 0; i < n; ++i) all_free[i] = i;
+
   int evaluations = 0;
   double best = r.start_score;
-  std::vector<double> best_x = x;
-  auto objective = [&](const std::vector<double>& z) {
-    ++evaluations;
-    std::vector<double> v(n);
-    for (std::size_t i = 0; i < n; ++i) v[i] = std::exp(z[i]);
-    double s = kUnstableScore;
-    try {
-      s = score_of(modal_margins(with_modal_controller(machine, from_vector(v)), options.targets),
-                   r.original_margins, options.targets);
-    } catch (const std::invalid_argument&) {
-      // A parameter set the model rejects scores as an unstable loop.
+  std::vector<double> best_x = x;  // full log-parameter vector
+  auto run_stage = [&](const std::vector<std::size_t>& free, bool tie, int budget) {
+    const std::size_t m = free.size();
+    auto expand = [&](const std::vector<double>& z) {
+      std::vector<double> full = best_x;
+      for (std::size_t k = 0; k < m; ++k) full[free[k]] = z[k];
+      if (tie) {
+        for (std::size_t f = 3; f < kChannelSize; ++f) full[kChannelSize + f] = full[f];
+      }
+      return full;
+    };
+    auto objective = [&](const std::vector<double>& z) {
+      ++evaluations;
+      const std::vector<double> full = expand(z);
+      std::vector<double> v(n);
+      for (std::size_t i = 0; i < n; ++i) v[i] = std::exp(full[i]);
+      double s = kUnstableScore;
+      try {
+        s = score_of(modal_margins(with_modal_controller(machine, from_vector(v)), options.targets),
+                     r.original_margins, options.targets);
+      } catch (const std::invalid_argument&) {
+        // A parameter set the model rejects scores as an unstable loop.
+      }
+      // A controller pole on the axis makes the peak infinite (log → -inf); subplex needs
+      // finite values.
+      if (!std::isfinite(s)) s = kUnstableScore;
+      if (s > best) {
+        best = s;
+        best_x = full;
+      }
+      if (options.progress) options.progress(evaluations, best);
+      return s;
+    };
+    std::vector<double> lo(m), hi(m), z(m);
+    for (std::size_t k = 0; k < m; ++k) {
+      lo[k] = lower[free[k]];
+      hi[k] = upper[free[k]];
     }
-    if (s > best) {
-      best = s;
-      best_x = z;
+    nlopt::opt opt(nlopt::LN_SBPLX, static_cast<unsigned>(m));
+    opt.set_lower_bounds(lo);
+    opt.set_upper_bounds(hi);
+    opt.set_xtol_rel(1e-4);
+    opt.set_initial_step(std::vector<double>(m, 0.2));
+    using Objective = decltype(objective);
+    opt.set_max_objective([](const std::vector<double>& zz, std::vector<double>&,
+                             void* data) { return (*static_cast<Objective*>(data))(zz); },
+                          &objective);
+    // Subplex stops when its simplex collapses, often on a kink of the maximin objective where
+    // two slacks are equal; a restart from the best point with fresh steps moves along the kink.
+    const int end = std::min(options.max_evaluations, evaluations + budget);
+    for (int round = 0; round < options.restarts + 1 && evaluations < end; ++round) {
+      opt.set_maxeval(end - evaluations);
+      for (std::size_t k = 0; k < m; ++k) z[k] = best_x[free[k]];
+      double value = 0.0;
+      try {
+        opt.optimize(z, value);
+      } catch (const nlopt::roundoff_limited&) {
+        // The best point found so far stands.
+      } catch (const std::runtime_error&) {
+        // NLOPT_FAILURE (a degenerate simplex): likewise, the best point stands.
+      }
     }
-    if (options.progress) options.progress(evaluations, best);
-    return s;
   };
-  nlopt::opt opt(nlopt::LN_SBPLX, static_cast<unsigned>(n));
-  opt.set_lower_bounds(lower);
-  opt.set_upper_bounds(upper);
-  opt.set_maxeval(options.max_evaluations);
-  opt.set_xtol_rel(1e-4);
-  std::vector<double> step(n, 0.2);
-  opt.set_initial_step(step);
-  using Objective = decltype(objective);
-  opt.set_max_objective([](const std::vector<double>& z, std::vector<double>&,
-                           void* data) { return (*static_cast<Objective*>(data))(z); },
-                        &objective);
-  // Subplex stops when its simplex collapses, often on a kink of the maximin objective where
-  // two slacks are equal; a restart from the best point with fresh steps moves along the kink.
-  for (int round = 0; round < options.restarts + 1 && evaluations < options.max_evaluations;
-       ++round) {
-    opt.set_maxeval(options.max_evaluations - evaluations);
-    x = best_x;
-    double value = 0.0;
-    try {
-      opt.optimize(x, value);
-    } catch (const nlopt::roundoff_limited&) {
-      // The best point found so far stands.
-    }
-  }
+  run_stage(tied_free, true, options.max_evaluations / 2);
+  run_stage(all_free, false, options.max_evaluations - evaluations);
   std::vector<double> tuned(n);
   for (std::size_t i = 0; i < n; ++i) tuned[i] = std::exp(best_x[i]);
   r.tuned = from_vector(tuned);
@@ -266,20 +376,27 @@ nlohmann::json to_json(const ModalMargins& m) {
           {"gain_lower", json_number(m.gain_lower)},
           {"gain_upper", json_number(m.gain_upper)},
           {"performance_penetration", json_number(m.penetration)},
-          {"bending_phase_deg", json_number(m.bending_phase_deg)}};
+          {"bending_phase_deg", json_number(m.bending_phase_deg)},
+          {"controller_peak_a_per_m", json_number(m.controller_peak_a_per_m)},
+          {"controller_peak_hz", json_number(m.controller_peak_hz)}};
+}
+
+nlohmann::json to_json(const ModalChannelParameters& c) {
+  return {{"kp", c.kp},
+          {"Ti_s", c.ti_s},
+          {"Td_s", c.td_s},
+          {"lowpass", {{"omega_rad_s", c.lowpass_rad_s}, {"zeta", c.lowpass_zeta}}},
+          {"pole_zero_pair",
+           {{"zero_rad_s", c.pair_zero_rad_s},
+            {"zeta_zero", c.pair_zero_zeta},
+            {"pole_rad_s", c.pair_pole_rad_s},
+            {"zeta_pole", c.pair_pole_zeta}}}};
 }
 
 nlohmann::json to_json(const ModalControllerParameters& p) {
-  return {{"translation",
-           {{"kp", p.translation_kp}, {"Ti_s", p.translation_ti_s}, {"Td_s", p.translation_td_s}}},
-          {"tilt", {{"kp", p.tilt_kp}, {"Ti_s", p.tilt_ti_s}, {"Td_s", p.tilt_td_s}}},
-          {"Tf_s", p.derivative_filter_s},
-          {"lowpass", {{"omega_rad_s", p.lowpass_rad_s}, {"zeta", p.lowpass_zeta}}},
-          {"pole_zero_pair",
-           {{"zero_rad_s", p.pair_zero_rad_s},
-            {"zeta_zero", p.pair_zero_zeta},
-            {"pole_rad_s", p.pair_pole_rad_s},
-            {"zeta_pole", p.pair_pole_zeta}}}};
+  return {{"translation", to_json(p.translation)},
+          {"tilt", to_json(p.tilt)},
+          {"Tf_s", p.derivative_filter_s}};
 }
 
 nlohmann::json to_json(const ModalTuningResult& r) {

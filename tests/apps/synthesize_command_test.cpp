@@ -103,6 +103,8 @@ TEST(CliSynthesize, MachineRedesignIsConfirmedByNyquist) {
         << i;
   }
   EXPECT_NE(read_text(out / "controller.toml").find("structure = \"modal\""), std::string::npos);
+  // The controller peak is in the summary beside the margins.
+  EXPECT_NE(read_text(out / "summary.txt").find("controller peak [A/m]"), std::string::npos);
   // Bearing-only options are refused for a machine file.
   EXPECT_EQ(run_cli({"synthesize", kMachine, "--config", "CM"}).exit_code, 2);
 }
@@ -113,6 +115,15 @@ TEST(CliSynthesize, BadArgumentsExitTwoWithOneLine) {
   const auto eps = run_cli({"synthesize", kBearing, "--epsilon", "-1"});
   EXPECT_EQ(eps.exit_code, 2);
   EXPECT_NE(eps.err.find("control_weight"), std::string::npos) << eps.err;
+  const auto ratio = run_cli({"synthesize", kMachine, "--controller-gain-ratio", "0"});
+  EXPECT_EQ(ratio.exit_code, 2);
+  EXPECT_NE(ratio.err.find("--controller-gain-ratio must be a finite number > 0"),
+            std::string::npos)
+      << ratio.err;
+  const auto ratio_on_bearing = run_cli({"synthesize", kBearing, "--controller-gain-ratio", "2"});
+  EXPECT_EQ(ratio_on_bearing.exit_code, 2);
+  EXPECT_NE(ratio_on_bearing.err.find("are for machine files"), std::string::npos)
+      << ratio_on_bearing.err;
   const auto missing = run_cli({"synthesize", "no-such-file.toml"});
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;

@@ -41,7 +41,6 @@ struct BearingSynthesisOptions {
   /// The minimal peak is approached as ε → 0 at the price of controller bandwidth.
   double control_weight = 1e-5;
   HinfSynthesisOptions hinf;
-  /// ω_c candidates for the measured Constraint 1: log grid over [p0/100, 10⁴ p0].
   /// ω_c candidates for the measured Constraint 1, log-spaced over [p0/100, max(10⁴ p0, 100 ×
   /// the fastest closed-loop pole)]; the best is then refined by golden section.
   int bandwidth_candidates = 61;
