@@ -177,8 +177,19 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
   fit_range(x, xlo, xhi);
   fit_range(y, ylo, yhi);
 
-  const double left = 80, right = 190, top = 48, bottom = 60;
   const double w = options.width_px, h = options.height_px;
+  // The legend's text starts 42 px right of the plot; at 12 px sans-serif a character is at most
+  // ~7 px wide, so the margin grows with the longest label (up to half the figure) instead of
+  // clipping it.
+  std::size_t longest = 0;
+  for (const PlotSeries& s : series) {
+    const auto chars = static_cast<std::size_t>(
+        std::count_if(s.label.begin(), s.label.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+    longest = std::max(longest, chars);
+  }
+  const double left = 80, top = 48, bottom = 60;
+  const double right =
+      std::max(190.0, std::min(42.0 + 7.0 * static_cast<double>(longest) + 8.0, w / 2));
   x.px_lo = left;
   x.px_hi = w - right;
   y.px_lo = h - bottom;

@@ -125,6 +125,19 @@ TEST(IoSvgPlot, LegendCountsWhatDoesNotFit) {
   EXPECT_EQ(svg_elements(svg, "<g class=\"series\"", "</g>").size(), 40u);
 }
 
+// A long legend label widens the right margin instead of running off the figure: the label's
+// text (from 42 px right of the plot, at most ~7 px per character of 12 px sans-serif) ends
+// inside the width; a short one keeps the default 190 px margin.
+TEST(IoSvgPlot, LongLegendLabelsFitTheFigure) {
+  PlotOptions o;
+  const std::string label = "regions (structured orange, D-scaled)";
+  const std::string svg = render_line_plot({{label, {1.0, 2.0}, {1.0, 2.0}, false}}, o);
+  const double right = svg_number(svg, "data-plot-right");
+  EXPECT_LE(right + 42.0 + 7.0 * static_cast<double>(label.size()), o.width_px);
+  const std::string short_svg = render_line_plot({{"one", {1.0, 2.0}, {1.0, 2.0}, false}}, o);
+  EXPECT_EQ(svg_number(short_svg, "data-plot-right"), o.width_px - 190.0);
+}
+
 TEST(IoSvgPlot, StackedPanelsShareOneDocument) {
   PlotPanel magnitude{{{"|G|", {1.0, 10.0}, {1.0, 0.1}}}, {}};
   magnitude.options.title = "magnitude";
