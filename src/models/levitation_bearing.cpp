@@ -7,23 +7,19 @@
 #include "ambra/check.hpp"
 #include "ambra/lti/interconnect.hpp"
 #include "ambra/lti/poles_zeros.hpp"
+#include "models/parameter_checks.hpp"
 
 namespace ambra::models {
 
 void LevitationBearingParameters::validate() const {
-  const auto positive = [](double v, const char* name) {
-    if (!(std::isfinite(v) && v > 0.0)) {
-      throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) +
-                                  ": must be finite and > 0");
-    }
-  };
-  positive(mu0, "mu0");
-  positive(turns, "N");
-  positive(gap_area_m2, "A_g");
-  positive(mass_kg, "m");
-  positive(nominal_gap_m, "G0");
-  positive(resistance_ohm, "R");
-  positive(bias_current_a, "I0");
+  using detail::require_positive;
+  require_positive(mu0, "mu0");
+  require_positive(turns, "N");
+  require_positive(gap_area_m2, "A_g");
+  require_positive(mass_kg, "m");
+  require_positive(nominal_gap_m, "G0");
+  require_positive(resistance_ohm, "R");
+  require_positive(bias_current_a, "I0");
   if (!(std::isfinite(derating) && derating > 0.0 && derating <= 1.0)) {
     throw std::invalid_argument("gamma = " + std::to_string(derating) + ": must be in (0, 1]");
   }

@@ -8,25 +8,12 @@
 #include <string>
 #include <utility>
 
+#include "models/parameter_checks.hpp"
+
 namespace ambra::models {
 
-namespace {
-
-// Names are const char* so that a passing check allocates nothing: validate() runs on every solve.
-void require_finite(double v, const char* name) {
-  if (!std::isfinite(v)) {
-    throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) + ": must be finite");
-  }
-}
-
-void require_positive(double v, const char* name) {
-  if (!(std::isfinite(v) && v > 0.0)) {
-    throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) +
-                                ": must be finite and > 0");
-  }
-}
-
-}  // namespace
+using detail::require_finite;
+using detail::require_positive;
 
 double flux_density_from_field(const FrohlichKennellyLaw& law, double mu0, double field_a_per_m) {
   const double h = std::abs(field_a_per_m);
