@@ -85,6 +85,11 @@ std::function<int()> add_report_command(CLI::App& app);
 /// `synthesize`: H-infinity controller synthesis (issue 8).
 std::function<int()> add_synthesize_command(CLI::App& app);
 
+/// `magnetics`: the nonlinear magnetic circuit of a machine's bearings (issue 9): centred
+/// linearization, load capacity and paper 000's airgap x load sweep.
+std::function<int()> add_magnetics_command(CLI::App& app);
+
+
 /// Adds `--format svg|png|both` (how figures are written with --out) bound to `format`.
 void add_figure_format_option(CLI::App& command, std::string& format);
 

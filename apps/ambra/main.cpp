@@ -37,6 +37,7 @@ int run(int argc, char** argv) {
   const auto run_robustness = ambra::cli::add_robustness_command(app);
   const auto run_report = ambra::cli::add_report_command(app);
   const auto run_synthesize = ambra::cli::add_synthesize_command(app);
+  const auto run_magnetics = ambra::cli::add_magnetics_command(app);
 
   try {
     app.parse(argc, argv);
@@ -72,6 +73,7 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("robustness")) return run_robustness();
   if (app.got_subcommand("report")) return run_report();
   if (app.got_subcommand("synthesize")) return run_synthesize();
+  if (app.got_subcommand("magnetics")) return run_magnetics();
   ambra::cli::report_error("no command given (see ambra --help)");
   return ambra::cli::kExitBadInput;
 }

@@ -1,6 +1,7 @@
 #include "ambra/io/amb_machine_file.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 
@@ -100,11 +101,104 @@ void read_uncertainty(const TableReader& t, models::GainUncertainty& u) {
       t.number_or("performance_radius", u.performance_radius, "-", NumberRange::Positive());
 }
 
+// The readers of one [bearings.magnetics] table, kept for the line numbers of later messages.
+struct MagneticsReaders {
+  TableReader table;
+  TableReader iron;
+  std::vector<TableReader> iron_path;
+};
+
+// [bearings.magnetics]: the nonlinear magnetic circuit of the bearing's axes
+// (docs/machine-files.md, docs/large-signal.md). Degrees at the edge, radians inside; the iron
+// either as the Frohlich-Kennelly parameters or as two points of a magnetization curve to fit them
+// through.
+MagneticsReaders read_magnetics(const TableReader& t, models::RadialBearingAxisParameters& p) {
+  p.mu0 = t.number_or("mu0", p.mu0, "H/m", NumberRange::Positive());
+  p.turns_per_pole = t.require_positive("turns_per_pole", "-");
+  p.poles_per_magnet = static_cast<int>(t.integer_or("poles_per_magnet", 2, 2, 1000000));
+  if (p.poles_per_magnet % 2 != 0) {
+    t.fail("poles_per_magnet", "must be even (the poles of a magnet pair into horseshoes)");
+  }
+  // deg / 180 · π rather than deg · π / 180: 22.5 / 180 = 1/8 exactly, so π/8 comes out exact.
+  p.pole_angle_rad =
+      t.require_number("pole_angle_deg", "deg", NumberRange{0.0, 90.0, true, false}) / 180.0 *
+      std::numbers::pi;
+  p.pole_face_area_m2 = t.require_positive("pole_face_area_m2", "m^2");
+  p.nominal_gap_m = t.require_positive("nominal_gap_m", "m");
+  p.bias_current_a = t.require_positive("bias_current_a", "A");
+  p.max_current_a = t.require_positive("max_current_a", "A");
+  p.max_voltage_v = t.require_positive("max_voltage_v", "V");
+  p.coil_resistance_ohm =
+      t.number_or("coil_resistance_ohm", 0.0, "ohm", NumberRange::NonNegative());
+
+  TableReader iron = t.require_table("iron");
+  const bool fitted = iron.has("fit");
+  const bool direct = iron.has("saturation_polarization_t") || iron.has("knee_field_a_per_m");
+  if (fitted && direct) {
+    iron.fail("fit",
+              "give either fit = [[H1, B1], [H2, B2]] or saturation_polarization_t and "
+              "knee_field_a_per_m, not both");
+  }
+  if (fitted) {
+    const Eigen::MatrixXd fit = iron.require_matrix("fit", "A/m, T", NumberRange::Positive());
+    if (fit.rows() != 2 || fit.cols() != 2) {
+      iron.fail("fit", "must be two points [[H1, B1], [H2, B2]] [A/m, T] of the B-H curve");
+    }
+    try {
+      p.iron = models::fit_frohlich_kennelly(p.mu0, fit(0, 0), fit(0, 1), fit(1, 0), fit(1, 1));
+    } catch (const std::invalid_argument&) {
+      iron.fail("fit",
+                "the points must satisfy 0 < H1 < H2, 0 < J1 < J2 and J1/H1 > J2/H2 with "
+                "J = B - mu0 H (a saturating curve)");
+    }
+  } else if (direct) {
+    p.iron.saturation_polarization_t = iron.require_positive("saturation_polarization_t", "T");
+    p.iron.knee_field_a_per_m = iron.require_positive("knee_field_a_per_m", "A/m");
+  } else {
+    iron.fail_table(
+        "expected either fit = [[H1, B1], [H2, B2]] [A/m, T] or saturation_polarization_t [T] "
+        "and knee_field_a_per_m [A/m]");
+  }
+
+  std::vector<TableReader> path = t.table_array("iron_path");
+  if (path.empty()) {
+    t.fail("iron_path",
+           "expected at least one segment: iron_path = [{ length_m = .., cross_section_m2 = .. }, "
+           "...] [m, m^2]");
+  }
+  for (const TableReader& segment : path) {
+    p.iron_path.push_back({segment.require_positive("length_m", "m"),
+                           segment.require_positive("cross_section_m2", "m^2")});
+  }
+  return {t, std::move(iron), std::move(path)};
+}
+
 struct Readers {
-  std::optional<TableReader> machine, rotor, sensors, controller, uncertainty;
+  std::optional<TableReader> machine, rotor, sensors, controller, uncertainty, touchdown;
   std::vector<TableReader> bearings;
+  std::vector<std::optional<MagneticsReaders>> magnetics;  ///< one per bearing
   std::vector<TableReader> blocks;
 };
+
+// A field of one bearing's magnetics ("nominal_gap_m", "iron.knee_field_a_per_m",
+// "iron_path[1].length_m") at the table that holds it.
+void report_at_magnetics_field(const MagneticsReaders& m, const std::string& key,
+                               const std::string& expectation) {
+  if (key.rfind("iron.", 0) == 0) {
+    const std::string sub = key.substr(5);
+    // A fitted law has no parameter keys: point at the fit.
+    if (!m.iron.has(sub) && m.iron.has("fit")) m.iron.fail("fit", expectation);
+    m.iron.fail(sub, expectation);
+  }
+  if (key.rfind("iron_path[", 0) == 0) {
+    const std::size_t k = std::stoul(key.substr(10));
+    const auto dot = key.find('.');
+    if (k < m.iron_path.size() && dot != std::string::npos) {
+      m.iron_path[k].fail(key.substr(dot + 1), expectation);
+    }
+  }
+  m.table.fail(key, expectation);
+}
 
 // Maps a MachineFieldError's field ("rotor.M", "bearings[1].kc", ...) back to the table that
 // holds it, so the message carries the line of the offending value.
@@ -119,8 +213,12 @@ struct Readers {
   if (head == "controller" && r.controller) r.controller->fail(key, e.expectation());
   if (head == "machine" && r.machine) r.machine->fail(key, e.expectation());
   if (head == "uncertainty" && r.uncertainty) r.uncertainty->fail(key, e.expectation());
+  if (head == "touchdown" && r.touchdown) r.touchdown->fail(key, e.expectation());
   if (head.rfind("bearings[", 0) == 0) {
     const std::size_t j = std::stoul(head.substr(9));
+    if (key.rfind("magnetics.", 0) == 0 && j < r.magnetics.size() && r.magnetics[j]) {
+      report_at_magnetics_field(*r.magnetics[j], key.substr(10), e.expectation());
+    }
     if (j < r.bearings.size()) r.bearings[j].fail(key, e.expectation());
   }
   root.fail(head, e.expectation());
@@ -168,7 +266,20 @@ AmbMachineFile build(TomlDocument& document, std::span<const Override> overrides
     bearing.negative_stiffness_n_per_m = b.require_nonnegative("kp", "N/m");
     bearing.dynamic_inductance_h = b.require_positive("L_dyn", "H");
     bearing.current_feedback_v_per_a = b.require_positive("kI", "V/A");
+    r.magnetics.emplace_back();
+    if (const auto magnetics = b.optional_table("magnetics")) {
+      bearing.magnetics.emplace();
+      r.magnetics.back() = read_magnetics(*magnetics, *bearing.magnetics);
+    }
     m.bearings.push_back(bearing);
+  }
+  if ((r.touchdown = root.optional_table("touchdown"))) {
+    models::TouchdownBearing& td = m.touchdown.emplace();
+    td.clearance_m = r.touchdown->require_positive("clearance_m", "m");
+    td.contact_stiffness_n_per_m =
+        r.touchdown->require_positive("contact_stiffness_n_per_m", "N/m");
+    td.contact_damping_n_s_per_m = r.touchdown->number_or("contact_damping_n_s_per_m", 0.0, "N*s/m",
+                                                          NumberRange::NonNegative());
   }
 
   const int outputs = 2 * static_cast<int>(m.rotor.sensor_output.rows());

@@ -1,6 +1,8 @@
 #include "ambra/models/amb_machine.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -54,6 +56,25 @@ void require_definite(const Eigen::MatrixXd& m, bool strictly, const std::string
 
 void require_positive(double value, const std::string& field) {
   if (!(std::isfinite(value) && value > 0.0)) reject(field, "expected a finite positive number");
+}
+
+// RadialBearingAxisParameters::validate() as a MachineFieldError of `at` + "magnetics." + the
+// field its message starts with ("NAME = VALUE: must be ..." or "NAME: must ..."), the angle in
+// the degrees of machine files.
+void validate_magnetics(const RadialBearingAxisParameters& p, const std::string& at) {
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    const std::size_t colon = message.find(": ");
+    std::string name = message.substr(0, std::min(message.find(" = "), colon));
+    std::string expectation = colon == std::string::npos ? message : message.substr(colon + 2);
+    if (name == "pole_angle_rad") {
+      name = "pole_angle_deg";
+      expectation = "expected an angle in [0, 90) degrees";
+    }
+    reject(at + "magnetics." + name, expectation);
+  }
 }
 
 }  // namespace
@@ -127,6 +148,26 @@ void validate_machine(const AmbMachine& machine) {
     require_positive(b.current_feedback_v_per_a, at + "kI");
     if (!(std::isfinite(b.negative_stiffness_n_per_m) && b.negative_stiffness_n_per_m >= 0.0)) {
       reject(at + "kp", "expected a finite non-negative number");
+    }
+    if (b.magnetics) validate_magnetics(*b.magnetics, at);
+  }
+  if (const std::optional<TouchdownBearing>& td = machine.touchdown) {
+    require_positive(td->clearance_m, "touchdown.clearance_m");
+    require_positive(td->contact_stiffness_n_per_m, "touchdown.contact_stiffness_n_per_m");
+    if (!(std::isfinite(td->contact_damping_n_s_per_m) && td->contact_damping_n_s_per_m >= 0.0)) {
+      reject("touchdown.contact_damping_n_s_per_m", "expected a finite non-negative number");
+    }
+    // The rotor must land on the retainer before it reaches the poles: the clearance stays below
+    // every magnetic gap.
+    for (int j = 0; j < nb; ++j) {
+      const std::optional<RadialBearingAxisParameters>& p = machine.bearings[j].magnetics;
+      if (p && !(td->clearance_m < p->nominal_gap_m)) {
+        std::ostringstream out;
+        out << "expected a clearance below the magnetic gap bearings[" << j
+            << "].magnetics.nominal_gap_m = " << p->nominal_gap_m
+            << " m (the rotor must touch down before it touches the poles)";
+        reject("touchdown.clearance_m", out.str());
+      }
     }
   }
   if (static_cast<int>(machine.sensor_gains.size()) != machine.num_outputs()) {

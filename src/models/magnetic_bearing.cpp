@@ -92,6 +92,10 @@ void RadialBearingAxisParameters::validate() const {
                                 ": must be > bias_current_a = " + std::to_string(bias_current_a));
   }
   require_positive(max_voltage_v, "max_voltage_v");
+  if (!(std::isfinite(coil_resistance_ohm) && coil_resistance_ohm >= 0.0)) {
+    throw std::invalid_argument("coil_resistance_ohm = " + std::to_string(coil_resistance_ohm) +
+                                ": must be finite and >= 0");
+  }
 }
 
 RadialBearingAxisParameters compressor_bearing_axis() {
@@ -204,6 +208,19 @@ MagnetFlux solve_magnet_flux(const RadialBearingAxisParameters& p, double curren
   r.dflux_dcurrent = 2.0 * p.turns_per_pole / total_slope;
   r.dflux_dgap = -(2.0 * r.flux_wb / (p.mu0 * p.pole_face_area_m2)) / total_slope;
   return r;
+}
+
+double current_from_flux(const RadialBearingAxisParameters& p, double flux_wb, double gap_m) {
+  double mmf = flux_wb * 2.0 * gap_m / (p.mu0 * p.pole_face_area_m2);
+  for (const IronSegment& s : p.iron_path) {
+    mmf += s.length_m * field_from_flux_density(p.iron, p.mu0, flux_wb / s.cross_section_m2);
+  }
+  return mmf / (2.0 * p.turns_per_pole);
+}
+
+double force_from_flux(const RadialBearingAxisParameters& p, double flux_wb) {
+  return static_cast<double>(p.poles_per_magnet) * std::cos(p.pole_angle_rad) * flux_wb * flux_wb /
+         (2.0 * p.mu0 * p.pole_face_area_m2);
 }
 
 MagnetState evaluate_magnet(const RadialBearingAxisParameters& p, double current_a, double gap_m) {

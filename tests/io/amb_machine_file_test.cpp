@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "ambra/io/input_error.hpp"
+#include "ambra/models/magnetic_bearing.hpp"
 #include "io/expect_input_error.hpp"
 #include "support/lantto_compressor.hpp"
 
@@ -25,6 +28,31 @@ std::string read_text_file(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// The 1-based line of the example that starts with `prefix`, the `occurrence`-th such line: the
+// tests locate messages without counting the lines of a file that gains sections.
+int example_line(const std::string& prefix, int occurrence = 1) {
+  std::istringstream in(read_text_file(kExample));
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.rfind(prefix, 0) == 0 && --occurrence == 0) return number;
+  }
+  ADD_FAILURE() << "no line starts with " << prefix;
+  return -1;
+}
+
+// The example with the first occurrence of `from` replaced by `to`.
+std::string example_with(const std::string& from, const std::string& to) {
+  std::string text = read_text_file(kExample);
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+InputError error_in_text(const std::string& text) {
+  return capture_input_error([&] { (void)parse_amb_machine_text(text, "lantto-compressor.toml"); });
 }
 
 InputError error_with(const std::vector<std::string>& assignments) {
@@ -86,30 +114,31 @@ TEST(IoAmbMachineFile, BearingMatrixOfTheWrongShape) {
 
 TEST(IoAmbMachineFile, NonPositiveCurrentStiffness) {
   const InputError e = error_with({"bearings[1].kc=-220.0"});
-  expect_located(e, "lantto-compressor.toml", 53, "bearings[1].kc");
+  expect_located(e, "lantto-compressor.toml", example_line("kc = ", 2), "bearings[1].kc");
 }
 
 TEST(IoAmbMachineFile, SensorGainsOfTheWrongCount) {
   const InputError e = error_with({"sensors.gains=[1.0, 1.0]"});
-  expect_located(e, "lantto-compressor.toml", 60, "sensors.gains");
+  expect_located(e, "lantto-compressor.toml", example_line("gains = "), "sensors.gains");
   expect_contains(e.what(), "4 gains");
 }
 
 TEST(IoAmbMachineFile, CouplingOfTheWrongShape) {
   const InputError e = error_with({"controller.coupling=[[1.0, 0.36, 0.0], [0.36, 1.0, 0.0]]"});
-  expect_located(e, "lantto-compressor.toml", 64, "controller.coupling");
+  expect_located(e, "lantto-compressor.toml", example_line("coupling = "), "controller.coupling");
   expect_contains(e.what(), "2x2");
 }
 
 TEST(IoAmbMachineFile, DerivativeWithoutFilterIsImproper) {
   const InputError e = error_with({"controller.blocks[0].Tf=0.0"});
-  expect_located(e, "lantto-compressor.toml", 73, "controller.blocks[0].Tf");
+  expect_located(e, "lantto-compressor.toml", example_line("Tf = "), "controller.blocks[0].Tf");
   expect_contains(e.what(), "improper");
 }
 
 TEST(IoAmbMachineFile, UnknownBlockTypeListsTheChoices) {
   const InputError e = error_with({"controller.blocks[1].type=lowpass"});
-  expect_located(e, "lantto-compressor.toml", 76, "controller.blocks[1].type");
+  expect_located(e, "lantto-compressor.toml", example_line("type = ", 2),
+                 "controller.blocks[1].type");
   expect_contains(e.what(), "lowpass2");
 }
 
@@ -233,6 +262,231 @@ channels = [2]
       capture_input_error([&] { (void)parse_amb_machine_text(wrong, "wrong.toml"); });
   expect_contains(shape.what(), "controller.sensor_transform");
   expect_contains(shape.what(), "3");
+}
+
+// [bearings.magnetics] of both bearings is compressor_bearing_axis() as derived in
+// docs/large-signal.md: the geometry bit for bit (the file writes the derived numbers in
+// shortest round-trip form), the iron law fitted through the same two points to 1e-12.
+void expect_compressor_axis(const models::RadialBearingAxisParameters& p) {
+  const models::RadialBearingAxisParameters want = models::compressor_bearing_axis();
+  EXPECT_EQ(p.mu0, want.mu0);
+  EXPECT_EQ(p.turns_per_pole, want.turns_per_pole);
+  EXPECT_EQ(p.poles_per_magnet, want.poles_per_magnet);
+  EXPECT_EQ(p.pole_angle_rad, want.pole_angle_rad);
+  EXPECT_EQ(p.pole_face_area_m2, want.pole_face_area_m2);
+  EXPECT_EQ(p.nominal_gap_m, want.nominal_gap_m);
+  ASSERT_EQ(p.iron_path.size(), want.iron_path.size());
+  for (std::size_t k = 0; k < want.iron_path.size(); ++k) {
+    EXPECT_EQ(p.iron_path[k].length_m, want.iron_path[k].length_m) << k;
+    EXPECT_EQ(p.iron_path[k].cross_section_m2, want.iron_path[k].cross_section_m2) << k;
+  }
+  EXPECT_NEAR(p.iron.saturation_polarization_t / want.iron.saturation_polarization_t, 1.0, 1e-12);
+  EXPECT_NEAR(p.iron.knee_field_a_per_m / want.iron.knee_field_a_per_m, 1.0, 1e-12);
+  EXPECT_EQ(p.bias_current_a, want.bias_current_a);
+  EXPECT_EQ(p.max_current_a, want.max_current_a);
+  EXPECT_EQ(p.max_voltage_v, want.max_voltage_v);
+  EXPECT_EQ(p.coil_resistance_ohm, want.coil_resistance_ohm);
+}
+
+TEST(IoAmbMachineFile, CompressorMagneticsAreTheDerivedAxis) {
+  for (const std::string& path :
+       {kExample, std::string(AMBRA_SOURCE_DIR) + "/examples/lantto-compressor-redesign.toml"}) {
+    SCOPED_TRACE(path);
+    const models::AmbMachine m = read_amb_machine_file(path).machine;
+    ASSERT_EQ(m.bearings.size(), 2u);
+    for (const models::RadialBearing& b : m.bearings) {
+      ASSERT_TRUE(b.magnetics.has_value()) << b.name;
+      expect_compressor_axis(*b.magnetics);
+    }
+    ASSERT_TRUE(m.touchdown.has_value());
+    EXPECT_EQ(m.touchdown->clearance_m, 0.25e-3);
+    EXPECT_EQ(m.touchdown->contact_stiffness_n_per_m, 2e7);
+    EXPECT_EQ(m.touchdown->contact_damping_n_s_per_m, 2000.0);
+  }
+}
+
+// The other iron form, the defaults, and a machine without either table.
+TEST(IoAmbMachineFile, MagneticsDefaultsAndTheDirectIronLaw) {
+  const auto replace_first = [](std::string& text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  std::string text = read_text_file(kExample);
+  replace_first(text, "poles_per_magnet = 2 ", "# ");
+  replace_first(text, "coil_resistance_ohm = 0.0", "mu0 = 1.2566e-6");
+  replace_first(text,
+                "iron = { fit = [[2500.0, 1.5331415926535898], [10000.0, 1.7425663706143593]] }",
+                "iron = { saturation_polarization_t = 1.8, knee_field_a_per_m = 450.0 }");
+  replace_first(text, "contact_damping_n_s_per_m = 2000.0", "");
+  const models::AmbMachine m = parse_amb_machine_text(text, "defaults.toml").machine;
+  const models::RadialBearingAxisParameters& p = *m.bearings[0].magnetics;
+  EXPECT_EQ(p.poles_per_magnet, 2);
+  EXPECT_EQ(p.coil_resistance_ohm, 0.0);
+  EXPECT_EQ(p.mu0, 1.2566e-6);
+  EXPECT_EQ(p.iron.saturation_polarization_t, 1.8);
+  EXPECT_EQ(p.iron.knee_field_a_per_m, 450.0);
+  EXPECT_EQ(m.touchdown->contact_damping_n_s_per_m, 0.0);
+  // Bearing B keeps the default mu0.
+  EXPECT_EQ(m.bearings[1].magnetics->mu0, 4e-7 * 3.14159265358979323846);
+
+  // Without [bearings.magnetics] and [touchdown] the bearings are linear only.
+  std::string linear = read_text_file(kExample);
+  const std::size_t a = linear.find("[bearings.magnetics]");
+  linear.erase(a, linear.find("[[bearings]]", a) - a);
+  const std::size_t b = linear.find("[bearings.magnetics]");
+  linear.erase(b, linear.find("[sensors]", b) - b);
+  const models::AmbMachine plain = parse_amb_machine_text(linear, "linear.toml").machine;
+  EXPECT_FALSE(plain.bearings[0].magnetics.has_value());
+  EXPECT_FALSE(plain.bearings[1].magnetics.has_value());
+  EXPECT_FALSE(plain.touchdown.has_value());
+}
+
+TEST(IoAmbMachineFile, MagneticsNeedTheirKeys) {
+  const InputError e = error_in_text(example_with("turns_per_pole = 100", ""));
+  expect_located(e, "lantto-compressor.toml", example_line("[bearings.magnetics]"),
+                 "bearings[0].magnetics.turns_per_pole");
+  expect_contains(e.what(), "missing");
+
+  const InputError iron = error_in_text(
+      example_with("iron = { fit = [[2500.0, 1.5331415926535898], [10000.0, 1.7425663706143593]] }",
+                   "iron = { }"));
+  expect_located(iron, "lantto-compressor.toml", example_line("iron = "),
+                 "bearings[0].magnetics.iron");
+  expect_contains(iron.what(), "saturation_polarization_t");
+}
+
+TEST(IoAmbMachineFile, OddPolesPerMagnetAreRefused) {
+  const InputError e = error_with({"bearings[1].magnetics.poles_per_magnet=3"});
+  expect_located(e, "lantto-compressor.toml", example_line("poles_per_magnet = ", 2),
+                 "bearings[1].magnetics.poles_per_magnet");
+  expect_contains(e.what(), "even");
+}
+
+TEST(IoAmbMachineFile, IronIsEitherFittedOrGiven) {
+  const InputError e = error_in_text(
+      example_with("iron = { fit = ", "iron = { saturation_polarization_t = 1.8, fit = "));
+  expect_located(e, "lantto-compressor.toml", example_line("iron = "),
+                 "bearings[0].magnetics.iron.fit");
+  expect_contains(e.what(), "not both");
+  // Two points that do not saturate: J1/H1 < J2/H2.
+  const InputError fit =
+      error_with({"bearings[0].magnetics.iron.fit=[[2500.0, 1.0], [10000.0, 5.0]]"});
+  expect_located(fit, "lantto-compressor.toml", example_line("iron = "),
+                 "bearings[0].magnetics.iron.fit");
+  expect_contains(fit.what(), "saturating");
+}
+
+TEST(IoAmbMachineFile, IronPathNeedsASegment) {
+  const InputError e = error_with({"bearings[0].magnetics.iron_path=[]"});
+  expect_located(e, "lantto-compressor.toml", example_line("iron_path = "),
+                 "bearings[0].magnetics.iron_path");
+  expect_contains(e.what(), "at least one segment");
+  const InputError length = error_with({"bearings[1].magnetics.iron_path[2].length_m=0"});
+  expect_located(length, "lantto-compressor.toml", example_line("  { length_m = 0.0354", 2),
+                 "bearings[1].magnetics.iron_path[2].length_m");
+}
+
+// A rule of validate() (i_max > i0) reaches the file as the field of the machine file.
+TEST(IoAmbMachineFile, MagneticsValidationNamesTheFileField) {
+  const InputError e = error_with({"bearings[1].magnetics.max_current_a=1.5"});
+  expect_located(e, "lantto-compressor.toml", example_line("max_current_a = ", 2),
+                 "bearings[1].magnetics.max_current_a");
+  expect_contains(e.what(), "bias_current_a");
+  const InputError angle = error_with({"bearings[0].magnetics.pole_angle_deg=90"});
+  expect_located(angle, "lantto-compressor.toml", example_line("pole_angle_deg = "),
+                 "bearings[0].magnetics.pole_angle_deg");
+}
+
+TEST(IoAmbMachineFile, TouchdownClearanceBelowTheMagneticGap) {
+  for (const char* clearance : {"0.5e-3", "0.6e-3"}) {
+    const InputError e = error_with({std::string("touchdown.clearance_m=") + clearance});
+    expect_located(e, "lantto-compressor.toml", example_line("clearance_m = "),
+                   "touchdown.clearance_m");
+    expect_contains(e.what(), "nominal_gap_m");
+    expect_contains(e.what(), "touch down");
+  }
+  // The smallest gap of all bearings counts: bearing B's, here.
+  const InputError b = error_with({"bearings[1].magnetics.nominal_gap_m=0.2e-3"});
+  expect_located(b, "lantto-compressor.toml", example_line("clearance_m = "),
+                 "touchdown.clearance_m");
+  expect_contains(b.what(), "bearings[1].magnetics.nominal_gap_m");
+}
+
+TEST(IoAmbMachineFile, TouchdownDampingIsNotNegative) {
+  const InputError e = error_with({"touchdown.contact_damping_n_s_per_m=-1"});
+  expect_located(e, "lantto-compressor.toml", example_line("contact_damping_n_s_per_m = "),
+                 "touchdown.contact_damping_n_s_per_m");
+  const InputError k = error_with({"touchdown.contact_stiffness_n_per_m=0"});
+  expect_located(k, "lantto-compressor.toml", example_line("contact_stiffness_n_per_m = "),
+                 "touchdown.contact_stiffness_n_per_m");
+}
+
+TEST(IoAmbMachineFile, UnknownMagneticsAndTouchdownKeys) {
+  const InputError e = error_in_text(
+      example_with("turns_per_pole = 100", "turns_per_pole = 100\nturn_per_pole = 1"));
+  expect_located(e, "lantto-compressor.toml", example_line("turns_per_pole = ") + 1,
+                 "bearings[0].magnetics.turn_per_pole");
+  expect_contains(e.what(), "unknown key");
+  expect_contains(e.what(), "did you mean 'turns_per_pole'");
+  const InputError segment = error_in_text(
+      example_with("{ length_m = 0.075, cross_section_m2 = 7.5e-4 }",
+                   "{ length_m = 0.075, cross_section_m2 = 7.5e-4, width_m = 0.015 }"));
+  expect_located(segment, "lantto-compressor.toml", example_line("  { length_m = 0.075"),
+                 "bearings[0].magnetics.iron_path[0].width_m");
+  const InputError touchdown =
+      error_in_text(example_with("clearance_m = 0.25e-3", "clearance_m = 0.25e-3\nfriction = 0.1"));
+  expect_located(touchdown, "lantto-compressor.toml", example_line("clearance_m = ") + 1,
+                 "touchdown.friction");
+}
+
+// validate_machine() on a machine built in code: validate()'s field becomes the machine-file
+// field under bearings[j].magnetics (the angle in degrees), and the touchdown rules hold.
+TEST(IoAmbMachineFile, ValidateMachineNamesMagneticsAndTouchdownFields) {
+  const models::AmbMachine good = read_amb_machine_file(kExample).machine;
+  EXPECT_NO_THROW(models::validate_machine(good));
+  const auto field_of = [](const models::AmbMachine& m) {
+    try {
+      models::validate_machine(m);
+    } catch (const models::MachineFieldError& e) {
+      return e.field();
+    }
+    return std::string("(none)");
+  };
+  models::AmbMachine m = good;
+  m.bearings[1].magnetics->iron_path[0].length_m = 0.0;
+  EXPECT_EQ(field_of(m), "bearings[1].magnetics.iron_path[0].length_m");
+  m = good;
+  m.bearings[0].magnetics->pole_angle_rad = 2.0;
+  EXPECT_EQ(field_of(m), "bearings[0].magnetics.pole_angle_deg");
+  m = good;
+  m.bearings[0].magnetics->coil_resistance_ohm = -1.0;
+  EXPECT_EQ(field_of(m), "bearings[0].magnetics.coil_resistance_ohm");
+  m = good;
+  m.bearings[0].magnetics->poles_per_magnet = 3;
+  EXPECT_EQ(field_of(m), "bearings[0].magnetics.poles_per_magnet");
+  m = good;
+  m.bearings[0].magnetics->iron.knee_field_a_per_m = std::nan("");
+  EXPECT_EQ(field_of(m), "bearings[0].magnetics.iron.knee_field_a_per_m");
+  m = good;
+  m.bearings[0].magnetics->iron_path.clear();
+  EXPECT_EQ(field_of(m), "bearings[0].magnetics.iron_path");
+  m = good;
+  m.touchdown->contact_damping_n_s_per_m = -1.0;
+  EXPECT_EQ(field_of(m), "touchdown.contact_damping_n_s_per_m");
+  m = good;
+  m.touchdown->clearance_m = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(field_of(m), "touchdown.clearance_m");
+  m = good;
+  m.touchdown->clearance_m = 0.5e-3;
+  EXPECT_EQ(field_of(m), "touchdown.clearance_m");
+  // Without magnetics there is no gap to stay below; without a touchdown table nothing to check.
+  m.bearings[0].magnetics.reset();
+  m.bearings[1].magnetics.reset();
+  EXPECT_EQ(field_of(m), "(none)");
+  m = good;
+  m.touchdown.reset();
+  EXPECT_EQ(field_of(m), "(none)");
 }
 
 }  // namespace

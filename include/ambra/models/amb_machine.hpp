@@ -1,12 +1,14 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "ambra/models/controller_block.hpp"
+#include "ambra/models/magnetic_bearing.hpp"
 
 namespace ambra::models {
 
@@ -52,6 +54,9 @@ struct RadialBearing {
   double negative_stiffness_n_per_m = 0.0;  ///< k_p [N/m], ≥ 0
   double dynamic_inductance_h = 0.0;        ///< L_dyn [H]
   double current_feedback_v_per_a = 0.0;    ///< k_I [V/A], the current-loop gain
+  /// The nonlinear magnetic circuit of each of the bearing's two axes (x and y alike), for the
+  /// time-domain simulation (issue 9); absent: the bearing is known by its linear values only.
+  std::optional<RadialBearingAxisParameters> magnetics;
   /// Bandwidth of the current loop k_I/L_dyn [rad/s].
   double current_loop_pole_rad_s() const { return current_feedback_v_per_a / dynamic_inductance_h; }
 };
@@ -113,6 +118,16 @@ struct GainUncertainty {
   double performance_radius = 0.5;  ///< radius of the circle around −1 (Figure 4)
 };
 
+/// The touchdown (retainer) bearings, one at each bearing plane, for the time-domain simulation:
+/// the rotor's bearing-plane displacement r = |(x, y)| (x = (B_bᵀ q_x)_b) touches when
+/// r > clearance, and the contact pushes back radially with max(0, stiffness·(r − clearance) +
+/// damping·ṙ) (penalty contact, never pulling; no friction).
+struct TouchdownBearing {
+  double clearance_m = 0.0;                ///< radial clearance, > 0 and below the magnetic gap
+  double contact_stiffness_n_per_m = 0.0;  ///< > 0 [N/m]
+  double contact_damping_n_s_per_m = 0.0;  ///< ≥ 0 [N·s/m]
+};
+
 /// The whole machine: rotor, bearings (one per column of B_b), sensor gains and controller.
 /// Plain data; use validate_machine() (or the file reader, which calls it) before analysis.
 struct AmbMachine {
@@ -121,9 +136,10 @@ struct AmbMachine {
   std::vector<RadialBearing> bearings;  ///< n_b entries
   std::vector<double> sensor_gains;     ///< 2·n_s entries in channel order, nominal 1 [-]
   CrossCoupledController controller;
-  double nominal_speed_rad_s = 0.0;  ///< Ω used when no speed is given
-  double max_speed_rad_s = 0.0;      ///< top of the speed range (Campbell sweeps)
-  GainUncertainty uncertainty;       ///< for the generalized Nyquist diagram (issue 5)
+  double nominal_speed_rad_s = 0.0;           ///< Ω used when no speed is given
+  double max_speed_rad_s = 0.0;               ///< top of the speed range (Campbell sweeps)
+  GainUncertainty uncertainty;                ///< for the generalized Nyquist diagram (issue 5)
+  std::optional<TouchdownBearing> touchdown;  ///< the same at every bearing plane; may be absent
 
   int num_inputs() const { return 2 * rotor.num_bearings(); }  ///< bearing current channels
   int num_outputs() const { return 2 * rotor.num_sensors(); }  ///< sensor channels

@@ -56,9 +56,11 @@ struct RadialBearingAxisParameters {
   double bias_current_a = 0.0;                 ///< i0 [A]
   double max_current_a = 0.0;                  ///< amplifier current limit, > i0 [A]
   double max_voltage_v = 0.0;                  ///< amplifier voltage limit [V]
+  double coil_resistance_ohm = 0.0;            ///< R of one magnet's coils in series, ≥ 0 [Ω]
 
   /// Throws std::invalid_argument naming the first field that is not as expected: finite and
-  /// positive, P even and ≥ 2, α in [0, π/2), i_max > i0, every iron segment finite and positive.
+  /// positive, P even and ≥ 2, α in [0, π/2), i_max > i0, every iron segment finite and positive,
+  /// R finite and ≥ 0.
   void validate() const;
 };
 
@@ -87,6 +89,15 @@ struct MagnetFlux {
 /// differentiation, R'(Φ) = 2g/(μ0 A_g) + Σ l_k / (A_k dB/dH). Throws std::invalid_argument for
 /// non-finite i or g ≤ 0.
 MagnetFlux solve_magnet_flux(const RadialBearingAxisParameters& p, double current_a, double gap_m);
+
+/// The circuit read the other way, explicit in the flux (no solve): the coil current that drives
+/// pole flux Φ across gap g, i = [Φ·2g/(μ0 A_g) + Σ_k l_k H(Φ/A_k)] / (2 N_p) [A], odd in Φ. The
+/// time-domain simulation carries Φ as the state, so that Faraday's law dψ/dt = u − R i with
+/// ψ = P N_p Φ needs no inner iteration. Needs p valid (not checked here, for speed) and g > 0.
+double current_from_flux(const RadialBearingAxisParameters& p, double flux_wb, double gap_m);
+
+/// The magnet's pull for pole flux Φ [N]: P cos α Φ² / (2 μ0 A_g) (Maxwell stress, projected).
+double force_from_flux(const RadialBearingAxisParameters& p, double flux_wb);
 
 /// One electromagnet's force along the bearing axis and its coil quantities.
 struct MagnetState {
