@@ -10,7 +10,7 @@ packages=(
   libtomlplusplus-dev    # machine files (TOML)
   nlohmann-json3-dev     # JSON output
   libcli11-dev           # command line
-  libboost-dev           # Boost.Math quadrature (Bode and Poisson integrals)
+  libboost-dev           # Boost.Math quadrature (Bode and Poisson integrals), Boost.Odeint (simulation)
   libdsdp-dev            # semidefinite programs (LMIs of the structured singular value)
   libslicot-dev          # H-infinity synthesis and balanced truncation (SLICOT SB10FD, AB09MD)
   libnlopt-cxx-dev       # derivative-free tuning of the modal controller (NLopt subplex)

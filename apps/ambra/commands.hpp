@@ -89,6 +89,8 @@ std::function<int()> add_synthesize_command(CLI::App& app);
 /// linearization, load capacity and paper 000's airgap x load sweep.
 std::function<int()> add_magnetics_command(CLI::App& app);
 
+/// `simulate`: time-domain large-signal experiments (issue 9): hammer, run-up, step.
+std::function<int()> add_simulate_command(CLI::App& app);
 
 /// Adds `--format svg|png|both` (how figures are written with --out) bound to `format`.
 void add_figure_format_option(CLI::App& command, std::string& format);

@@ -38,6 +38,7 @@ int run(int argc, char** argv) {
   const auto run_report = ambra::cli::add_report_command(app);
   const auto run_synthesize = ambra::cli::add_synthesize_command(app);
   const auto run_magnetics = ambra::cli::add_magnetics_command(app);
+  const auto run_simulate = ambra::cli::add_simulate_command(app);
 
   try {
     app.parse(argc, argv);
@@ -74,6 +75,7 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("report")) return run_report();
   if (app.got_subcommand("synthesize")) return run_synthesize();
   if (app.got_subcommand("magnetics")) return run_magnetics();
+  if (app.got_subcommand("simulate")) return run_simulate();
   ambra::cli::report_error("no command given (see ambra --help)");
   return ambra::cli::kExitBadInput;
 }

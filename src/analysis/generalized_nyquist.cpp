@@ -506,6 +506,16 @@ bool stable_with(const models::AmbMachine& m, double speed, const Eigen::MatrixX
 
 }  // namespace
 
+GainInterval exact_common_gain_interval(const models::AmbMachine& machine, double speed_rad_s) {
+  const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(machine.num_inputs(), machine.num_inputs());
+  const auto ok = [&](double k) { return stable_with(machine, speed_rad_s, k * eye); };
+  GainInterval g;
+  if (!ok(1.0)) return g;
+  g.upper = bisect(1.0, 50.0, ok);
+  g.lower = bisect(1.0, 0.01, ok);
+  return g;
+}
+
 std::vector<double> figure4_frequencies_hz() {
   std::vector<double> f{5, 10, 20};
   for (int hz = 40; hz <= 200; hz += 20) f.push_back(hz);
@@ -596,14 +606,10 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
   }
 
   // Exact answer for a common factor k on every channel: closed-loop eigenvalues.
-  const int n = machine.num_inputs();
-  const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(n, n);
   if (r.nominal_stable && options.compare_with_eigenvalues) {
-    r.exact_gain.upper =
-        bisect(1.0, 50.0, [&](double k) { return stable_with(machine, speed_rad_s, k * eye); });
-    r.exact_gain.lower =
-        bisect(1.0, 0.01, [&](double k) { return stable_with(machine, speed_rad_s, k * eye); });
+    r.exact_gain = exact_common_gain_interval(machine, speed_rad_s);
   }
+  const int n = machine.num_inputs();
 
   // The truth for independent gains, sampled: every K_B of the certified box must be stable.
   if (r.nominal_certified && options.compare_with_eigenvalues) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "ambra/geometry/numerical_range.hpp"
+#include "ambra/lti/poles_zeros.hpp"
 #include "ambra/models/amb_loop.hpp"
 #include "support/lantto_compressor.hpp"
 
@@ -289,6 +290,32 @@ TEST(GeneralizedNyquist, BadScalingsAreRejected) {
   o.scaling_min = 0.0;
   EXPECT_THROW(analyze_generalized_nyquist(testing::lantto_compressor(), 0.0, o),
                std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ambra::analysis
+
+namespace ambra::analysis {
+namespace {
+
+// The exact k·I interval against the closed loop's eigenvalues just inside and outside each end
+// (1e-5 relative: 100× the bisection's 1e-7).
+TEST(GeneralizedNyquist, ExactCommonGainIntervalBracketsTheStabilityBoundary) {
+  const models::AmbMachine& m = testing::lantto_compressor();
+  for (double rpm : {0.0, 50000.0}) {
+    const double speed = models::rpm_to_rad_s(rpm);
+    const GainInterval g = exact_common_gain_interval(m, speed);
+    const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(4, 4);
+    const auto stable = [&](double k) {
+      return lti::is_stable(models::closed_loop_state_space(m, speed, k * eye));
+    };
+    EXPECT_LT(g.lower, 1.0);
+    EXPECT_GT(g.upper, 1.0);
+    EXPECT_TRUE(stable(g.upper * (1.0 - 1e-5))) << rpm;
+    EXPECT_FALSE(stable(g.upper * (1.0 + 1e-5))) << rpm;
+    EXPECT_TRUE(stable(g.lower * (1.0 + 1e-5))) << rpm;
+    EXPECT_FALSE(stable(g.lower * (1.0 - 1e-5))) << rpm;
+  }
 }
 
 }  // namespace

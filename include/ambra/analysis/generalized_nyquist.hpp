@@ -82,6 +82,12 @@ struct GeneralizedNyquistResult {
   std::vector<RegionPolygon> regions;  ///< at options.region_frequencies_hz
 };
 
+/// The exact interval of a common current-stiffness factor k on every bearing channel (K_B = k·I)
+/// for which the closed loop at speed Ω is stable: bisection (to 1e-7 relative) on the
+/// eigenvalues of closed_loop_state_space from k = 1 up to 50 and down to 0.01. Both ends 1 (and
+/// no search) when k = 1 is unstable. The frequency fields are left 0.
+GainInterval exact_common_gain_interval(const models::AmbMachine& machine, double speed_rad_s);
+
 /// h_W(θ) = λ_max((e^{−iθ}A + e^{iθ}Aᴴ)/2), the support function of the numerical range of a
 /// square complex A (Johnson 1978). For A = [[P, Q], [−Q, P]] (an isotropic rotor loop) it is
 /// max(h_{W(P+iQ)}, h_{W(P−iQ)}), with 2×2 closed forms.

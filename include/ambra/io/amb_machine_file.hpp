@@ -13,9 +13,12 @@ namespace ambra::io {
 /// A rotor–bearing–controller machine file (format in docs/machine-files.md, example
 /// examples/lantto-compressor.toml): [machine] (name, description, speed_rpm, max_speed_rpm),
 /// [rotor] (M, D, K, G with optional G_scale, Bb, Cs, circulatory_damping), [[bearings]]
-/// (name, kc [N/A], kp [N/m], L_dyn [H], kI [V/A]), [sensors] (gains), [controller] (coupling,
-/// [[controller.blocks]] with type = pid | lowpass2 | leadlag | notch | tf | ss).
-/// Speeds are read in rpm (1/min) and stored in rad/s.
+/// (name, kc [N/A], kp [N/m], L_dyn [H], kI [V/A], optional [bearings.magnetics]: the nonlinear
+/// circuit of models::RadialBearingAxisParameters with pole_angle_deg and the iron as a law or a
+/// two-point fit), [sensors] (gains), [controller] (coupling, [[controller.blocks]] with type =
+/// pid | lowpass2 | leadlag | notch | tf | ss), [uncertainty], and [touchdown] (clearance_m,
+/// contact_stiffness_n_per_m, contact_damping_n_s_per_m).
+/// Speeds are read in rpm (1/min) and stored in rad/s, the pole angle in degrees and stored in rad.
 struct AmbMachineFile {
   std::string source;
   std::string description;

@@ -1,0 +1,279 @@
+#include "ambra/io/simulation_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+#include "ambra/io/svg_plot.hpp"
+#include "ambra/models/amb_loop.hpp"
+
+namespace ambra::io {
+
+namespace {
+
+std::string fixed(double v, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
+// Up to five runs worth drawing: the first, nominal (1), the last stable, the first not stable,
+// and the last.
+std::vector<std::size_t> representative_runs(const SimulationStudy& s) {
+  std::set<std::size_t> chosen;
+  if (s.runs.empty()) return {};
+  chosen.insert(0);
+  chosen.insert(s.runs.size() - 1);
+  for (std::size_t k = 0; k < s.runs.size(); ++k) {
+    if (std::abs(s.gain_factors[k] - 1.0) < 1e-9) chosen.insert(k);
+    if (s.runs[k].verdict != simulation::Verdict::kStable) {
+      chosen.insert(k);
+      if (k > 0) chosen.insert(k - 1);
+      break;
+    }
+  }
+  return {chosen.begin(), chosen.end()};
+}
+
+}  // namespace
+
+void complete_study(const models::AmbMachine& machine, SimulationStudy& study) {
+  study.large_signal_limit = 0.0;
+  for (std::size_t k = 0; k < study.runs.size(); ++k) {
+    if (study.runs[k].verdict != simulation::Verdict::kStable) break;
+    study.large_signal_limit = study.gain_factors[k];
+  }
+  const simulation::SpeedProfile& sp = study.options.speed;
+  const double slow = std::min(sp.speed_rad_s(0.0), sp.speed_rad_s(study.options.duration_s));
+  const double fast = std::max(sp.speed_rad_s(0.0), sp.speed_rad_s(study.options.duration_s));
+  const auto lower = [&](const models::AmbMachine& m) {
+    const analysis::GainInterval a = analysis::exact_common_gain_interval(m, slow);
+    const analysis::GainInterval b = analysis::exact_common_gain_interval(m, fast);
+    analysis::GainInterval both;
+    both.lower = std::max(a.lower, b.lower);
+    both.upper = std::min(a.upper, b.upper);
+    return both;
+  };
+  study.linear_limit_file = lower(machine);
+  bool all_magnetics = true;
+  for (const models::RadialBearing& b : machine.bearings) all_magnetics &= b.magnetics.has_value();
+  study.linear_limit_circuit =
+      all_magnetics ? lower(simulation::linearized_at_centre(machine)) : study.linear_limit_file;
+}
+
+nlohmann::json to_json(const SimulationStudy& s) {
+  const simulation::SimulationOptions& o = s.options;
+  nlohmann::json runs = nlohmann::json::array();
+  for (std::size_t k = 0; k < s.runs.size(); ++k) {
+    const simulation::SimulationResult& r = s.runs[k];
+    const simulation::SimulationPeaks& p = r.peaks;
+    nlohmann::json peaks = {
+        {"bearing_radius_m", p.bearing_radius_m},
+        {"coil_current_a", p.coil_current_a},
+        {"control_current_a", p.control_current_a},
+        {"coil_voltage_v", p.coil_voltage_v},
+        {"contact_force_n", p.contact_force_n},
+        {"current_limited_fraction", p.current_limited_fraction},
+        {"voltage_saturated_fraction", p.voltage_saturated_fraction},
+        {"contact_events", p.contact_events},
+        {"first_contact_s", p.first_contact_s ? nlohmann::json(*p.first_contact_s) : nullptr}};
+    runs.push_back({{"gain_factor", s.gain_factors[k]},
+                    {"verdict", simulation::verdict_name(r.verdict)},
+                    {"integration", simulation::integration_status_name(r.status)},
+                    {"final_time_s", r.final_time_s},
+                    {"late_amplitude_m", r.late_amplitude_m},
+                    {"previous_amplitude_m", r.previous_amplitude_m},
+                    {"accepted_steps", r.accepted_steps},
+                    {"rejected_steps", r.rejected_steps},
+                    {"peaks", peaks}});
+  }
+  const char* actuator = o.actuator == simulation::ActuatorModel::kNonlinear ? "nonlinear"
+                         : o.actuator == simulation::ActuatorModel::kLinear  ? "linear"
+                                                                             : "none";
+  nlohmann::json controller = {
+      {"timing", o.timing == simulation::ControllerTiming::kSampled ? "sampled" : "continuous"}};
+  if (o.timing == simulation::ControllerTiming::kSampled) {
+    controller["sample_rate_hz"] = o.sample_rate_hz;
+    controller["delay_s"] = o.delay_s;
+  }
+  nlohmann::json pulses = nlohmann::json::array();
+  for (const simulation::ForcePulse& p : o.pulses) {
+    pulses.push_back({{"bearing", p.bearing + 1},
+                      {"direction", p.direction == 0 ? "x" : "y"},
+                      {"impulse_n_s", p.impulse_n_s},
+                      {"duration_s", p.duration_s},
+                      {"start_s", p.start_s}});
+  }
+  nlohmann::json steps = nlohmann::json::array();
+  for (const simulation::ForceStep& p : o.steps) {
+    steps.push_back({{"bearing", p.bearing + 1},
+                     {"direction", p.direction == 0 ? "x" : "y"},
+                     {"force_n", p.force_n},
+                     {"start_s", p.start_s}});
+  }
+  return {{"scenario", s.scenario},
+          {"duration_s", o.duration_s},
+          {"actuator", actuator},
+          {"controller", controller},
+          {"speed_rpm",
+           {{"start", models::rad_s_to_rpm(o.speed.start_rad_s)},
+            {"end", models::rad_s_to_rpm(o.speed.speed_rad_s(o.duration_s))},
+            {"ramp_start_s", o.speed.ramp_start_s},
+            {"ramp_end_s", o.speed.ramp_end_s}}},
+          {"pulses", pulses},
+          {"steps", steps},
+          {"unbalance_kg_m", o.unbalance.unbalance_kg_m},
+          {"gravity_m_s2", o.gravity_m_s2},
+          {"sensor_noise_m", o.sensor_noise_m},
+          {"runs", runs},
+          {"large_signal_limit", s.large_signal_limit},
+          {"linear_limit_circuit",
+           {{"lower", s.linear_limit_circuit.lower}, {"upper", s.linear_limit_circuit.upper}}},
+          {"linear_limit_file",
+           {{"lower", s.linear_limit_file.lower}, {"upper", s.linear_limit_file.upper}}}};
+}
+
+std::string format_simulation_summary(const SimulationStudy& s) {
+  std::ostringstream out;
+  const simulation::SimulationOptions& o = s.options;
+  out << "Time-domain simulation, scenario " << s.scenario << ": " << fixed(o.duration_s, 3)
+      << " s at " << fixed(models::rad_s_to_rpm(o.speed.start_rad_s), 0);
+  if (o.speed.ramp_end_s > o.speed.ramp_start_s) {
+    out << " -> " << fixed(models::rad_s_to_rpm(o.speed.end_rad_s), 0) << " 1/min (ramp "
+        << fixed(o.speed.ramp_start_s, 2) << "-" << fixed(o.speed.ramp_end_s, 2) << " s)";
+  } else {
+    out << " 1/min";
+  }
+  out << "\n  actuator "
+      << (o.actuator == simulation::ActuatorModel::kNonlinear ? "nonlinear magnetic circuit"
+                                                              : "linear (eq. A1)")
+      << ", controller "
+      << (o.timing == simulation::ControllerTiming::kSampled
+              ? "sampled at " + fixed(o.sample_rate_hz, 0) + " Hz, delay " +
+                    fixed(o.delay_s * 1e6, 1) + " us"
+              : std::string("continuous"))
+      << ", gravity " << fixed(o.gravity_m_s2, 2) << " m/s^2";
+  if (o.sensor_noise_m > 0.0) out << ", sensor noise " << fixed(o.sensor_noise_m * 1e6, 2) << " um";
+  out << "\n";
+  for (const simulation::ForcePulse& p : o.pulses) {
+    out << "  hammer: " << p.impulse_n_s << " N*s half-sine of " << fixed(p.duration_s * 1e3, 2)
+        << " ms at bearing " << p.bearing + 1 << " in " << (p.direction == 0 ? "x" : "y") << "\n";
+  }
+  for (const simulation::ForceStep& p : o.steps) {
+    out << "  step: " << p.force_n << " N at bearing " << p.bearing + 1 << " in "
+        << (p.direction == 0 ? "x" : "y") << " from " << p.start_s << " s\n";
+  }
+  if (!o.unbalance.unbalance_kg_m.empty()) {
+    out << "  unbalance [g*mm]:";
+    for (double u : o.unbalance.unbalance_kg_m) out << " " << fixed(u * 1e6, 3);
+    out << "\n";
+  }
+  out << "\n  gain  verdict      peak r [um] per bearing   coil [A]  volt [V]  at I_max  at V_max  "
+         "contacts\n";
+  for (std::size_t k = 0; k < s.runs.size(); ++k) {
+    const simulation::SimulationResult& r = s.runs[k];
+    std::string radii;
+    for (double v : r.peaks.bearing_radius_m) radii += fixed(v * 1e6, 1) + " ";
+    char line[256];
+    std::snprintf(
+        line, sizeof line, "  %4.2f  %-11s  %-24s  %8.2f  %8.1f  %7.2f%%  %7.2f%%  %d%s\n",
+        s.gain_factors[k], simulation::verdict_name(r.verdict).c_str(), radii.c_str(),
+        r.peaks.coil_current_a, r.peaks.coil_voltage_v, 100.0 * r.peaks.current_limited_fraction,
+        100.0 * r.peaks.voltage_saturated_fraction, r.peaks.contact_events,
+        r.status == simulation::IntegrationStatus::kCompleted
+            ? ""
+            : ("  (" + simulation::integration_status_name(r.status) + ")").c_str());
+    out << line;
+  }
+  const auto interval = [](const analysis::GainInterval& g) {
+    return "[" + fixed(g.lower, 3) + ", " + fixed(g.upper, 3) + "]";
+  };
+  out << "\n  large-signal limit: stable up to gain " << fixed(s.large_signal_limit, 2)
+      << " (of the gains run)\n  linear stability: gains " << interval(s.linear_limit_circuit)
+      << " (circuit's linearization), " << interval(s.linear_limit_file)
+      << " (the file's k_C, k_p, L_dyn)\n";
+  return out.str();
+}
+
+std::vector<ReportFile> render_simulation_files(const SimulationStudy& s) {
+  std::vector<ReportFile> files;
+  if (s.runs.empty()) return files;
+  const bool runup = s.scenario == "runup";
+  std::vector<PlotSeries> displacement, orbit, current;
+  for (std::size_t k : representative_runs(s)) {
+    const simulation::SimulationTrace& tr = s.runs[k].trace;
+    const std::string label = "gain " + fixed(s.gain_factors[k], 2) + " (" +
+                              simulation::verdict_name(s.runs[k].verdict) + ")";
+    const Eigen::Index nb = tr.bearing_displacement_m.cols() / 2;
+    PlotSeries d{label, {}, {}}, o{label, {}, {}}, c{label, {}, {}};
+    const auto rows = static_cast<Eigen::Index>(tr.time_s.size());
+    const Eigen::Index stride = std::max<Eigen::Index>(1, rows / 4000);
+    for (Eigen::Index r = 0; r < rows; r += stride) {
+      const double t = tr.time_s[static_cast<std::size_t>(r)];
+      d.x.push_back(runup ? models::rad_s_to_rpm(tr.speed_rad_s[static_cast<std::size_t>(r)]) : t);
+      d.y.push_back(tr.bearing_displacement_m(r, 0) * 1e6);
+      o.x.push_back(tr.bearing_displacement_m(r, 0) * 1e6);
+      o.y.push_back(tr.bearing_displacement_m(r, nb) * 1e6);
+      c.x.push_back(d.x.back());
+      c.y.push_back(tr.coil_current_a.row(r).cwiseAbs().maxCoeff());
+    }
+    displacement.push_back(std::move(d));
+    orbit.push_back(std::move(o));
+    current.push_back(std::move(c));
+  }
+  const std::string x_label = runup ? "speed [1/min]" : "time [s]";
+  PlotOptions po;
+  po.title = s.scenario + ": bearing 1, x displacement";
+  po.x_label = x_label;
+  po.y_label = "x [um]";
+  files.push_back({"simulate-displacement.svg", render_line_plot(displacement, po)});
+  PlotOptions oo;
+  oo.title = s.scenario + ": orbit at bearing 1";
+  oo.x_label = "x [um]";
+  oo.y_label = "y [um]";
+  oo.equal_aspect = true;
+  files.push_back({"simulate-orbit.svg", render_line_plot(orbit, oo)});
+  PlotOptions co;
+  co.title = s.scenario + ": largest coil current";
+  co.x_label = x_label;
+  co.y_label = "current [A]";
+  files.push_back({"simulate-current.svg", render_line_plot(current, co)});
+
+  for (std::size_t k = 0; k < s.runs.size(); ++k) {
+    const simulation::SimulationTrace& tr = s.runs[k].trace;
+    std::ostringstream csv;
+    csv.precision(9);
+    const Eigen::Index nb = tr.bearing_displacement_m.cols() / 2;
+    csv << "time_s,speed_rpm";
+    for (const char* axis : {"x", "y"}) {
+      for (Eigen::Index b = 0; b < nb; ++b) csv << "," << axis << b + 1 << "_m";
+    }
+    for (const char* axis : {"x", "y"}) {
+      for (Eigen::Index b = 0; b < nb; ++b) csv << ",ic_" << axis << b + 1 << "_a";
+    }
+    for (Eigen::Index j = 0; j < tr.coil_current_a.cols(); ++j) csv << ",coil" << j + 1 << "_a";
+    for (Eigen::Index b = 0; b < nb; ++b) csv << ",contact" << b + 1 << "_n";
+    csv << "\n";
+    const auto rows = static_cast<Eigen::Index>(tr.time_s.size());
+    const Eigen::Index stride = std::max<Eigen::Index>(1, (rows + 4999) / 5000);
+    for (Eigen::Index r = 0; r < rows; r += stride) {
+      csv << tr.time_s[static_cast<std::size_t>(r)] << ","
+          << models::rad_s_to_rpm(tr.speed_rad_s[static_cast<std::size_t>(r)]);
+      for (Eigen::Index j = 0; j < tr.bearing_displacement_m.cols(); ++j)
+        csv << "," << tr.bearing_displacement_m(r, j);
+      for (Eigen::Index j = 0; j < tr.control_current_a.cols(); ++j)
+        csv << "," << tr.control_current_a(r, j);
+      for (Eigen::Index j = 0; j < tr.coil_current_a.cols(); ++j)
+        csv << "," << tr.coil_current_a(r, j);
+      for (Eigen::Index j = 0; j < tr.contact_force_n.cols(); ++j)
+        csv << "," << tr.contact_force_n(r, j);
+      csv << "\n";
+    }
+    files.push_back({"trace-gain-" + fixed(s.gain_factors[k], 2) + ".csv", csv.str()});
+  }
+  return files;
+}
+
+}  // namespace ambra::io
