@@ -30,8 +30,8 @@ simulation::SimulationOptions saturated_second(simulation::ActuatorModel actuato
   return o;
 }
 
-void BM_OneSecondAt50000RpmSaturated(benchmark::State& state) {
-  const simulation::SimulationOptions o = saturated_second(simulation::ActuatorModel::kNonlinear);
+void one_second(benchmark::State& state, simulation::ActuatorModel actuator) {
+  const simulation::SimulationOptions o = saturated_second(actuator);
   simulation::SimulationResult r;
   for (auto _ : state) {
     r = simulation::simulate(machine(), o);
@@ -41,26 +41,18 @@ void BM_OneSecondAt50000RpmSaturated(benchmark::State& state) {
   state.counters["at_V_max"] = r.peaks.voltage_saturated_fraction;
   state.counters["at_I_max"] = r.peaks.current_limited_fraction;
 }
-BENCHMARK(BM_OneSecondAt50000RpmSaturated)->Unit(benchmark::kMillisecond);
-
-void BM_OneSecondAt50000RpmLinearBaseline(benchmark::State& state) {
-  const simulation::SimulationOptions o = saturated_second(simulation::ActuatorModel::kLinear);
-  simulation::SimulationResult r;
-  for (auto _ : state) {
-    r = simulation::simulate(machine(), o);
-    benchmark::DoNotOptimize(r);
-  }
-  state.counters["steps"] = static_cast<double>(r.accepted_steps + r.rejected_steps);
+void BM_OneSecondAt50000RpmSaturated(benchmark::State& state) {
+  one_second(state, simulation::ActuatorModel::kNonlinear);
 }
+void BM_OneSecondAt50000RpmLinearBaseline(benchmark::State& state) {
+  one_second(state, simulation::ActuatorModel::kLinear);
+}
+BENCHMARK(BM_OneSecondAt50000RpmSaturated)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OneSecondAt50000RpmLinearBaseline)->Unit(benchmark::kMillisecond);
 
 void hammer_sweep(benchmark::State& state, unsigned threads) {
-  simulation::SimulationOptions o;
-  o.duration_s = 0.5;
-  o.gravity_m_s2 = 9.81;
-  o.pulses.push_back({0, 0, 1.0, 5e-4, 0.01});
-  std::vector<double> gains;
-  for (int k = 5; k <= 24; ++k) gains.push_back(k / 10.0);
+  const simulation::SimulationOptions o = simulation::hammer_test_options(0.0);
+  const std::vector<double> gains = simulation::paper_gain_factors();
   for (auto _ : state) {
     benchmark::DoNotOptimize(simulation::simulate_gain_sweep(machine(), o, gains, threads));
   }

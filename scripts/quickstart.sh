@@ -2,7 +2,8 @@
 # The README's first command: set up, build, and run ambra's main job on the bundled examples:
 # the nominal analysis of the compressor of paper 000 (poles and Nyquist at standstill and top
 # speed, Campbell sweep, generalized Nyquist diagram with certified margins, characteristic
-# loci, sensitivity and ISO zone), the achievable-robustness limits of the MBC500 bearing (paper
+# loci, sensitivity and ISO zone, the bearings' magnetic circuit and the hammer test in the time
+# domain), the achievable-robustness limits of the MBC500 bearing (paper
 # 003) and the LTI analyses of the example loops; then the HTML design-review reports of both
 # machines (`ambra report`, with the comparison of robustness methods). Prints the summaries and
 # verdicts and writes everything (HTML, JSON, SVG figures, CSV) to out/quickstart/.
@@ -30,6 +31,13 @@ for command in loci sensitivity; do
   "$ambra" "$command" "$compressor" --out "$out/compressor-$command"
   echo
 done
+
+echo "=== ambra magnetics $compressor ==="
+"$ambra" magnetics "$compressor" --out "$out/compressor-magnetics"
+echo
+echo "=== ambra simulate $compressor (hammer test, gains 0.5-2.4) ==="
+"$ambra" simulate "$compressor" --out "$out/compressor-hammer"
+echo
 
 echo "=== ambra limits examples/mbc500.toml --wc 1000 --rho 0.5 --k 2 ==="
 "$ambra" limits examples/mbc500.toml --wc 1000 --rho 0.5 --k 2 --out "$out/mbc500-limits"

@@ -1,5 +1,6 @@
 // `ambra report`: runs every analysis of a machine (paper 000) or the limits of a bearing
 // (paper 003) and writes the HTML design-review report with its figures and data.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -20,6 +21,7 @@
 #include "ambra/io/levitation_bearing_file.hpp"
 #include "ambra/io/overrides.hpp"
 #include "ambra/io/review_report.hpp"
+#include "ambra/simulation/time_simulation.hpp"
 #include "commands.hpp"
 #include "machine_arguments.hpp"
 
@@ -33,6 +35,7 @@ struct ReportArguments {
   std::vector<double> speeds_rpm;
   int campbell_speeds = 51;
   bool robustness = true;
+  bool hammer = true;
   std::optional<double> bandwidth_rad_s;
   std::optional<double> level;
   std::optional<int> relative_degree;
@@ -64,6 +67,7 @@ std::string reproduce_command(const ReportArguments& a, const std::string& out_d
   for (double rpm : a.speeds_rpm) c += " --speed " + number_text(rpm);
   if (a.campbell_speeds != 51) c += " --campbell-speeds " + std::to_string(a.campbell_speeds);
   if (!a.robustness) c += " --no-robustness";
+  if (!a.hammer) c += " --no-hammer";
   if (a.bandwidth_rad_s) c += " --wc " + number_text(*a.bandwidth_rad_s);
   if (a.level) c += " --rho " + number_text(*a.level);
   if (a.relative_degree) c += " --k " + std::to_string(*a.relative_degree);
@@ -143,6 +147,20 @@ int run_machine_report(const ReportArguments& a, const std::string& dir) {
       in.robustness.push_back(analysis::compare_robustness_methods(machine, speeds[k]));
     }
   }
+  const bool has_magnetics =
+      std::all_of(machine.bearings.begin(), machine.bearings.end(),
+                  [](const models::RadialBearing& b) { return b.magnetics.has_value(); });
+  if (a.hammer && has_magnetics) {
+    std::cerr << "ambra report: hammer test, " << simulation::paper_gain_factors().size()
+              << " gain factors at standstill\n";
+    io::SimulationStudy hammer;
+    hammer.scenario = "hammer";
+    hammer.options = simulation::hammer_test_options(0.0);
+    hammer.gain_factors = simulation::paper_gain_factors();
+    hammer.runs = simulation::simulate_gain_sweep(machine, hammer.options, hammer.gain_factors);
+    io::complete_study(machine, hammer);
+    in.hammer = std::move(hammer);
+  }
   const io::ReportProvenance provenance{reproduce_command(a, dir), AMBRA_VERSION, m.file.source};
   return deliver(finish(io::render_machine_review(in, provenance), "ambra report: " + machine.name,
                         io::machine_verdict(in), dir),
@@ -187,6 +205,9 @@ std::function<int()> add_report_command(CLI::App& app) {
   command->add_flag("!--no-robustness", a->robustness,
                     "Machines: leave out the comparison of robustness methods (mu and the exact "
                     "search, the slow part)");
+  command->add_flag("!--no-hammer", a->hammer,
+                    "Machines: leave out the hammer test in the time domain (run when every "
+                    "bearing has [bearings.magnetics])");
   command->add_option("--wc", a->bandwidth_rad_s,
                       "Bearings: bandwidth wc of Constraint 1 [rad/s] (default: the file's)");
   command->add_option("--rho", a->level, "Bearings: roll-off level rho in (0, 1]");

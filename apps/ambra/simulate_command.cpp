@@ -133,8 +133,11 @@ std::function<int()> add_simulate_command(CLI::App& app) {
       const int direction = sim->direction == "x" ? 0 : 1;
       o.speed.start_rad_s = o.speed.end_rad_s = m.speed_rad_s;
       if (sim->scenario == "hammer") {
-        o.duration_s = sim->duration_s.value_or(0.5);
-        o.pulses.push_back({bearing, direction, sim->impulse_n_s, sim->pulse_ms * 1e-3, 0.01});
+        const simulation::SimulationOptions hammer =
+            simulation::hammer_test_options(m.speed_rad_s, sim->impulse_n_s, sim->pulse_ms * 1e-3,
+                                            bearing, direction, sim->duration_s.value_or(0.5));
+        o.duration_s = hammer.duration_s;
+        o.pulses = hammer.pulses;
       } else if (sim->scenario == "step") {
         o.duration_s = sim->duration_s.value_or(0.3);
         o.steps.push_back({bearing, direction, sim->step_force_n, 0.01});
@@ -155,11 +158,8 @@ std::function<int()> add_simulate_command(CLI::App& app) {
       }
       study.gain_factors = sim->gains;
       if (study.gain_factors.empty()) {
-        if (sim->scenario == "step") {
-          study.gain_factors = {1.0};
-        } else {
-          for (int k = 5; k <= 24; ++k) study.gain_factors.push_back(k / 10.0);
-        }
+        study.gain_factors =
+            sim->scenario == "step" ? std::vector<double>{1.0} : simulation::paper_gain_factors();
       }
       std::mutex progress_mutex;
       int last_percent = -1;

@@ -269,6 +269,28 @@ std::vector<VerdictItem> machine_verdict(const MachineReviewInputs& in) {
              "; mixed mu peak " + fixed(r.mu_mixed_full.peak_upper),
          robust ? Level::kPass : Level::kFail});
   }
+  if (in.hammer) {
+    const SimulationStudy& h = *in.hammer;
+    std::string failures;
+    for (std::size_t k = 0; k < h.runs.size(); ++k) {
+      const double g = h.gain_factors[k];
+      if (g < u.gain_lower - 1e-9 || g > u.gain_upper + 1e-9) continue;
+      if (h.runs[k].verdict != simulation::Verdict::kStable) {
+        failures += (failures.empty() ? "" : ", ") + fixed(g) + " " +
+                    simulation::verdict_name(h.runs[k].verdict);
+      }
+    }
+    const double impulse = h.options.pulses.empty() ? 0.0 : h.options.pulses.front().impulse_n_s;
+    v.push_back({"Large-signal stable in the hammer test (" + fixed(impulse) +
+                     " N*s at bearing 1, standstill) for every gain in " +
+                     interval(u.gain_lower, u.gain_upper, 3) + "?",
+                 std::string(failures.empty() ? "yes" : "NO (" + failures + ")") +
+                     ": stable up to gain " + fixed(h.large_signal_limit) +
+                     " of the gains run; linear interval " +
+                     interval(h.linear_limit_circuit.lower, h.linear_limit_circuit.upper, 3) +
+                     " with the magnetic circuit's linearization",
+                 failures.empty() ? Level::kPass : Level::kFail});
+  }
   return v;
 }
 
@@ -495,6 +517,44 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
     report.sections.push_back(std::move(robust));
   }
 
+  if (in.hammer) {
+    const SimulationStudy& h = *in.hammer;
+    HtmlSection large{"large-signal", "Large signals: hammer test", {}};
+    large.blocks.push_back(paragraph(
+        "Paper 000's hammer test in the time domain: a blow at bearing 1 for each controller gain "
+        "factor, with the bearings' nonlinear magnetic circuit, the amplifiers' current and "
+        "voltage limits and the touchdown bearings; the verdict of each run beside the linear "
+        "stability interval of the same loop (docs/large-signal.md)."));
+    HtmlTable runs{"Hammer test: one run per gain factor",
+                   {"gain", "verdict", "peak radius bearing 1 [um]", "coil current [A]",
+                    "voltage [V]", "time at I_max [%]", "time at V_max [%]", "contacts"},
+                   {},
+                   "hammer_runs.csv"};
+    for (std::size_t k = 0; k < h.runs.size(); ++k) {
+      const simulation::SimulationResult& r = h.runs[k];
+      runs.rows.push_back({fixed(h.gain_factors[k]), simulation::verdict_name(r.verdict),
+                           fixed(r.peaks.bearing_radius_m.front() * 1e6),
+                           fixed(r.peaks.coil_current_a), fixed(r.peaks.coil_voltage_v),
+                           fixed(100.0 * r.peaks.current_limited_fraction),
+                           fixed(100.0 * r.peaks.voltage_saturated_fraction),
+                           std::to_string(r.peaks.contact_events)});
+    }
+    large.blocks.push_back(w.table(runs));
+    const std::map<std::string, std::string> captions = {
+        {"simulate-displacement.svg", "Displacement of bearing 1 in x after the blow."},
+        {"simulate-orbit.svg", "Orbit of bearing 1."},
+        {"simulate-current.svg", "Largest coil current (limit: max_current_a)."}};
+    for (ReportFile& f : render_simulation_files(h)) {
+      const auto caption = captions.find(f.name);
+      if (caption == captions.end()) continue;  // the per-run traces stay with `ambra simulate`
+      f.name = "hammer_" + f.name;
+      large.blocks.push_back(w.figure(
+          f, caption->second, speed_tag(models::rad_s_to_rpm(h.options.speed.start_rad_s))));
+    }
+    large.blocks.push_back(preformatted(format_simulation_summary(h)));
+    report.sections.push_back(std::move(large));
+  }
+
   nlohmann::json json;
   json["ambra_version"] = provenance.version;
   json["command"] = provenance.command;
@@ -511,6 +571,7 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
   json["loci"] = list(in.loci);
   json["sensitivity"] = list(in.sensitivity);
   if (!in.robustness.empty()) json["robustness"] = list(in.robustness);
+  if (in.hammer) json["hammer"] = to_json(*in.hammer);
 
   std::vector<ReportFile> files = w.take();
   files.push_back({"report.json", json.dump(2) + "\n"});

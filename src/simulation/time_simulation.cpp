@@ -559,6 +559,37 @@ void check_options(const AmbMachine& machine, const SimulationOptions& o) {
   positive(o.duration_s, "duration_s");
   positive(o.gain_factor, "gain_factor");
   positive(o.output_rate_hz, "output_rate_hz");
+  // The trace is kept in memory: 10 million rows of ~20 columns is about 2 GB.
+  if (o.duration_s * o.output_rate_hz > 1e7) {
+    throw std::invalid_argument(
+        "simulation: duration_s x output_rate_hz must not exceed 1e7 recorded rows; shorten the "
+        "run or lower the output rate");
+  }
+  const auto finite = [](double v, const char* name) {
+    if (!std::isfinite(v)) {
+      throw std::invalid_argument(std::string("simulation: ") + name + " must be finite");
+    }
+  };
+  for (const auto& [v, name] : {std::pair{o.speed.start_rad_s, "speed.start_rad_s"},
+                                std::pair{o.speed.end_rad_s, "speed.end_rad_s"},
+                                std::pair{o.speed.ramp_start_s, "speed.ramp_start_s"},
+                                std::pair{o.speed.ramp_end_s, "speed.ramp_end_s"},
+                                std::pair{o.gravity_m_s2, "gravity_m_s2"}}) {
+    finite(v, name);
+  }
+  for (double u : o.unbalance.unbalance_kg_m) finite(u, "unbalance");
+  for (double a : o.unbalance.angle_rad) finite(a, "unbalance angle");
+  for (const ForcePulse& p : o.pulses) {
+    finite(p.impulse_n_s, "pulse impulse_n_s");
+    finite(p.start_s, "pulse start_s");
+  }
+  for (const ForceStep& st : o.steps) {
+    finite(st.force_n, "step force_n");
+    finite(st.start_s, "step start_s");
+  }
+  if (!o.initial_displacement.allFinite() || !o.initial_velocity.allFinite()) {
+    throw std::invalid_argument("simulation: initial displacement/velocity must be finite");
+  }
   positive(o.relative_tolerance, "relative_tolerance");
   positive(o.absolute_tolerance, "absolute_tolerance");
   if (o.timing == ControllerTiming::kSampled) positive(o.sample_rate_hz, "sample_rate_hz");
@@ -920,6 +951,22 @@ std::vector<SimulationResult> simulate_gain_sweep(const AmbMachine& machine,
   for (std::thread& th : pool) th.join();
   if (failure) std::rethrow_exception(failure);
   return results;
+}
+
+SimulationOptions hammer_test_options(double speed_rad_s, double impulse_n_s, double pulse_s,
+                                      int bearing, int direction, double duration_s) {
+  SimulationOptions o;
+  o.duration_s = duration_s;
+  o.speed.start_rad_s = o.speed.end_rad_s = speed_rad_s;
+  o.gravity_m_s2 = 9.81;
+  o.pulses.push_back({bearing, direction, impulse_n_s, pulse_s, 0.01});
+  return o;
+}
+
+std::vector<double> paper_gain_factors() {
+  std::vector<double> gains;
+  for (int k = 5; k <= 24; ++k) gains.push_back(k / 10.0);
+  return gains;
 }
 
 std::vector<double> bearing_plane_masses(const AmbMachine& machine) {

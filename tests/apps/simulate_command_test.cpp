@@ -76,6 +76,8 @@ TEST(CliSimulate, BadArgumentsExitTwo) {
         {"simulate", kExample, "--delay-us", "100"},
         {"simulate", kExample, "--scenario", "spin"},
         {"simulate", kExample, "--gain", "-1"},
+        {"simulate", kExample, "--duration", "1e9"},
+        {"simulate", kExample, "--step-force", "nan", "--scenario", "step"},
         {"simulate", std::string(AMBRA_SOURCE_DIR) + "/examples/mbc500.toml"}}) {
     const auto run = run_cli(args);
     EXPECT_EQ(run.exit_code, 2) << args[2] << ": " << run.err;
@@ -83,12 +85,33 @@ TEST(CliSimulate, BadArgumentsExitTwo) {
   }
 }
 
-// A machine without magnetics: the nonlinear simulation says what to add; --linear runs eq. A1.
-TEST(CliSimulate, MachineWithoutMagneticsNeedsThemOrLinear) {
+// A bad circuit given by --set is reported at its field.
+TEST(CliSimulate, BadMagneticsFromSetExitTwoNamingTheField) {
   const auto run =
       run_cli({"simulate", kExample, "--set", "bearings[0].magnetics.turns_per_pole=-1"});
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_NE(run.err.find("turns_per_pole"), std::string::npos) << run.err;
+}
+
+// A machine without magnetics: the nonlinear simulation says what to add; --linear runs eq. A1.
+TEST(CliSimulate, MachineWithoutMagneticsNeedsThemOrLinear) {
+  std::ifstream in(kExample);
+  std::string line, text;
+  bool skipping = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("[", 0) == 0) skipping = line == "[bearings.magnetics]" || line == "[touchdown]";
+    if (!skipping) text += line + "\n";
+  }
+  const fs::path file = fs::path(AMBRA_TEST_OUTPUT_DIR) / "compressor-without-magnetics.toml";
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+  const auto nonlinear = run_cli({"simulate", file.string(), "--gain", "1"});
+  EXPECT_EQ(nonlinear.exit_code, 2);
+  EXPECT_NE(nonlinear.err.find("[bearings.magnetics]"), std::string::npos) << nonlinear.err;
+  const auto linear =
+      run_cli({"simulate", file.string(), "--linear", "--gain", "1", "--duration", "0.05"});
+  EXPECT_EQ(linear.exit_code, 0) << linear.err;
+  EXPECT_NE(linear.out.find("linear (eq. A1)"), std::string::npos) << linear.out;
 }
 
 }  // namespace

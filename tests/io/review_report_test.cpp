@@ -233,6 +233,36 @@ TEST(IoReviewReport, RobustnessPageShowsTheMethodsAndTheMuSweep) {
   EXPECT_EQ(svg_attribute(svg_series(mu, "mixed mu, upper bound"), "data-points"), "3");
 }
 
+// The hammer test's page and verdict: a failing run inside the file's [0.5, 1.5] fails the item,
+// one outside it does not (the runs are made up; the simulation is tested on its own).
+TEST(IoReviewReport, HammerPageAndVerdictJudgeTheFilesGainRange) {
+  MachineReviewInputs in = compressor_inputs();
+  SimulationStudy h;
+  h.scenario = "hammer";
+  h.options = simulation::hammer_test_options(0.0, 1.0, 5e-4, 0, 0, 0.02);
+  h.gain_factors = {1.0, 2.0};
+  h.runs = simulation::simulate_gain_sweep(in.machine, h.options, h.gain_factors);
+  h.runs[1].verdict = simulation::Verdict::kLimitCycle;
+  complete_study(in.machine, h);
+  in.hammer = h;
+  EXPECT_EQ(machine_verdict(in).back().level, VerdictItem::Level::kPass);
+  in.hammer->runs[0].verdict = simulation::Verdict::kContact;
+  const auto failing = machine_verdict(in);
+  EXPECT_EQ(failing.back().level, VerdictItem::Level::kFail);
+  EXPECT_NE(failing.back().answer.find("NO (1 contact)"), std::string::npos)
+      << failing.back().answer;
+  std::map<std::string, std::string> files;
+  for (auto& f : render_machine_review(in, {"ambra report x", "1.0", "src"})) {
+    files.emplace(f.name, f.content);
+  }
+  EXPECT_NE(files.at("report.html").find("id=\"page-large-signal\""), std::string::npos);
+  EXPECT_TRUE(files.contains("hammer_simulate-displacement.svg"));
+  const std::string& csv = files.at("hammer_runs.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);  // header and two runs
+  const nlohmann::json json = nlohmann::json::parse(files.at("report.json"));
+  EXPECT_EQ(json.at("hammer").at("runs").size(), 2u);
+}
+
 TEST(IoReviewReport, LimitsReportOfTheMbc500) {
   const auto file =
       read_levitation_bearing_file(std::string(AMBRA_SOURCE_DIR) + "/examples/mbc500.toml");

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "ambra/analysis/robustness.hpp"
 #include "ambra/io/html_report.hpp"
 #include "ambra/io/limits_report.hpp"
+#include "ambra/io/simulation_report.hpp"
 #include "ambra/models/amb_machine.hpp"
 
 namespace ambra::io {
@@ -35,6 +37,9 @@ struct MachineReviewInputs {
   std::vector<analysis::MachineLoci> loci;
   std::vector<analysis::MachineSensitivity> sensitivity;
   std::vector<analysis::RobustnessComparison> robustness;
+  /// Paper 000's hammer test at standstill over its gain factors (issue 9), when every bearing
+  /// has a magnetic circuit; absent otherwise.
+  std::optional<SimulationStudy> hammer;
 };
 
 /// The verdict a design review asks for, in this order: nominally stable at the analysed
@@ -42,8 +47,9 @@ struct MachineReviewInputs {
 /// diagram) against the file's [gain_lower, gain_upper] and the certified phase against its
 /// phase, per speed; the performance circle at loop ×1; the ISO 14839-3 zone per bearing axis
 /// (worst over the speeds); and, when the comparison was run, robust stability of the file's
-/// whole set by the exact worst-case search. Throws std::invalid_argument when the per-speed
-/// vectors disagree in length.
+/// whole set by the exact worst-case search; with the hammer test, every gain factor of the
+/// file's [gain_lower, gain_upper] large-signal stable. Throws std::invalid_argument when the
+/// per-speed vectors disagree in length.
 std::vector<VerdictItem> machine_verdict(const MachineReviewInputs& inputs);
 
 /// The HTML report of a machine (report.html, see render_html_report) with every figure as SVG

@@ -161,6 +161,17 @@ struct SimulationResult {
   double final_time_s = 0.0;
 };
 
+/// Paper 000's hammer test (section 5): a half-sine blow of `impulse_n_s` lasting `pulse_s` at
+/// `bearing` (0-based) in `direction` (0 = x) 10 ms into a run of `duration_s` at constant speed,
+/// with gravity 9.81 m/s² along −y, the continuous controller and the nonlinear bearings.
+/// Defaults: 1 N·s over 0.5 ms (a hard blow, ~3 kN peak), 0.5 s.
+SimulationOptions hammer_test_options(double speed_rad_s, double impulse_n_s = 1.0,
+                                      double pulse_s = 5e-4, int bearing = 0, int direction = 0,
+                                      double duration_s = 0.5);
+
+/// The gain factors of paper 000's tests, 0.5, 0.6, …, 2.4 (20 runs).
+std::vector<double> paper_gain_factors();
+
 /// Simulates the machine in time (issue 9): the modal rotor of paper 000 eq. A2 with the speed
 /// Ω(t) of the options (gyroscopic Ω G q̇ and Ω̇ G q, circulatory ΩD), the bearings as
 /// options.actuator says, the controller of A4 times gain_factor (continuous or sampled),
