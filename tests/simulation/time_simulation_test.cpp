@@ -308,6 +308,32 @@ TEST(TimeSimulation, VerdictSeparatesDecayFromSustainedMotion) {
   EXPECT_GT(high.late_amplitude_m, 1e-6);
 }
 
+// Sensor noise: the same seed gives the same run, another seed another one; at these amplitudes
+// (nm) the loop is linear, so doubling σ doubles the motion it causes (to 1e-3: the circuit's
+// second-order terms are ~1e-5 of it), in the continuous and in the sampled controller.
+TEST(TimeSimulation, SensorNoiseIsReproducibleAndScales) {
+  const models::AmbMachine m = compressor();
+  for (const ControllerTiming timing :
+       {ControllerTiming::kContinuous, ControllerTiming::kSampled}) {
+    SimulationOptions o;
+    o.duration_s = 0.05;
+    o.timing = timing;
+    o.sensor_noise_m = 1e-7;
+    const SimulationResult a = simulate(m, o);
+    const SimulationResult again = simulate(m, o);
+    EXPECT_EQ(a.trace.bearing_displacement_m, again.trace.bearing_displacement_m);
+    o.noise_seed = 2;
+    EXPECT_NE(simulate(m, o).trace.bearing_displacement_m, a.trace.bearing_displacement_m);
+    o.noise_seed = 1;
+    o.sensor_noise_m = 2e-7;
+    const SimulationResult doubled = simulate(m, o);
+    const double motion = a.trace.bearing_displacement_m.cwiseAbs().maxCoeff();
+    EXPECT_GT(motion, 1e-10);
+    EXPECT_NEAR(doubled.trace.bearing_displacement_m.cwiseAbs().maxCoeff(), 2.0 * motion,
+                2e-3 * motion);
+  }
+}
+
 TEST(TimeSimulation, GainSweepRunsInParallelInOrder) {
   const models::AmbMachine m = compressor();
   const SimulationOptions o = hammer(0.05, 0.02);
