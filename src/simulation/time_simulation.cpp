@@ -559,10 +559,11 @@ void check_options(const AmbMachine& machine, const SimulationOptions& o) {
   positive(o.duration_s, "duration_s");
   positive(o.gain_factor, "gain_factor");
   positive(o.output_rate_hz, "output_rate_hz");
-  // The trace is kept in memory: 10 million rows of ~20 columns is about 2 GB.
-  if (o.duration_s * o.output_rate_hz > 1e7) {
+  // The trace is kept in memory, about 600 bytes a row for the compressor (eight small vectors):
+  // two million rows (200 s at the default 10 kHz) are about 1.2 GB.
+  if (o.duration_s * o.output_rate_hz > 2e6) {
     throw std::invalid_argument(
-        "simulation: duration_s x output_rate_hz must not exceed 1e7 recorded rows; shorten the "
+        "simulation: duration_s x output_rate_hz must not exceed 2e6 recorded rows; shorten the "
         "run or lower the output rate");
   }
   const auto finite = [](double v, const char* name) {

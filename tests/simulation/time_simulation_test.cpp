@@ -359,7 +359,7 @@ TEST(TimeSimulation, RejectsOptionsThatMakeNoSense) {
   o.delay_s = 1e-4;  // continuous controller
   EXPECT_THROW(simulate(m, o), std::invalid_argument);
   o = SimulationOptions{};
-  o.duration_s = 1e6;  // 1e10 recorded rows: refused before any memory is taken
+  o.duration_s = 1e6;  // 1e10 recorded rows (limit 2e6): refused before any memory is taken
   EXPECT_THROW(simulate(m, o), std::invalid_argument);
   o = SimulationOptions{};
   o.steps.push_back({0, 0, std::nan(""), 0.0});

@@ -91,7 +91,7 @@ struct SimulationOptions {
   /// entries [q_x, q_y] / [q̇_x, q̇_y].
   Eigen::VectorXd initial_displacement;
   Eigen::VectorXd initial_velocity;
-  double output_rate_hz = 10000.0;  ///< rate of the recorded trace [Hz]
+  double output_rate_hz = 10000.0;  ///< rate of the recorded trace [Hz]; ≤ 2e6 rows per run
   double relative_tolerance = 1e-6;
   /// Absolute tolerance in units of each state's scale (1 µm modal displacement, 1 mm/s, the
   /// bias flux, 1 mA, the controller's response to 1 µm): 1e-6 is 1 pm.
