@@ -1,6 +1,5 @@
 // `ambra report`: runs every analysis of a machine (paper 000) or the limits of a bearing
 // (paper 003) and writes the HTML design-review report with its figures and data.
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -147,10 +146,7 @@ int run_machine_report(const ReportArguments& a, const std::string& dir) {
       in.robustness.push_back(analysis::compare_robustness_methods(machine, speeds[k]));
     }
   }
-  const bool has_magnetics =
-      std::all_of(machine.bearings.begin(), machine.bearings.end(),
-                  [](const models::RadialBearing& b) { return b.magnetics.has_value(); });
-  if (a.hammer && has_magnetics) {
+  if (a.hammer && !simulation::first_bearing_without_magnetics(machine)) {
     std::cerr << "ambra report: hammer test, " << simulation::paper_gain_factors().size()
               << " gain factors at standstill\n";
     io::SimulationStudy hammer;

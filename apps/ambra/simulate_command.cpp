@@ -102,12 +102,10 @@ std::function<int()> add_simulate_command(CLI::App& app) {
       const LoadedMachine m = load_machine(*args);
       const models::AmbMachine& machine = m.file.machine;
       if (!sim->linear) {
-        for (std::size_t b = 0; b < machine.bearings.size(); ++b) {
-          if (!machine.bearings[b].magnetics) {
-            throw UsageError(m.file.source + ": bearings[" + std::to_string(b) +
-                             "]: the nonlinear simulation needs a [bearings.magnetics] table for "
-                             "every bearing (docs/machine-files.md), or use --linear");
-          }
+        if (const auto b = simulation::first_bearing_without_magnetics(machine)) {
+          throw UsageError(m.file.source + ": bearings[" + std::to_string(*b) +
+                           "]: the nonlinear simulation needs a [bearings.magnetics] table for "
+                           "every bearing (docs/machine-files.md), or use --linear");
         }
       }
       if (sim->bearing > machine.rotor.num_bearings()) {

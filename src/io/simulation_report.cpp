@@ -57,10 +57,9 @@ void complete_study(const models::AmbMachine& machine, SimulationStudy& study) {
     return both;
   };
   study.linear_limit_file = lower(machine);
-  bool all_magnetics = true;
-  for (const models::RadialBearing& b : machine.bearings) all_magnetics &= b.magnetics.has_value();
-  study.linear_limit_circuit =
-      all_magnetics ? lower(simulation::linearized_at_centre(machine)) : study.linear_limit_file;
+  study.linear_limit_circuit = simulation::first_bearing_without_magnetics(machine)
+                                   ? study.linear_limit_file
+                                   : lower(simulation::linearized_at_centre(machine));
 }
 
 nlohmann::json to_json(const SimulationStudy& s) {

@@ -206,15 +206,13 @@ class Model {
     circulatory_ = r.circulatory_damping ? r.damping : Eigen::MatrixXd::Zero(n_, n_);
     controller_ = models::controller_state_space(machine);
     if (options.actuator == ActuatorModel::kNonlinear) {
-      for (int b = 0; b < nb_; ++b) {
-        if (!machine.bearings[b].magnetics) {
-          throw std::invalid_argument(
-              "bearings[" + std::to_string(b) +
-              "]: the nonlinear simulation needs the bearing's magnetic circuit "
-              "([bearings.magnetics] in the machine file), or use the linear actuator");
-        }
-        machine.bearings[b].magnetics->validate();
+      if (const std::optional<int> b = first_bearing_without_magnetics(machine)) {
+        throw std::invalid_argument(
+            "bearings[" + std::to_string(*b) +
+            "]: the nonlinear simulation needs the bearing's magnetic circuit "
+            "([bearings.magnetics] in the machine file), or use the linear actuator");
       }
+      for (const models::RadialBearing& b : machine.bearings) b.magnetics->validate();
     }
     const int per_axis = options.actuator == ActuatorModel::kNonlinear ? 2 : 1;
     actuator_states_ = options.actuator == ActuatorModel::kNone ? 0 : 2 * nb_ * per_axis;
@@ -952,6 +950,13 @@ std::vector<SimulationResult> simulate_gain_sweep(const AmbMachine& machine,
   for (std::thread& th : pool) th.join();
   if (failure) std::rethrow_exception(failure);
   return results;
+}
+
+std::optional<int> first_bearing_without_magnetics(const AmbMachine& machine) {
+  for (std::size_t b = 0; b < machine.bearings.size(); ++b) {
+    if (!machine.bearings[b].magnetics) return static_cast<int>(b);
+  }
+  return std::nullopt;
 }
 
 SimulationOptions hammer_test_options(double speed_rad_s, double impulse_n_s, double pulse_s,

@@ -161,6 +161,10 @@ struct SimulationResult {
   double final_time_s = 0.0;
 };
 
+/// The first bearing (0-based) without a magnetic circuit, which the nonlinear actuator needs;
+/// none when every bearing has one.
+std::optional<int> first_bearing_without_magnetics(const models::AmbMachine& machine);
+
 /// Paper 000's hammer test (section 5): a half-sine blow of `impulse_n_s` lasting `pulse_s` at
 /// `bearing` (0-based) in `direction` (0 = x) 10 ms into a run of `duration_s` at constant speed,
 /// with gravity 9.81 m/s² along −y, the continuous controller and the nonlinear bearings.
