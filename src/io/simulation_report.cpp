@@ -8,16 +8,13 @@
 
 #include "ambra/io/svg_plot.hpp"
 #include "ambra/models/amb_loop.hpp"
+#include "io/text_format.hpp"
 
 namespace ambra::io {
 
-namespace {
+using internal::decimals;
 
-std::string fixed(double v, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
-  return buffer;
-}
+namespace {
 
 // Up to five runs worth drawing: the first, nominal (1), the last stable, the first not stable,
 // and the last.
@@ -137,11 +134,11 @@ nlohmann::json to_json(const SimulationStudy& s) {
 std::string format_simulation_summary(const SimulationStudy& s) {
   std::ostringstream out;
   const simulation::SimulationOptions& o = s.options;
-  out << "Time-domain simulation, scenario " << s.scenario << ": " << fixed(o.duration_s, 3)
-      << " s at " << fixed(models::rad_s_to_rpm(o.speed.start_rad_s), 0);
+  out << "Time-domain simulation, scenario " << s.scenario << ": " << decimals(o.duration_s, 3)
+      << " s at " << decimals(models::rad_s_to_rpm(o.speed.start_rad_s), 0);
   if (o.speed.ramp_end_s > o.speed.ramp_start_s) {
-    out << " -> " << fixed(models::rad_s_to_rpm(o.speed.end_rad_s), 0) << " 1/min (ramp "
-        << fixed(o.speed.ramp_start_s, 2) << "-" << fixed(o.speed.ramp_end_s, 2) << " s)";
+    out << " -> " << decimals(models::rad_s_to_rpm(o.speed.end_rad_s), 0) << " 1/min (ramp "
+        << decimals(o.speed.ramp_start_s, 2) << "-" << decimals(o.speed.ramp_end_s, 2) << " s)";
   } else {
     out << " 1/min";
   }
@@ -150,14 +147,15 @@ std::string format_simulation_summary(const SimulationStudy& s) {
                                                               : "linear (eq. A1)")
       << ", controller "
       << (o.timing == simulation::ControllerTiming::kSampled
-              ? "sampled at " + fixed(o.sample_rate_hz, 0) + " Hz, delay " +
-                    fixed(o.delay_s * 1e6, 1) + " us"
+              ? "sampled at " + decimals(o.sample_rate_hz, 0) + " Hz, delay " +
+                    decimals(o.delay_s * 1e6, 1) + " us"
               : std::string("continuous"))
-      << ", gravity " << fixed(o.gravity_m_s2, 2) << " m/s^2";
-  if (o.sensor_noise_m > 0.0) out << ", sensor noise " << fixed(o.sensor_noise_m * 1e6, 2) << " um";
+      << ", gravity " << decimals(o.gravity_m_s2, 2) << " m/s^2";
+  if (o.sensor_noise_m > 0.0)
+    out << ", sensor noise " << decimals(o.sensor_noise_m * 1e6, 2) << " um";
   out << "\n";
   for (const simulation::ForcePulse& p : o.pulses) {
-    out << "  hammer: " << p.impulse_n_s << " N*s half-sine of " << fixed(p.duration_s * 1e3, 2)
+    out << "  hammer: " << p.impulse_n_s << " N*s half-sine of " << decimals(p.duration_s * 1e3, 2)
         << " ms at bearing " << p.bearing + 1 << " in " << (p.direction == 0 ? "x" : "y") << "\n";
   }
   for (const simulation::ForceStep& p : o.steps) {
@@ -166,7 +164,7 @@ std::string format_simulation_summary(const SimulationStudy& s) {
   }
   if (!o.unbalance.unbalance_kg_m.empty()) {
     out << "  unbalance [g*mm]:";
-    for (double u : o.unbalance.unbalance_kg_m) out << " " << fixed(u * 1e6, 3);
+    for (double u : o.unbalance.unbalance_kg_m) out << " " << decimals(u * 1e6, 3);
     out << "\n";
   }
   out << "\n  gain  verdict      peak r [um] per bearing   coil [A]  volt [V]  at I_max  at V_max  "
@@ -174,7 +172,7 @@ std::string format_simulation_summary(const SimulationStudy& s) {
   for (std::size_t k = 0; k < s.runs.size(); ++k) {
     const simulation::SimulationResult& r = s.runs[k];
     std::string radii;
-    for (double v : r.peaks.bearing_radius_m) radii += fixed(v * 1e6, 1) + " ";
+    for (double v : r.peaks.bearing_radius_m) radii += decimals(v * 1e6, 1) + " ";
     char line[256];
     std::snprintf(
         line, sizeof line, "  %4.2f  %-11s  %-24s  %8.2f  %8.1f  %7.2f%%  %7.2f%%  %d%s\n",
@@ -187,9 +185,9 @@ std::string format_simulation_summary(const SimulationStudy& s) {
     out << line;
   }
   const auto interval = [](const analysis::GainInterval& g) {
-    return "[" + fixed(g.lower, 3) + ", " + fixed(g.upper, 3) + "]";
+    return "[" + decimals(g.lower, 3) + ", " + decimals(g.upper, 3) + "]";
   };
-  out << "\n  large-signal limit: stable up to gain " << fixed(s.large_signal_limit, 2)
+  out << "\n  large-signal limit: stable up to gain " << decimals(s.large_signal_limit, 2)
       << " (of the gains run)\n  linear stability: gains " << interval(s.linear_limit_circuit)
       << " (circuit's linearization), " << interval(s.linear_limit_file)
       << " (the file's k_C, k_p, L_dyn)\n";
@@ -203,7 +201,7 @@ std::vector<ReportFile> render_simulation_files(const SimulationStudy& s) {
   std::vector<PlotSeries> displacement, orbit, current;
   for (std::size_t k : representative_runs(s)) {
     const simulation::SimulationTrace& tr = s.runs[k].trace;
-    const std::string label = "gain " + fixed(s.gain_factors[k], 2) + " (" +
+    const std::string label = "gain " + decimals(s.gain_factors[k], 2) + " (" +
                               simulation::verdict_name(s.runs[k].verdict) + ")";
     const Eigen::Index nb = tr.bearing_displacement_m.cols() / 2;
     PlotSeries d{label, {}, {}}, o{label, {}, {}}, c{label, {}, {}};
@@ -270,7 +268,7 @@ std::vector<ReportFile> render_simulation_files(const SimulationStudy& s) {
         csv << "," << tr.contact_force_n(r, j);
       csv << "\n";
     }
-    files.push_back({"trace-gain-" + fixed(s.gain_factors[k], 2) + ".csv", csv.str()});
+    files.push_back({"trace-gain-" + decimals(s.gain_factors[k], 2) + ".csv", csv.str()});
   }
   return files;
 }

@@ -18,6 +18,15 @@ inline std::string fixed(double v, int digits = 4) {
   return buffer;
 }
 
+/// v with exactly `digits` decimals (%.*f: "1.00" for a gain in a table or a file name), "inf"
+/// for non-finite values.
+inline std::string decimals(double v, int digits) {
+  if (!std::isfinite(v)) return "inf";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
 /// text with &, <, >, " and ' replaced by entities, for SVG and HTML text and attributes.
 inline std::string escape_markup(const std::string& text) {
   std::string out;
