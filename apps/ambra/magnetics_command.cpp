@@ -16,6 +16,7 @@
 #include "ambra/io/svg_plot.hpp"
 #include "ambra/models/magnetic_bearing.hpp"
 #include "commands.hpp"
+#include "machine_arguments.hpp"
 
 namespace ambra::cli {
 
@@ -308,12 +309,9 @@ std::function<int()> add_magnetics_command(CLI::App& app) {
                          ": no bearing has a magnetic circuit; add a [bearings.magnetics] table "
                          "after a [[bearings]] table (docs/machine-files.md)");
       }
-      nlohmann::json json = json_of(file, all);
-      json["ambra_version"] = AMBRA_VERSION;
-      json["source"] = file.source;
-      CommandOutput output{summary_of(file, all), json.dump(2) + "\n", {}};
-      output.files.emplace_back("magnetics.svg", figure_of(all));
-      return deliver(output, args->out_dir, "magnetics.json", args->json, args->format);
+      return deliver(make_output(summary_of(file, all), json_of(file, all), file.source,
+                                 {{"magnetics.svg", figure_of(all)}}),
+                     args->out_dir, "magnetics.json", args->json, args->format);
     });
   };
 }
