@@ -6,6 +6,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# One code model for the library, the program, the tests and the benchmarks, so that they can
+# share a precompiled header.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(AMBRA_BUILD_TESTS "Build the test suite" ON)
 option(AMBRA_BUILD_BENCHMARKS "Build the benchmarks" ON)
@@ -34,11 +37,28 @@ find_package(NLopt 2.7 REQUIRED)
 add_library(ambra_warnings INTERFACE)
 target_compile_options(ambra_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                 -Wno-sign-conversion -Werror)
+# GCC 12's -O3 middle end reports bogus out-of-bounds copies inside std::string (inlined
+# char_traits::copy of string literals into a vector or a JSON value): GCC bugs of that release,
+# fixed in GCC 13. They stay visible as warnings, they just cannot fail the build; every other
+# warning still does.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(ambra_warnings INTERFACE -Wno-error=array-bounds
+                                                  -Wno-error=stringop-overflow
+                                                  -Wno-error=stringop-overread)
+endif()
 if(AMBRA_SANITIZE)
   target_compile_options(ambra_warnings INTERFACE -O1 -fsanitize=address,undefined
                                                   -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(ambra_warnings INTERFACE -fsanitize=address,undefined)
 endif()
+
+# The headers nearly every translation unit parses, compiled once per target family (library,
+# program, tests): Eigen with ambra's explicit instantiations of its decompositions
+# (numerics/eigen_instantiations.hpp), nlohmann-json and toml++. A build without precompiled
+# headers (CMAKE_DISABLE_PRECOMPILE_HEADERS) gives the same program, only more slowly.
+set(AMBRA_PRECOMPILED_HEADERS <complex> <string> <vector> <Eigen/Dense> <nlohmann/json.hpp>
+                              <toml++/toml.h>
+                              "${PROJECT_SOURCE_DIR}/include/ambra/numerics/eigen_instantiations.hpp")
 
 add_subdirectory(src)
 add_subdirectory(apps)

@@ -15,6 +15,7 @@
 
 #include "ambra/analysis/generalized_nyquist.hpp"
 #include "ambra/analysis/region_sweep.hpp"
+#include "ambra/io/machine_report.hpp"
 #include "ambra/models/amb_machine.hpp"
 #include "compressor.hpp"
 
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
       nlohmann::json out = nlohmann::json::array();
       for (double speed : kSpeeds) {
         out.push_back(
-            analysis::to_json(analysis::sweep_fixed_angle_regions(compressor(), speed, w1_grid())));
+            io::to_json(analysis::sweep_fixed_angle_regions(compressor(), speed, w1_grid())));
       }
       std::ofstream(arg.substr(10)) << out.dump() << "\n";
       return 0;

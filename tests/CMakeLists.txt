@@ -9,12 +9,26 @@ add_executable(ambra_tests ${AMBRA_TEST_SOURCES})
 target_include_directories(ambra_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ambra_tests PRIVATE ambra::ambra GTest::gtest GTest::gtest_main Boost::headers
                                           ambra_warnings)
+target_precompile_headers(ambra_tests PRIVATE ${AMBRA_PRECOMPILED_HEADERS} <gtest/gtest.h>)
 target_compile_definitions(
   ambra_tests PRIVATE AMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                       AMBRA_CLI_PATH="$<TARGET_FILE:ambra_cli>"
                       AMBRA_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 add_dependencies(ambra_tests ambra_cli)
 gtest_discover_tests(ambra_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The layers (cmake/ambra_layers.cmake): every include of every layer is allowed (the build runs
+# the same check per layer), and the check does find an upward, a sideways and an internal
+# include in a planted tree (tests/data/layers/), each reported with its file and line.
+add_test(NAME layer_includes
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layer_includes.cmake)
+add_test(NAME layer_includes_detects_violations
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/layers
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layer_includes.cmake)
+set_tests_properties(layer_includes_detects_violations PROPERTIES
+  PASS_REGULAR_EXPRESSION
+  "src/analysis/upward.cpp:4 includes ambra/io/lti_file.hpp.*src/analysis/upward.cpp:5 includes lti/private.hpp, a header internal.*include/ambra/simulation/sideways.hpp:3 includes ambra/synthesis/")
 
 # find_package(ambra) from an installed tree: install into a scratch prefix, then configure and
 # build a tiny consumer against it. Skipped under the sanitizer build (the consumer would need the

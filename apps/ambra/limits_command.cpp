@@ -59,7 +59,7 @@ int run_limits(const LimitsArguments& args) {
         io::read_levitation_bearing_file(args.file, overrides);
     const analysis::LimitsResult result =
         analyze_bearing_limits(machine, args.bandwidth_rad_s, args.level, args.relative_degree);
-    nlohmann::json json = analysis::to_json(result);
+    nlohmann::json json = io::to_json(result);
     json["ambra_version"] = AMBRA_VERSION;
     json["source"] = machine.source;
     CommandOutput output{io::format_limits_summary(result), json.dump(2) + "\n", {}};

@@ -25,11 +25,11 @@ struct LtiArguments {
 int run_lti(const LtiArguments& args) {
   return run_reporting_input_errors([&] {
     const std::vector<io::Override> overrides = io::parse_overrides(args.assignments);
-    const io::LtiModel model = io::read_lti_file(args.file, overrides);
+    const models::LtiModel model = io::read_lti_file(args.file, overrides);
     const analysis::LtiAnalysis result = analysis::analyze_lti(model);
-    nlohmann::json json = analysis::to_json(result);
+    nlohmann::json json = io::to_json(result);
     json["ambra_version"] = AMBRA_VERSION;
-    CommandOutput output{analysis::format_summary(result), json.dump(2) + "\n", {}};
+    CommandOutput output{io::format_lti_summary(result), json.dump(2) + "\n", {}};
     if (!args.out_dir.empty()) {
       for (io::ReportFile& f : io::render_lti_figures(model, result)) {
         output.files.emplace_back(std::move(f.name), std::move(f.content));

@@ -87,8 +87,8 @@ std::function<int()> add_poles_command(CLI::App& app) {
       options.break_point = m.break_point;
       const analysis::MachineStability r =
           analysis::analyze_machine_stability(m.file.machine, m.speed_rad_s, options);
-      return deliver(make_output(io::format_stability_summary(r), analysis::to_json(r),
-                                 m.file.source, io::render_stability_figures(r)),
+      return deliver(make_output(io::format_stability_summary(r), io::to_json(r), m.file.source,
+                                 io::render_stability_figures(r)),
                      args->out_dir, "poles.json", args->json, args->format);
     });
   };
@@ -103,7 +103,8 @@ std::function<int()> add_campbell_command(CLI::App& app) {
       "Closed-loop poles of a machine from standstill to top speed (Campbell diagram with "
       "damping, forward and backward whirl).");
   add_machine_arguments(*command, *args, false);
-  command->add_option("--speeds", *speeds, "Number of speeds from 0 to the top speed (default 51)")
+  command->add_option("--speeds", *speeds, "Number of speeds from 0 to the top speed")
+      ->capture_default_str()
       ->check(CLI::Range(2, 100000));
   command->add_option("--max-speed", *max_rpm, "Top speed [1/min] (default: machine.max_speed_rpm)")
       ->type_name("RPM")
@@ -115,8 +116,8 @@ std::function<int()> add_campbell_command(CLI::App& app) {
       options.speeds = *speeds;
       if (*max_rpm) options.max_speed_rad_s = models::rpm_to_rad_s(**max_rpm);
       const analysis::CampbellResult r = analysis::sweep_campbell(m.file.machine, options);
-      return deliver(make_output(io::format_campbell_summary(r), analysis::to_json(r),
-                                 m.file.source, io::render_campbell_figures(r)),
+      return deliver(make_output(io::format_campbell_summary(r), io::to_json(r), m.file.source,
+                                 io::render_campbell_figures(r)),
                      args->out_dir, "campbell.json", args->json, args->format);
     });
   };
@@ -131,13 +132,16 @@ struct FrequencyArguments {
 };
 
 void add_frequency_arguments(CLI::App& command, FrequencyArguments& f) {
-  command.add_option("--fmin", f.min_hz, "Lowest frequency [Hz] (default 1)")
+  command.add_option("--fmin", f.min_hz, "Lowest frequency [Hz]")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command.add_option("--fmax", f.max_hz, "Highest frequency [Hz] (default 2000)")
+  command.add_option("--fmax", f.max_hz, "Highest frequency [Hz]")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command
       .add_option("--points", f.points,
-                  "Log-spaced background points; lightly damped poles add clusters (default 400)")
+                  "Log-spaced background points; lightly damped poles add clusters")
+      ->capture_default_str()
       ->check(CLI::Range(2, 1000000));
 }
 
@@ -171,7 +175,7 @@ std::function<int()> add_loci_command(CLI::App& app) {
       const LoadedMachine m = load_machine(*args);
       const analysis::MachineLoci r = analysis::analyze_machine_loci(
           m.file.machine, m.speed_rad_s, frequency_options(*f, m.break_point));
-      return deliver(make_output(io::format_loci_summary(r), analysis::to_json(r), m.file.source,
+      return deliver(make_output(io::format_loci_summary(r), io::to_json(r), m.file.source,
                                  io::render_loci_figures(r)),
                      args->out_dir, "loci.json", args->json, args->format);
     });
@@ -192,8 +196,8 @@ std::function<int()> add_sensitivity_command(CLI::App& app) {
       const LoadedMachine m = load_machine(*args);
       const analysis::MachineSensitivity r = analysis::analyze_machine_sensitivity(
           m.file.machine, m.speed_rad_s, frequency_options(*f, m.break_point));
-      return deliver(make_output(io::format_sensitivity_summary(r), analysis::to_json(r),
-                                 m.file.source, io::render_sensitivity_figures(r)),
+      return deliver(make_output(io::format_sensitivity_summary(r), io::to_json(r), m.file.source,
+                                 io::render_sensitivity_figures(r)),
                      args->out_dir, "sensitivity.json", args->json, args->format);
     });
   };
@@ -234,7 +238,7 @@ std::function<int()> add_nyquist_command(CLI::App& app) {
         const double speed = speed_from_rpm_argument(rpm);
         std::cerr << "ambra nyquist: " << rpm << " 1/min\n";
         results.push_back(analysis::analyze_generalized_nyquist(m.file.machine, speed, options));
-        list.push_back(analysis::to_json(results.back()));
+        list.push_back(io::to_json(results.back()));
       }
       nlohmann::json json = list.size() == 1 ? list.front() : nlohmann::json{{"speeds", list}};
       const auto& u = m.file.machine.uncertainty;

@@ -20,6 +20,7 @@
 #include "ambra/io/levitation_bearing_file.hpp"
 #include "ambra/io/overrides.hpp"
 #include "ambra/io/review_report.hpp"
+#include "ambra/simulation/gain_study.hpp"
 #include "ambra/simulation/time_simulation.hpp"
 #include "commands.hpp"
 #include "machine_arguments.hpp"
@@ -149,13 +150,8 @@ int run_machine_report(const ReportArguments& a, const std::string& dir) {
   if (a.hammer && !simulation::first_bearing_without_magnetics(machine)) {
     std::cerr << "ambra report: hammer test, " << simulation::paper_gain_factors().size()
               << " gain factors at standstill\n";
-    io::SimulationStudy hammer;
-    hammer.scenario = "hammer";
-    hammer.options = simulation::hammer_test_options(0.0);
-    hammer.gain_factors = simulation::paper_gain_factors();
-    hammer.runs = simulation::simulate_gain_sweep(machine, hammer.options, hammer.gain_factors);
-    io::complete_study(machine, hammer);
-    in.hammer = std::move(hammer);
+    in.hammer = simulation::run_gain_study(machine, "hammer", simulation::hammer_test_options(0.0),
+                                           simulation::paper_gain_factors());
   }
   const io::ReportProvenance provenance{reproduce_command(a, dir), AMBRA_VERSION, m.file.source};
   return deliver(finish(io::render_machine_review(in, provenance), "ambra report: " + machine.name,
@@ -196,7 +192,8 @@ std::function<int()> add_report_command(CLI::App& app) {
       ->type_name("RPM");
   command
       ->add_option("--campbell-speeds", a->campbell_speeds,
-                   "Machines: speeds of the Campbell sweep (default 51)")
+                   "Machines: speeds of the Campbell sweep")
+      ->capture_default_str()
       ->check(CLI::Range(2, 100000));
   command->add_flag("!--no-robustness", a->robustness,
                     "Machines: leave out the comparison of robustness methods (mu and the exact "

@@ -27,12 +27,14 @@ std::function<int()> add_robustness_command(CLI::App& app) {
       ->type_name("RPM");
   command
       ->add_option("--real-scaling-ratio", options->mu.real_scaling_ratio,
-                   "Mixed mu: bound on the real-block scaling G relative to D (default 10); "
-                   "smaller is smoother in frequency and more conservative")
+                   "Mixed mu: bound on the real-block scaling G relative to D; smaller is "
+                   "smoother in frequency and more conservative")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command
       ->add_option("--points", options->frequency.base_points,
-                   "Log-spaced frequency points before the pole clusters (default 200)")
+                   "Log-spaced frequency points before the pole clusters")
+      ->capture_default_str()
       ->check(CLI::Range(20, 20000));
   return [args, speeds, options] {
     return run_reporting_input_errors([&] {
@@ -47,7 +49,7 @@ std::function<int()> add_robustness_command(CLI::App& app) {
         const double speed = speed_from_rpm_argument(rpm);
         std::cerr << "ambra robustness: " << rpm << " 1/min\n";
         results.push_back(analysis::compare_robustness_methods(m.file.machine, speed, *options));
-        list.push_back(analysis::to_json(results.back()));
+        list.push_back(io::to_json(results.back()));
       }
       nlohmann::json json = list.size() == 1 ? list.front() : nlohmann::json{{"speeds", list}};
       return deliver(make_output(io::format_robustness_summary(results), json, m.file.source,

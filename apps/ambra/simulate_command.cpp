@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ambra/io/simulation_report.hpp"
+#include "ambra/simulation/gain_study.hpp"
 #include "ambra/simulation/time_simulation.hpp"
 #include "commands.hpp"
 #include "machine_arguments.hpp"
@@ -60,38 +61,47 @@ std::function<int()> add_simulate_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   command
       ->add_option("--impulse", sim->impulse_n_s,
-                   "Hammer impulse [N*s] (default 1: a hard blow, ~3 kN peak over 0.5 ms)")
+                   "Hammer impulse [N*s] (1 is a hard blow, ~3 kN peak over 0.5 ms)")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command->add_option("--pulse-ms", sim->pulse_ms, "Hammer pulse duration [ms] (default 0.5)")
+  command->add_option("--pulse-ms", sim->pulse_ms, "Hammer pulse duration [ms]")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command->add_option("--bearing", sim->bearing, "Bearing hit or stepped, 1-based (default 1)")
+  command->add_option("--bearing", sim->bearing, "Bearing hit or stepped, 1-based")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--direction", sim->direction, "x (default) or y")
       ->check(CLI::IsMember({"x", "y"}));
-  command->add_option("--step-force", sim->step_force_n, "Step force [N] (default 100)");
-  command->add_option("--from-rpm", sim->from_rpm, "Run-up start speed [1/min] (default 0)")
+  command->add_option("--step-force", sim->step_force_n, "Step force [N]")
+      ->capture_default_str();
+  command->add_option("--from-rpm", sim->from_rpm, "Run-up start speed [1/min]")
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command
       ->add_option("--to-rpm", sim->to_rpm,
                    "Run-up end speed [1/min] (default machine.max_speed_rpm)")
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--ramp-s", sim->ramp_s, "Run-up ramp time [s] (default 5)")
+  command->add_option("--ramp-s", sim->ramp_s, "Run-up ramp time [s]")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command
       ->add_option(
           "--balance-grade", sim->balance_grade_mm_s,
-          "Run-up unbalance: ISO 1940-1 grade G [mm/s] at machine.max_speed_rpm (default 2.5)")
+          "Run-up unbalance: ISO 1940-1 grade G [mm/s] at machine.max_speed_rpm")
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command
       ->add_option("--sampled", sim->sample_rate_hz,
                    "Sample the controller at this rate [Hz] (bilinear transform; default: "
                    "continuous)")
       ->check(CLI::PositiveNumber);
-  command->add_option("--delay-us", sim->delay_us, "Sampled controller's delay [us] (default 0)")
+  command->add_option("--delay-us", sim->delay_us, "Sampled controller's delay [us]")
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command->add_option("--noise-um", sim->noise_um, "Sensor noise, standard deviation [um]")
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--gravity", sim->gravity_m_s2, "Gravity along -y [m/s^2] (default 9.81)")
+  command->add_option("--gravity", sim->gravity_m_s2, "Gravity along -y [m/s^2]")
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command->add_flag("--linear", sim->linear,
                     "Linear bearings (eq. A1 with the file's k_C, k_p, L_dyn; no limits)");
@@ -112,9 +122,7 @@ std::function<int()> add_simulate_command(CLI::App& app) {
         throw UsageError("--bearing " + std::to_string(sim->bearing) + ": the machine has " +
                          std::to_string(machine.rotor.num_bearings()) + " bearings");
       }
-      io::SimulationStudy study;
-      study.scenario = sim->scenario;
-      simulation::SimulationOptions& o = study.options;
+      simulation::SimulationOptions o;
       o.actuator =
           sim->linear ? simulation::ActuatorModel::kLinear : simulation::ActuatorModel::kNonlinear;
       o.gravity_m_s2 = sim->gravity_m_s2;
@@ -154,9 +162,9 @@ std::function<int()> add_simulate_command(CLI::App& app) {
         if (grade_speed <= 0.0) throw UsageError("--to-rpm: the run-up needs a top speed > 0");
         o.unbalance = simulation::iso1940_unbalance(machine, sim->balance_grade_mm_s, grade_speed);
       }
-      study.gain_factors = sim->gains;
-      if (study.gain_factors.empty()) {
-        study.gain_factors =
+      std::vector<double> gain_factors = sim->gains;
+      if (gain_factors.empty()) {
+        gain_factors =
             sim->scenario == "step" ? std::vector<double>{1.0} : simulation::paper_gain_factors();
       }
       std::mutex progress_mutex;
@@ -166,18 +174,16 @@ std::function<int()> add_simulate_command(CLI::App& app) {
         const int percent = static_cast<int>(std::floor(100.0 * fraction));
         if (percent / 10 != last_percent / 10) {
           std::cerr << "ambra simulate: " << sim->scenario << " " << percent << " % of "
-                    << study.gain_factors.size() << " runs\n";
+                    << gain_factors.size() << " runs\n";
           last_percent = percent;
         }
       };
+      simulation::GainStudy study;
       try {
-        study.runs = simulation::simulate_gain_sweep(machine, o, study.gain_factors);
+        study = simulation::run_gain_study(machine, sim->scenario, o, std::move(gain_factors));
       } catch (const std::invalid_argument& e) {
         throw UsageError(m.file.source + ": " + e.what());
       }
-      o.progress = nullptr;
-      std::cerr << "ambra simulate: linear limits\n";
-      io::complete_study(machine, study);
       return deliver(make_output(io::format_simulation_summary(study), io::to_json(study),
                                  m.file.source, io::render_simulation_files(study)),
                      args->out_dir, "simulate.json", args->json, args->format);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ambra/io/amb_machine_file.hpp"
+#include "ambra/io/enum_names.hpp"
 #include "ambra/io/input_kind.hpp"
 #include "ambra/io/levitation_bearing_file.hpp"
 #include "ambra/io/overrides.hpp"
@@ -57,8 +58,8 @@ int run_bearing_synthesis(const SynthesizeArguments& args) {
       options.target = target;
       if (args.control_weight) options.control_weight = *args.control_weight;
       options.controller_order = args.order;
-      std::cerr << "ambra synthesize: " << synthesis::configuration_name(configuration)
-                << " configuration, minimizing ||" << synthesis::target_name(target) << "||\n";
+      std::cerr << "ambra synthesize: " << io::configuration_name(configuration)
+                << " configuration, minimizing ||" << io::target_name(target) << "||\n";
       try {
         designs.push_back(synthesis::synthesize_bearing_controller(machine.bearing, options));
       } catch (const std::invalid_argument& error) {
@@ -68,10 +69,10 @@ int run_bearing_synthesis(const SynthesizeArguments& args) {
   }
   nlohmann::json json;
   if (designs.size() == 1) {
-    json = synthesis::to_json(designs[0]);
+    json = io::to_json(designs[0]);
   } else {
     json["designs"] = nlohmann::json::array();
-    for (const auto& d : designs) json["designs"].push_back(synthesis::to_json(d));
+    for (const auto& d : designs) json["designs"].push_back(io::to_json(d));
   }
   json["name"] = machine.name;
   json["ambra_version"] = AMBRA_VERSION;
@@ -130,7 +131,7 @@ int run_machine_redesign(const SynthesizeArguments& args) {
   }
   const std::string sections =
       io::format_controller_section(result.redesign.controller, true, &options.targets.uncertainty);
-  nlohmann::json json = synthesis::to_json(result);
+  nlohmann::json json = io::to_json(result);
   json["name"] = file.machine.name;
   json["ambra_version"] = AMBRA_VERSION;
   json["source"] = file.source;
@@ -182,15 +183,17 @@ std::function<int()> add_synthesize_command(CLI::App& app) {
       ->check(CLI::IsMember({"S", "T", "both"}));
   command
       ->add_option("--epsilon", args->control_weight,
-                   "Weight on the control, W2 = eps on the normalized plant (default 1e-5): "
-                   "smaller comes closer to the bound with more bandwidth")
+                   "Weight on the control, W2 = eps on the normalized plant (default " +
+                       (std::ostringstream() << synthesis::BearingSynthesisOptions{}.control_weight).str() +
+                       "): smaller comes closer to the bound with more bandwidth")
       ->type_name("EPS");
   command->add_option("--order", args->order,
                       "Reduce the controller to this many states (balanced truncation); every "
                       "number is then the reduced controller's");
   command
       ->add_option("--evaluations", args->evaluations,
-                   "Machine files: objective evaluations of the modal tuning (default 6000)")
+                   "Machine files: objective evaluations of the modal tuning")
+      ->capture_default_str()
       ->type_name("N");
   command
       ->add_option("--speed", args->speeds_rpm,

@@ -7,12 +7,14 @@
 #include <numbers>
 #include <optional>
 #include <random>
+#include <stdexcept>
+#include <string>
 
-#include "ambra/analysis/root.hpp"
-#include "ambra/check.hpp"
+#include "ambra/numerics/check.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/models/amb_loop.hpp"
-#include "numerics/golden_section.hpp"
+#include "ambra/numerics/golden_section.hpp"
+#include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::analysis {
 
@@ -417,6 +419,14 @@ geometry::InverseGainSet bearing_set(const models::AmbMachine& m, double lower, 
                                      std::string* name) {
   const auto& u = m.uncertainty;
   std::vector<geometry::InverseGainSet> blocks;
+  if (u.cross_coupling > 0.0 && u.phase_rad > 0.0) {
+    // Neither class contains the other, and a set that silently dropped one would certify
+    // gains the machine does not have.
+    throw std::invalid_argument(
+        "uncertainty: phase_rad = " + std::to_string(u.phase_rad) + " with cross_coupling = " +
+        std::to_string(u.cross_coupling) +
+        ": the gain set takes a phase error or real cross-coupling, not both; set one to 0");
+  }
   if (u.cross_coupling > 0.0) {
     if (name)
       *name = "real 2x2 blocks per bearing, cross-coupling " + std::to_string(u.cross_coupling);
@@ -500,6 +510,22 @@ std::vector<cd> half_plane_polygon(const std::vector<double>& h) {
   return kept;
 }
 
+// The interval of factors around 1 where ok holds (monotone: true near 1), searched on
+// [kGainSearchLowest, kGainSearchHighest]; an end still ok at its limit is reported as the limit
+// with status kNotReached, never silently as if it were a boundary.
+template <typename Lower, typename Upper>
+GainInterval bracket_gain_interval(Lower lower_ok, Upper upper_ok) {
+  GainInterval g;
+  if (!upper_ok(1.0)) return g;
+  g.upper_reached = !upper_ok(kGainSearchHighest);
+  g.upper = g.upper_reached ? bisect(1.0, kGainSearchHighest, upper_ok) : kGainSearchHighest;
+  g.lower_reached = !lower_ok(kGainSearchLowest);
+  g.lower = g.lower_reached ? bisect(1.0, kGainSearchLowest, lower_ok) : kGainSearchLowest;
+  g.status = g.lower_reached && g.upper_reached ? GainInterval::Status::kFound
+                                                : GainInterval::Status::kNotReached;
+  return g;
+}
+
 bool stable_with(const models::AmbMachine& m, double speed, const Eigen::MatrixXd& k) {
   return lti::is_stable(models::closed_loop_state_space(m, speed, k));
 }
@@ -509,11 +535,7 @@ bool stable_with(const models::AmbMachine& m, double speed, const Eigen::MatrixX
 GainInterval exact_common_gain_interval(const models::AmbMachine& machine, double speed_rad_s) {
   const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(machine.num_inputs(), machine.num_inputs());
   const auto ok = [&](double k) { return stable_with(machine, speed_rad_s, k * eye); };
-  GainInterval g;
-  if (!ok(1.0)) return g;
-  g.upper = bisect(1.0, 50.0, ok);
-  g.lower = bisect(1.0, 0.01, ok);
-  return g;
+  return bracket_gain_interval(ok, ok);
 }
 
 std::vector<double> figure4_frequencies_hz() {
@@ -538,10 +560,28 @@ double numerical_range_support(const Eigen::MatrixXcd& a, double theta) {
       .maxCoeff();
 }
 
+void GeneralizedNyquistOptions::validate() const {
+  frequency.validate();
+  numerics::require_count(angles, 8, 100'000, "generalized_nyquist.angles");
+  for (const double d : scalings) numerics::require_positive(d, "generalized_nyquist.scalings");
+  numerics::require_positive(scaling_min, "generalized_nyquist.scaling_min");
+  numerics::require_positive(scaling_max, "generalized_nyquist.scaling_max");
+  if (scaling_max < scaling_min) {
+    numerics::reject_argument("generalized_nyquist.scaling_max", scaling_max,
+                              "must be >= scaling_min = " + numerics::shortest_decimal(scaling_min));
+  }
+  for (const double k : performance_scales) {
+    numerics::require_positive(k, "generalized_nyquist.performance_scales");
+  }
+  for (const double f : region_frequencies_hz) {
+    numerics::require_positive(f, "generalized_nyquist.region_frequencies_hz");
+  }
+}
+
 GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& machine,
                                                      double speed_rad_s,
                                                      const GeneralizedNyquistOptions& options) {
-  if (options.angles < 8) throw std::invalid_argument("generalized Nyquist: at least 8 angles");
+  options.validate();
   models::validate_machine(machine);
   GeneralizedNyquistResult r;
   r.machine = machine.name;
@@ -573,16 +613,24 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
   r.nominal_certified = certified(bearing_set(machine, 1.0, 1.0, &r.gain_set), nullptr);
   if (r.nominal_certified) {
     double where = 0.0;
-    r.robust_gain.upper = bisect(1.0, 50.0, [&](double d) {
-      return certified(bearing_set(machine, 1.0, d, nullptr), nullptr);
-    });
-    certified(bearing_set(machine, 1.0, r.robust_gain.upper * 1.001, nullptr), &where);
-    r.robust_gain.upper_frequency_hz = where;
-    r.robust_gain.lower = bisect(1.0, 0.01, [&](double c) {
-      return certified(bearing_set(machine, c, 1.0, nullptr), nullptr);
-    });
-    certified(bearing_set(machine, r.robust_gain.lower / 1.001, 1.0, nullptr), &where);
-    r.robust_gain.lower_frequency_hz = where;
+    const GainInterval one_sided = bracket_gain_interval(
+        [&](double c) { return certified(bearing_set(machine, c, 1.0, nullptr), nullptr); },
+        [&](double d) { return certified(bearing_set(machine, 1.0, d, nullptr), nullptr); });
+    r.robust_gain.upper = one_sided.upper;
+    r.robust_gain.upper_reached = one_sided.upper_reached;
+    r.robust_gain.lower = one_sided.lower;
+    r.robust_gain.lower_reached = one_sided.lower_reached;
+    r.robust_gain.status = one_sided.status;
+    const GainInterval& up = one_sided;
+    const GainInterval& down = one_sided;
+    if (up.upper_reached) {
+      certified(bearing_set(machine, 1.0, r.robust_gain.upper * 1.001, nullptr), &where);
+      r.robust_gain.upper_frequency_hz = where;
+    }
+    if (down.lower_reached) {
+      certified(bearing_set(machine, r.robust_gain.lower / 1.001, 1.0, nullptr), &where);
+      r.robust_gain.lower_frequency_hz = where;
+    }
     // The hull of the two one-sided sets can be larger than their union: shrink both ends
     // together (in log scale) until the whole interval is certified.
     double shrink = 1.0;
@@ -596,13 +644,17 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
     r.robust_gain.upper = std::pow(r.robust_gain.upper, shrink);
     r.design_covered = r.robust_gain.lower <= machine.uncertainty.gain_lower &&
                        r.robust_gain.upper >= machine.uncertainty.gain_upper;
-    r.robust_phase_deg = bisect(1e-6, 89.0, [&](double deg) {
+    const auto phase_certified = [&](double deg) {
       const double psi = deg * std::numbers::pi / 180.0;
       return certified(
           geometry::InverseGainSet::block_diagonal(std::vector<geometry::InverseGainSet>{
               geometry::InverseGainSet::diagonal_with_phase(1.0, 1.0, -psi, psi)}),
           nullptr);
-    });
+    };
+    constexpr double kPhaseLimitDeg = 89.0;
+    r.robust_phase_reached = !phase_certified(kPhaseLimitDeg);
+    r.robust_phase_deg =
+        r.robust_phase_reached ? bisect(1e-6, kPhaseLimitDeg, phase_certified) : kPhaseLimitDeg;
   }
 
   // Exact answer for a common factor k on every channel: closed-loop eigenvalues.
@@ -726,47 +778,6 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
     }
   }
   return r;
-}
-
-nlohmann::json to_json(const GeneralizedNyquistResult& r) {
-  nlohmann::json perf = nlohmann::json::array();
-  for (const auto& p : r.performance) {
-    perf.push_back({{"scale", json_number(p.scale)},
-                    {"penetration", json_number(p.depth)},
-                    {"frequency_hz", json_number(p.frequency_hz)}});
-  }
-  return {
-      {"machine", r.machine},
-      {"speed_rpm", json_number(r.speed_rpm)},
-      {"nominal_stable", r.nominal_stable},
-      {"nominal_certified", r.nominal_certified},
-      {"structured", r.structured},
-      {"gain_set", r.gain_set},
-      {"robust_gain",
-       {{"lower", json_number(r.robust_gain.lower)},
-        {"upper", json_number(r.robust_gain.upper)},
-        {"lower_frequency_hz", json_number(r.robust_gain.lower_frequency_hz)},
-        {"upper_frequency_hz", json_number(r.robust_gain.upper_frequency_hz)}}},
-      {"exact_gain",
-       {{"lower", json_number(r.exact_gain.lower)}, {"upper", json_number(r.exact_gain.upper)}}},
-      {"robust_phase_deg", json_number(r.robust_phase_deg)},
-      {"design_covered", r.design_covered},
-      {"sampled_gain_matrices", r.sampled_gain_matrices},
-      {"sampled_unstable", r.sampled_unstable},
-      {"performance", perf},
-      {"regions", [&] {
-         nlohmann::json regions = nlohmann::json::array();
-         for (const RegionPolygon& p : r.regions) {
-           nlohmann::json vertices = nlohmann::json::array();
-           for (const cd& z : p.vertices) {
-             vertices.push_back({json_number(z.real()), json_number(z.imag())});
-           }
-           regions.push_back({{"frequency_hz", json_number(p.frequency_hz)},
-                              {"structured", p.structured},
-                              {"vertices", vertices}});
-         }
-         return regions;
-       }()}};
 }
 
 }  // namespace ambra::analysis

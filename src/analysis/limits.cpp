@@ -123,31 +123,6 @@ std::string verdict(const LimitsResult& r) {
   return s.str();
 }
 
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
-nlohmann::json to_json(const BoundMeaning& m) {
-  return {{"bound", number_or_null(m.bound)},
-          {"margin", m.margin},
-          {"best_iso_zone", std::string(1, m.best_zone)}};
-}
-
-nlohmann::json bearing_json(const LevitationBearingParameters& b) {
-  return {{"mu0", b.mu0},          {"N", b.turns},
-          {"A_g", b.gap_area_m2},  {"N2Ag", b.turns * b.turns * b.gap_area_m2},
-          {"m", b.mass_kg},        {"G0", b.nominal_gap_m},
-          {"R", b.resistance_ohm}, {"I0", b.bias_current_a},
-          {"gamma", b.derating}};
-}
-
-nlohmann::json case_json(const BoxCase& c) {
-  return {{"B_CM", number_or_null(c.b_cm)},
-          {"p0", c.p0_rad_s},
-          {"z0", c.z0_rad_s},
-          {"parameters", bearing_json(c.bearing)}};
-}
-
 }  // namespace
 
 const char* parameter_name(BearingParameter p) {
@@ -351,86 +326,6 @@ LimitsResult analyze_limits(const std::string& name, const LevitationBearingPara
   }
   r.verdict = verdict(r);
   return r;
-}
-
-nlohmann::json to_json(const LimitsResult& r) {
-  nlohmann::json j;
-  j["name"] = r.name;
-  j["bearing"] = bearing_json(r.bearing);
-  j["plant"] = {{"L", r.plant.inductance_h},
-                {"kI", r.plant.current_gain},
-                {"kx", r.plant.position_gain},
-                {"R_over_L", r.plant.electrical_pole_rad_s},
-                {"p0", r.plant.p0_rad_s},
-                {"z0", r.plant.z0_rad_s},
-                {"units",
-                 {{"L", "H"},
-                  {"kI", "m/(A s^2)"},
-                  {"kx", "1/s^2"},
-                  {"p0", "rad/s"},
-                  {"z0", "rad/s"},
-                  {"R_over_L", "rad/s"}}}};
-  j["B_CM"] = number_or_null(r.unconstrained.b_cm);
-  j["bode_integral"] = r.unconstrained.bode_integral;
-  j["unconstrained"] = {{"S_PM", to_json(r.unconstrained.sensitivity_pm)},
-                        {"T_PM", to_json(r.unconstrained.complementary_pm)},
-                        {"S_CM", to_json(r.unconstrained.sensitivity_cm)},
-                        {"T_CM", to_json(r.unconstrained.complementary_cm)}};
-  if (r.theorems) {
-    const auto& t = *r.theorems;
-    j["theorems"] = {
-        {"wc", t.constraint.bandwidth_rad_s},
-        {"rho", t.constraint.level},
-        {"k", t.constraint.relative_degree},
-        {"S_PM", t.sensitivity_pm ? number_or_null(t.sensitivity_pm->bound) : nlohmann::json()},
-        {"T_PM", number_or_null(t.complementary_pm.bound)},
-        {"S_CM", number_or_null(t.sensitivity_cm.bound)},
-        {"T_CM", number_or_null(t.complementary_cm.bound)},
-        {"raw",
-         {{"theorem3", t.theorem3_raw ? nlohmann::json(*t.theorem3_raw) : nlohmann::json()},
-          {"theorem4", number_or_null(t.theorem4_raw)},
-          {"theorem5", number_or_null(t.theorem5_raw)},
-          {"theorem6", number_or_null(t.theorem6_raw)}}},
-        {"best_iso_zone",
-         {{"S_PM", t.sensitivity_pm ? std::string(1, t.sensitivity_pm->best_zone) : ""},
-          {"S_CM", std::string(1, t.sensitivity_cm.best_zone)}}}};
-  }
-  nlohmann::json sweeps = nlohmann::json::array();
-  for (const auto* s :
-       {&r.sweeps[0], &r.sweeps[1], &r.sweeps[2], &r.sweeps[3], &r.sweeps[4], &r.derating_sweep}) {
-    sweeps.push_back({{"parameter", parameter_name(s->parameter)},
-                      {"unit", parameter_unit(s->parameter)},
-                      {"values", s->values},
-                      {"B_CM", s->b_cm}});
-  }
-  j["sweeps"] = sweeps;
-  j["derating_0_6_increase"] = r.derating_0_6_increase;
-  nlohmann::json intervals = nlohmann::json::object();
-  for (const auto& iv : r.box.intervals)
-    intervals[parameter_name(iv.parameter)] = {iv.lower, iv.upper};
-  j["box"] = {{"intervals", intervals},
-              {"best", case_json(r.box.best)},
-              {"worst", case_json(r.box.worst)},
-              {"vertices_checked", r.box.vertices_checked},
-              {"interior_samples", r.box.interior_samples},
-              {"vertices_are_extreme", r.box.vertices_are_extreme},
-              {"method",
-               "all vertices, plus interior Halton samples; B_CM depends on the parameters only "
-               "through eps = sqrt(gamma) I0 (mu0 N^2 A_g)^(3/2) / (2 R sqrt(m) G0^(5/2)), "
-               "monotone in each, so the extremes lie at vertices (docs/limits.md)"}};
-  nlohmann::json surfaces = nlohmann::json::array();
-  for (const auto& c : r.surfaces) {
-    nlohmann::json values = nlohmann::json::array();
-    for (double v : c.value) values.push_back(number_or_null(v));
-    surfaces.push_back({{"bound", c.bound},
-                        {"rho", c.level},
-                        {"k", c.relative_degree},
-                        {"wc", c.bandwidth_rad_s},
-                        {"value", values}});
-  }
-  j["surfaces"] = surfaces;
-  j["verdict"] = r.verdict;
-  return j;
 }
 
 }  // namespace ambra::analysis

@@ -2,32 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 
 #include "ambra/analysis/machine_stability.hpp"
-#include "ambra/analysis/root.hpp"
 #include "ambra/analysis/sensitivity_bounds.hpp"
 #include "ambra/lti/frequency_grid.hpp"
 #include "ambra/lti/poles_zeros.hpp"
+#include "ambra/numerics/argument_checks.hpp"
+#include "ambra/numerics/golden_section.hpp"
 
 namespace ambra::analysis {
 
 namespace {
 
 using cd = std::complex<double>;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-void check(const MachineFrequencyOptions& o) {
-  if (!(o.min_frequency_hz > 0.0) || !(o.max_frequency_hz > o.min_frequency_hz) ||
-      !std::isfinite(o.max_frequency_hz)) {
-    throw std::invalid_argument("frequency range: expected 0 < min < max [Hz], got " +
-                                std::to_string(o.min_frequency_hz) + " .. " +
-                                std::to_string(o.max_frequency_hz));
-  }
-  if (o.base_points < 2) throw std::invalid_argument("frequency grid: at least 2 points");
-}
 
 // The eigenvalue of L0(jω) nearest to `guess`; used to refine a crossing between two grid
 // points by bisection on the same branch.
@@ -69,6 +63,59 @@ LocusCrossing refine_crossing(const models::MachineLoop& loop, models::LoopBreak
   return {b, w / kTwoPi, 0.5 * (v0 + v1), 0.0};
 }
 
+// A grid maximum is only a lower bound of the peak between the grid's points: refine it by
+// golden section on log ω between the peak's two grid neighbours (the pole-aware grid clusters
+// points around every lightly damped pole, so the function is unimodal there). The refined
+// value is an attained value, never below the grid's, so it stays a lower bound of the true
+// peak and the grid's bracket holds it; 60 steps close the bracket to rounding.
+void refine_peak(GridPeak& peak, const std::vector<double>& omega,
+                 const std::function<double(double)>& value_at) {
+  if (peak.status != GridPeak::Status::kOk || omega.size() < 2) return;
+  const auto it = std::lower_bound(omega.begin(), omega.end(), peak.omega_rad_s);
+  if (it == omega.end()) return;
+  const std::size_t k = static_cast<std::size_t>(it - omega.begin());
+  const double lo = std::log(omega[k == 0 ? 0 : k - 1]);
+  const double hi = std::log(omega[std::min(k + 1, omega.size() - 1)]);
+  const numerics::GoldenMinimum best = numerics::golden_section_minimum(
+      [&](double log_w) {
+        const double v = value_at(std::exp(log_w));
+        return std::isfinite(v) ? -v : std::numeric_limits<double>::infinity();
+      },
+      lo, hi, 1e-12 * std::max(1.0, std::abs(hi)), 60);
+  if (-best.value > peak.value) {
+    peak.value = -best.value;
+    peak.omega_rad_s = std::exp(best.argument);
+  }
+}
+
+// σ̄(S), σ̄(T) and |S_ii| of the loop broken at `at`, refined as refine_peak() does.
+void refine_peaks(MimoFrequencyAnalysis& a, const models::MachineLoop& loop,
+                  const std::vector<double>& omega, models::LoopBreakPoint at) {
+  const auto sensitivity = [&](double w) {
+    lti::ResponseStatus status;
+    const Eigen::MatrixXcd l = loop.open_loop(cd(0.0, w), at, &status);
+    const Eigen::Index n = l.rows();
+    if (status != lti::ResponseStatus::kOk) {
+      return Eigen::MatrixXcd(Eigen::MatrixXcd::Constant(n, n, cd(kNaN, kNaN)));
+    }
+    return Eigen::MatrixXcd((Eigen::MatrixXcd::Identity(n, n) + l).partialPivLu().inverse());
+  };
+  const auto largest_singular_value = [](const Eigen::MatrixXcd& m) {
+    return m.allFinite() ? Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues()(0) : kNaN;
+  };
+  refine_peak(a.sensitivity_peak, omega,
+              [&](double w) { return largest_singular_value(sensitivity(w)); });
+  refine_peak(a.complementary_peak, omega, [&](double w) {
+    const Eigen::MatrixXcd s = sensitivity(w);
+    return largest_singular_value(Eigen::MatrixXcd::Identity(s.rows(), s.cols()) - s);
+  });
+  for (std::size_t i = 0; i < a.channel_sensitivity_peaks.size(); ++i) {
+    const auto ii = static_cast<Eigen::Index>(i);
+    refine_peak(a.channel_sensitivity_peaks[i], omega,
+                [&](double w) { return std::abs(sensitivity(w)(ii, ii)); });
+  }
+}
+
 std::vector<ChannelSensitivityPeak> channel_peaks(const MimoFrequencyAnalysis& a,
                                                   const std::vector<std::string>& names) {
   std::vector<ChannelSensitivityPeak> out;
@@ -83,35 +130,23 @@ std::vector<ChannelSensitivityPeak> channel_peaks(const MimoFrequencyAnalysis& a
   return out;
 }
 
-nlohmann::json peaks_json(const std::vector<ChannelSensitivityPeak>& peaks) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& p : peaks) {
-    out.push_back({{"channel", p.channel},
-                   {"peak", json_number(p.peak)},
-                   {"frequency_hz", json_number(p.frequency_hz)},
-                   {"iso14839_zone", std::string(1, p.zone)}});
-  }
-  return out;
-}
-
-nlohmann::json crossings_json(const std::vector<LocusCrossing>& crossings, const char* margin) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& c : crossings) {
-    out.push_back({{"branch", c.branch},
-                   {"frequency_hz", json_number(c.frequency_hz)},
-                   {"re", json_number(c.value.real())},
-                   {"im", json_number(c.value.imag())},
-                   {margin, json_number(c.margin)}});
-  }
-  return out;
-}
-
 }  // namespace
+
+void MachineFrequencyOptions::validate() const {
+  numerics::require_positive(min_frequency_hz, "frequency.min_frequency_hz");
+  numerics::require_positive(max_frequency_hz, "frequency.max_frequency_hz");
+  if (!(max_frequency_hz > min_frequency_hz)) {
+    numerics::reject_argument("frequency.max_frequency_hz", max_frequency_hz,
+                              "must be above min_frequency_hz = " +
+                                  numerics::shortest_decimal(min_frequency_hz));
+  }
+  numerics::require_count(base_points, 2, 1'000'000, "frequency.base_points");
+}
 
 std::vector<double> machine_frequency_grid(const models::AmbMachine& machine, double speed_rad_s,
                                            const MachineFrequencyOptions& options,
                                            const std::vector<cd>* closed_loop_poles) {
-  check(options);
+  options.validate();
   std::vector<cd> poles =
       lti::poles(models::open_loop_state_space(machine, speed_rad_s, options.break_point));
   const std::vector<cd> closed =
@@ -219,47 +254,12 @@ MachineSensitivity analyze_machine_sensitivity(const models::AmbMachine& machine
       omega, evaluate_open_loop(loop, omega, models::LoopBreakPoint::kBearingInput));
   r.output = analyze_mimo_frequency(
       omega, evaluate_open_loop(loop, omega, models::LoopBreakPoint::kSensorOutput));
+  refine_peaks(r.input, loop, omega, models::LoopBreakPoint::kBearingInput);
+  refine_peaks(r.output, loop, omega, models::LoopBreakPoint::kSensorOutput);
   r.input_channels = channel_peaks(r.input, machine.bearing_channel_names());
   r.output_channels = channel_peaks(r.output, machine.sensor_channel_names());
   for (const auto& c : r.input_channels) r.worst_zone = std::max(r.worst_zone, c.zone);
   return r;
-}
-
-nlohmann::json to_json(const MachineLoci& r) {
-  return {{"machine", r.machine},
-          {"speed_rpm", json_number(r.speed_rpm)},
-          {"break_point", r.break_point},
-          {"gain_crossovers", crossings_json(r.gain_crossovers, "phase_margin_deg")},
-          {"phase_crossovers", crossings_json(r.phase_crossovers, "gain_margin")},
-          {"min_phase_margin_deg", json_number(r.min_phase_margin_deg)},
-          {"gain_margin_upper", json_number(r.min_gain_margin_upper)},
-          {"gain_margin_lower", json_number(r.max_gain_margin_lower)},
-          {"max_henrici_near_crossover", json_number(r.max_henrici_near_crossover)},
-          {"gershgorin_rows_exclude_fraction", json_number(r.gershgorin_excludes_fraction)},
-          {"mees_rows_exclude_fraction", json_number(r.mees_excludes_fraction)},
-          {"frequency_analysis", to_json(r.analysis)}};
-}
-
-nlohmann::json to_json(const MachineSensitivity& r) {
-  auto peak = [](const GridPeak& p) {
-    return nlohmann::json{{"value", json_number(p.status == GridPeak::Status::kUnbounded
-                                                    ? std::numeric_limits<double>::infinity()
-                                                    : p.value)},
-                          {"frequency_hz", json_number(p.omega_rad_s / kTwoPi)}};
-  };
-  return {{"machine", r.machine},
-          {"speed_rpm", json_number(r.speed_rpm)},
-          {"iso14839_worst_zone", std::string(1, r.worst_zone)},
-          {"plant_input",
-           {{"max_sensitivity", peak(r.input.sensitivity_peak)},
-            {"max_complementary", peak(r.input.complementary_peak)},
-            {"channels", peaks_json(r.input_channels)},
-            {"frequency_analysis", to_json(r.input)}}},
-          {"plant_output",
-           {{"max_sensitivity", peak(r.output.sensitivity_peak)},
-            {"max_complementary", peak(r.output.complementary_peak)},
-            {"channels", peaks_json(r.output_channels)},
-            {"frequency_analysis", to_json(r.output)}}}};
 }
 
 }  // namespace ambra::analysis

@@ -7,7 +7,8 @@
 #include <stdexcept>
 
 #include "ambra/models/amb_loop.hpp"
-#include "lti/balancing.hpp"
+#include "ambra/lti/balancing.hpp"
+#include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::analysis {
 
@@ -28,7 +29,7 @@ EigenPairs eigen_pairs(const Eigen::MatrixXd& a_original) {
   Eigen::MatrixXd a = a_original;
   Eigen::MatrixXd no_inputs(a.rows(), 0);
   Eigen::MatrixXd scaling = Eigen::MatrixXd::Identity(a.rows(), a.cols());
-  lti::internal::balance_states(a, no_inputs, scaling);  // scaling becomes T in A_b = T⁻¹ A T
+  lti::balance_states(a, no_inputs, scaling);  // scaling becomes T in A_b = T⁻¹ A T
   const Eigen::EigenSolver<Eigen::MatrixXd> eig(a);
   return {eig.eigenvalues(), scaling * eig.eigenvectors(), eig.eigenvectors()};
 }
@@ -43,22 +44,6 @@ constexpr double kClearWhirl = 0.5;
 
 }  // namespace
 
-const char* whirl_name(Whirl w) {
-  switch (w) {
-    case Whirl::kForward:
-      return "forward";
-    case Whirl::kBackward:
-      return "backward";
-    case Whirl::kMixed:
-      return "mixed";
-    case Whirl::kDegenerate:
-      return "degenerate";
-    case Whirl::kNotOscillatory:
-      return "real";
-  }
-  return "?";
-}
-
 std::vector<ModalPole> closed_loop_modal_poles(const models::AmbMachine& machine,
                                                double speed_rad_s) {
   const lti::StateSpace closed = models::closed_loop_state_space(machine, speed_rad_s);
@@ -68,11 +53,13 @@ std::vector<ModalPole> closed_loop_modal_poles(const models::AmbMachine& machine
   std::vector<ModalPole> out;
   for (Eigen::Index i = 0; i < eig.values.size(); ++i) {
     const cd lambda = eig.values(i);
-    if (lambda.imag() < 0.0) continue;
-    ModalPole pole;
     // A real pole's imaginary part from the QR iteration is rounding (~1e-14 relative); 1e-8
-    // relative keeps split real pairs of a spinning rotor real as well.
-    const bool oscillatory = lambda.imag() > 1e-8 * std::abs(lambda);
+    // relative keeps split real pairs of a spinning rotor real as well. Only an oscillatory
+    // pole's lower half is left out (its row stands for the conjugate pair): a double real pole
+    // that the QR iteration returns as a pair ±1e-15j is two rows, not one.
+    const bool oscillatory = std::abs(lambda.imag()) > 1e-8 * std::abs(lambda);
+    if (oscillatory && lambda.imag() < 0.0) continue;
+    ModalPole pole;
     pole.root = make_root(oscillatory ? lambda : cd(lambda.real(), 0.0));
     const Eigen::VectorXcd v = eig.vectors.col(i);
     double best = 0.0;
@@ -119,11 +106,14 @@ std::vector<ModalPole> closed_loop_modal_poles(const models::AmbMachine& machine
   return out;
 }
 
+void CampbellOptions::validate() const {
+  numerics::require_count(speeds, 2, 100'000, "campbell.speeds");
+  numerics::require_non_negative(max_speed_rad_s, "campbell.max_speed_rad_s");
+  numerics::require_positive(max_frequency_hz, "campbell.max_frequency_hz");
+}
+
 CampbellResult sweep_campbell(const models::AmbMachine& machine, const CampbellOptions& options) {
-  if (options.speeds < 2) throw std::invalid_argument("campbell: speeds must be at least 2");
-  if (!(options.max_speed_rad_s >= 0.0) || !(options.max_frequency_hz > 0.0)) {
-    throw std::invalid_argument("campbell: max speed must be >= 0 and max frequency > 0");
-  }
+  options.validate();
   const double top =
       options.max_speed_rad_s > 0.0 ? options.max_speed_rad_s : machine.max_speed_rad_s;
   CampbellResult result;
@@ -157,37 +147,6 @@ CampbellResult sweep_campbell(const models::AmbMachine& machine, const CampbellO
   }
   if (!std::isfinite(result.min_damping)) result.min_damping = 1.0;
   return result;
-}
-
-nlohmann::json to_json(const ModalPole& pole) {
-  nlohmann::json j = roots_json({pole.root}).front();
-  j["mode"] = pole.mode_name;
-  j["whirl"] = whirl_name(pole.whirl);
-  j["whirl_ratio"] = json_number(pole.whirl_ratio);
-  return j;
-}
-
-nlohmann::json to_json(const CampbellResult& r) {
-  nlohmann::json points = nlohmann::json::array();
-  for (const CampbellPoint& p : r.points) {
-    nlohmann::json poles = nlohmann::json::array();
-    for (const ModalPole& pole : p.poles) poles.push_back(to_json(pole));
-    points.push_back({{"speed_rpm", json_number(p.speed_rpm)},
-                      {"speed_rad_s", json_number(p.speed_rad_s)},
-                      {"stable", p.stable},
-                      {"poles", poles}});
-  }
-  return {{"machine", r.machine},
-          {"stable_over_range", r.stable_over_range},
-          {"first_unstable_speed_rpm", r.first_unstable_speed_rpm < 0
-                                           ? nlohmann::json(nullptr)
-                                           : json_number(r.first_unstable_speed_rpm)},
-          {"min_damping",
-           {{"damping", json_number(r.min_damping)},
-            {"speed_rpm", json_number(r.min_damping_speed_rpm)},
-            {"frequency_hz", json_number(r.min_damping_frequency_hz)},
-            {"mode", r.min_damping_mode}}},
-          {"points", points}};
 }
 
 }  // namespace ambra::analysis

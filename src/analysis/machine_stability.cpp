@@ -11,20 +11,6 @@ namespace {
 
 using cd = std::complex<double>;
 
-const char* nyquist_status_name(NyquistStatus s) {
-  switch (s) {
-    case NyquistStatus::kOk:
-      return "ok";
-    case NyquistStatus::kClosedLoopPoleOnAxis:
-      return "closed_loop_pole_on_axis";
-    case NyquistStatus::kNotWellPosed:
-      return "not_well_posed";
-    case NyquistStatus::kNotResolved:
-      return "not_resolved";
-  }
-  return "?";
-}
-
 std::vector<Root> upper_half(const std::vector<cd>& values) {
   std::vector<cd> kept;
   for (const cd& v : values) {
@@ -40,8 +26,11 @@ const char* break_point_name(models::LoopBreakPoint at) {
   return at == models::LoopBreakPoint::kBearingInput ? "bearing_input" : "sensor_output";
 }
 
+void MachineStabilityOptions::validate() const { nyquist.validate(); }
+
 MachineStability analyze_machine_stability(const models::AmbMachine& machine, double speed_rad_s,
                                            const MachineStabilityOptions& options) {
+  options.validate();
   MachineStability r;
   r.machine = machine.name;
   r.speed_rad_s = speed_rad_s;
@@ -80,31 +69,6 @@ MachineStability analyze_machine_stability(const models::AmbMachine& machine, do
   r.nyquist_consistent = r.nyquist.status == NyquistStatus::kOk &&
                          r.nyquist.closed_loop_rhp_poles == r.closed_loop_rhp_poles;
   return r;
-}
-
-nlohmann::json to_json(const MachineStability& r) {
-  nlohmann::json closed = nlohmann::json::array();
-  for (const ModalPole& p : r.closed_loop_poles) closed.push_back(to_json(p));
-  return {{"machine", r.machine},
-          {"speed_rpm", json_number(r.speed_rpm)},
-          {"speed_rad_s", json_number(r.speed_rad_s)},
-          {"break_point", r.break_point},
-          {"open_loop_rhp_poles", r.open_loop_rhp_poles},
-          {"closed_loop_rhp_poles", r.closed_loop_rhp_poles},
-          {"closed_loop_stable", r.closed_loop_stable},
-          {"least_damped_rotor_pole",
-           r.least_damped.mode >= 0 ? to_json(r.least_damped) : nlohmann::json(nullptr)},
-          {"closed_loop_poles", closed},
-          {"open_loop_poles", roots_json(r.open_loop_poles)},
-          {"nyquist",
-           {{"status", nyquist_status_name(r.nyquist.status)},
-            {"encirclements_ccw", r.nyquist.encirclements_ccw},
-            {"winding_number_ccw", json_number(r.nyquist.winding_number_ccw)},
-            {"open_loop_rhp_poles", r.nyquist.open_loop_rhp_poles},
-            {"open_loop_axis_poles", r.nyquist.open_loop_axis_poles},
-            {"closed_loop_rhp_poles", r.nyquist.closed_loop_rhp_poles},
-            {"evaluations", r.nyquist.evaluations},
-            {"consistent_with_poles", r.nyquist_consistent}}}};
 }
 
 }  // namespace ambra::analysis

@@ -8,7 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "ambra/check.hpp"
+#include "ambra/numerics/check.hpp"
+#include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::analysis {
 
@@ -329,89 +330,6 @@ Eigen::VectorXd continue_phases(const Eigen::VectorXd& previous, const Eigen::Ve
   return best;
 }
 
-// ---- JSON -----------------------------------------------------------------------------------
-
-nlohmann::json number(double x) {
-  if (!std::isfinite(x)) return nullptr;
-  return x;
-}
-
-nlohmann::json complex_json(Complex z) {
-  return nlohmann::json::array({number(z.real()), number(z.imag())});
-}
-
-nlohmann::json real_vector_json(const Eigen::VectorXd& v) {
-  nlohmann::json out = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(number(v(i)));
-  return out;
-}
-
-nlohmann::json complex_vector_json(const Eigen::VectorXcd& v) {
-  nlohmann::json out = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(complex_json(v(i)));
-  return out;
-}
-
-nlohmann::json bands_json(const GershgorinBands& b) {
-  return {{"centre", complex_vector_json(b.centre)},
-          {"row_radius", real_vector_json(b.row_radius)},
-          {"column_radius", real_vector_json(b.column_radius)},
-          {"row_ratio_origin", number(b.row_ratio_origin)},
-          {"column_ratio_origin", number(b.column_ratio_origin)},
-          {"row_ratio_critical", number(b.row_ratio_critical)},
-          {"column_ratio_critical", number(b.column_ratio_critical)}};
-}
-
-const char* scaling_status_name(DominanceScaling::Status status) {
-  switch (status) {
-    case DominanceScaling::Status::kPerronVector:
-      return "perron_vector";
-    case DominanceScaling::Status::kPerturbed:
-      return "perturbed";
-    case DominanceScaling::Status::kUnbounded:
-      return "unbounded";
-  }
-  return "unknown";
-}
-
-nlohmann::json scaling_json(const DominanceScaling& s) {
-  return {{"status", scaling_status_name(s.status)},
-          {"perron_root", number(s.perron_root)},
-          {"achieved_ratio", number(s.achieved_ratio)},
-          {"d", real_vector_json(s.d)}};
-}
-
-nlohmann::json sensitivities_json(const LoopSensitivities& s) {
-  if (s.status == LoopSensitivities::Status::kSingular) {
-    return {{"status", "singular"}, {"min_return_difference", number(s.min_return_difference)}};
-  }
-  return {{"status", "ok"},
-          {"min_return_difference", number(s.min_return_difference)},
-          {"singular_values", real_vector_json(s.sensitivity_singular_values)},
-          {"complementary_singular_values", real_vector_json(s.complementary_singular_values)},
-          {"max_sensitivity", number(s.max_sensitivity)},
-          {"max_complementary", number(s.max_complementary)},
-          {"channel_sensitivity", complex_vector_json(s.channel_sensitivity)}};
-}
-
-const char* peak_status_name(GridPeak::Status status) {
-  switch (status) {
-    case GridPeak::Status::kOk:
-      return "ok";
-    case GridPeak::Status::kUnbounded:
-      return "unbounded";
-    case GridPeak::Status::kNoData:
-      return "no_data";
-  }
-  return "unknown";
-}
-
-nlohmann::json peak_json(const GridPeak& p) {
-  return {{"status", peak_status_name(p.status)},
-          {"value", number(p.value)},
-          {"omega_rad_s", number(p.omega_rad_s)}};
-}
-
 }  // namespace
 
 // ---- Assignment -----------------------------------------------------------------------------
@@ -477,15 +395,30 @@ std::vector<int> min_cost_assignment(const Eigen::MatrixXd& cost) {
 
 // ---- Characteristic loci --------------------------------------------------------------------
 
+void LociTrackingOptions::validate() const {
+  numerics::require_non_negative(eigenvector_weight, "loci.eigenvector_weight");
+}
+
+void DominanceScalingOptions::validate() const {
+  numerics::require_in_open(reducible_floor, 0.0, 1.0, "dominance.reducible_floor");
+}
+
+void MimoFrequencyOptions::validate() const {
+  loci.validate();
+  dominance.validate();
+  for (Eigen::Index i = 0; i < band_scaling.size(); ++i) {
+    numerics::require_positive(band_scaling(i),
+                               "mimo_frequency.band_scaling[" + std::to_string(i) + "]");
+  }
+  numerics::require_positive(singular_tolerance, "mimo_frequency.singular_tolerance");
+}
+
 CharacteristicLoci track_characteristic_loci(std::span<const double> omega_rad_s,
                                              std::span<const Eigen::MatrixXcd> values,
                                              const LociTrackingOptions& options) {
   constexpr const char* kFunction = "track_characteristic_loci";
   const int n = require_sequence(omega_rad_s, values, kFunction);
-  if (!(options.eigenvector_weight >= 0.0) || !std::isfinite(options.eigenvector_weight)) {
-    throw std::invalid_argument(std::string(kFunction) +
-                                ": eigenvector_weight must be finite and nonnegative");
-  }
+  options.validate();
   const std::size_t count = omega_rad_s.size();
   const auto nn = static_cast<Eigen::Index>(n);
   CharacteristicLoci loci;
@@ -588,9 +521,7 @@ DominanceScaling optimal_dominance_scaling(const Eigen::MatrixXcd& l, DominanceR
                                            const DominanceScalingOptions& options) {
   constexpr const char* kFunction = "optimal_dominance_scaling";
   require_loop_matrix(l, kFunction);
-  if (!(options.reducible_floor > 0.0) || !(options.reducible_floor < 1.0)) {
-    throw std::invalid_argument(std::string(kFunction) + ": reducible_floor must be in (0, 1)");
-  }
+  options.validate();
   if (side == DominanceSide::kRows) {
     return row_dominance_scaling(l, reference, options.reducible_floor, kFunction);
   }
@@ -713,6 +644,7 @@ MimoFrequencyAnalysis analyze_mimo_frequency(std::span<const double> omega_rad_s
                                              std::span<const Eigen::MatrixXcd> values,
                                              const MimoFrequencyOptions& options) {
   constexpr const char* kFunction = "analyze_mimo_frequency";
+  options.validate();
   const int n = require_sequence(omega_rad_s, values, kFunction);
   const bool scaled = options.band_scaling.size() > 0;
   if (scaled && n > 0) require_scaling(options.band_scaling, n, kFunction);
@@ -770,50 +702,6 @@ MimoFrequencyAnalysis analyze_mimo_frequency(std::span<const double> omega_rad_s
         peak([i](const LoopSensitivities& s) { return std::abs(s.channel_sensitivity(i)); }));
   }
   return a;
-}
-
-nlohmann::json to_json(const MimoFrequencyAnalysis& a) {
-  nlohmann::json out;
-  out["size"] = a.size;
-  out["complex_format"] = "[re, im]";
-  out["omega_rad_s"] = a.loci.omega_rad_s;
-  nlohmann::json valid = nlohmann::json::array();
-  for (const bool v : a.loci.valid) valid.push_back(v);
-  out["valid"] = std::move(valid);
-  nlohmann::json loci = nlohmann::json::array();
-  for (const auto& branch : a.loci.branches) {
-    nlohmann::json b = nlohmann::json::array();
-    for (std::size_t k = 0; k < branch.size(); ++k) {
-      b.push_back(a.loci.valid[k] ? complex_json(branch[k]) : nlohmann::json(nullptr));
-    }
-    loci.push_back(std::move(b));
-  }
-  out["characteristic_loci"] = std::move(loci);
-  nlohmann::json points = nlohmann::json::array();
-  for (const MimoFrequencyPoint& p : a.points) {
-    nlohmann::json j = {{"omega_rad_s", number(p.omega_rad_s)}, {"valid", p.valid}};
-    if (p.valid) {
-      j["gershgorin"] = bands_json(p.bands);
-      if (p.scaled_bands) j["scaled_gershgorin"] = bands_json(*p.scaled_bands);
-      j["dominance_scaling"] = {{"rows_origin", scaling_json(p.rows_origin)},
-                                {"columns_origin", scaling_json(p.columns_origin)},
-                                {"rows_critical", scaling_json(p.rows_critical)},
-                                {"columns_critical", scaling_json(p.columns_critical)}};
-      j["principal_gains"] = real_vector_json(p.principal.gains);
-      j["principal_phases_rad"] = real_vector_json(p.principal.phases_rad);
-      j["normality"] = {{"henrici_departure", number(p.normality.henrici_departure)},
-                        {"commutator", number(p.normality.commutator)}};
-      j["sensitivity"] = sensitivities_json(p.sensitivities);
-    }
-    points.push_back(std::move(j));
-  }
-  out["points"] = std::move(points);
-  nlohmann::json channels = nlohmann::json::array();
-  for (const GridPeak& p : a.channel_sensitivity_peaks) channels.push_back(peak_json(p));
-  out["peaks"] = {{"sensitivity", peak_json(a.sensitivity_peak)},
-                  {"complementary", peak_json(a.complementary_peak)},
-                  {"channel_sensitivity", std::move(channels)}};
-  return out;
 }
 
 }  // namespace ambra::analysis

@@ -8,11 +8,11 @@
 #include <string>
 #include <utility>
 
-#include "ambra/check.hpp"
+#include "ambra/numerics/check.hpp"
 #include "ambra/lti/frequency_grid.hpp"
 #include "ambra/lti/frequency_response.hpp"
 #include "ambra/lti/poles_zeros.hpp"
-#include "lti/balancing.hpp"
+#include "ambra/lti/balancing.hpp"
 
 namespace ambra::analysis {
 
@@ -366,33 +366,7 @@ void validate(const LoopFunction& loop, std::span<const Complex> poles, const Ny
   for (const Complex& p : poles) {
     if (!std::isfinite(p.real()) || !std::isfinite(p.imag())) fail("a pole is not finite");
   }
-  const auto check_omega = [&](double w, const char* name) {
-    if (!std::isfinite(w) || w < 0.0) {
-      fail(std::string(name) + " must be finite and >= 0 (0: automatic), got " + std::to_string(w));
-    }
-  };
-  check_omega(o.omega_min_rad_s, "omega_min_rad_s");
-  check_omega(o.omega_max_rad_s, "omega_max_rad_s");
-  if (o.base_points < 2) fail("base_points must be >= 2, got " + std::to_string(o.base_points));
-  if (!(o.max_phase_step_rad > 0.0 && o.max_phase_step_rad < kPi)) {
-    fail("max_phase_step_rad must lie in (0, pi), got " + std::to_string(o.max_phase_step_rad));
-  }
-  if (!(o.max_magnitude_ratio > 1.0) || !std::isfinite(o.max_magnitude_ratio)) {
-    fail("max_magnitude_ratio must be finite and > 1, got " +
-         std::to_string(o.max_magnitude_ratio));
-  }
-  if (o.max_refinements < 0) fail("max_refinements must be >= 0");
-  if (o.max_evaluations < 1) fail("max_evaluations must be >= 1");
-  if (!(o.axis_pole_tolerance >= 0.0 && o.axis_pole_tolerance < 1e-2)) {
-    fail("axis_pole_tolerance must lie in [0, 1e-2), got " + std::to_string(o.axis_pole_tolerance));
-  }
-  if (!(o.indentation_radius_rel > 0.0 && o.indentation_radius_rel < 1e-2)) {
-    fail("indentation_radius_rel must lie in (0, 1e-2), got " +
-         std::to_string(o.indentation_radius_rel));
-  }
-  if (!(o.det_zero_tolerance >= 0.0 && o.det_zero_tolerance < 1.0)) {
-    fail("det_zero_tolerance must lie in [0, 1), got " + std::to_string(o.det_zero_tolerance));
-  }
+  o.validate();
   if (o.real_system) {
     for (const Complex& p : poles) {
       const bool has_partner = std::any_of(poles.begin(), poles.end(), [&](const Complex& q) {
@@ -417,6 +391,46 @@ NyquistResult finish(NyquistResult r) {
 }
 
 }  // namespace
+
+void NyquistOptions::validate() const {
+  const NyquistOptions& o = *this;
+  const auto fail = [](const std::string& what) {
+    throw std::invalid_argument("nyquist options: " + what);
+  };
+  const auto check_omega = [&](double w, const char* name) {
+    if (!std::isfinite(w) || w < 0.0) {
+      fail(std::string(name) + " must be finite and >= 0 (0: automatic), got " + std::to_string(w));
+    }
+  };
+  check_omega(o.omega_min_rad_s, "omega_min_rad_s");
+  check_omega(o.omega_max_rad_s, "omega_max_rad_s");
+  if (o.base_points < 2 || o.base_points > 10'000'000) {
+    fail("base_points must be in [2, 1e7], got " + std::to_string(o.base_points));
+  }
+  if (!(o.max_phase_step_rad > 0.0 && o.max_phase_step_rad < kPi)) {
+    fail("max_phase_step_rad must lie in (0, pi), got " + std::to_string(o.max_phase_step_rad));
+  }
+  if (!(o.max_magnitude_ratio > 1.0) || !std::isfinite(o.max_magnitude_ratio)) {
+    fail("max_magnitude_ratio must be finite and > 1, got " +
+         std::to_string(o.max_magnitude_ratio));
+  }
+  if (o.max_refinements < 0 || o.max_refinements > 1000) {
+    fail("max_refinements must be in [0, 1000], got " + std::to_string(o.max_refinements));
+  }
+  if (o.max_evaluations < 1 || o.max_evaluations > 100'000'000) {
+    fail("max_evaluations must be in [1, 1e8], got " + std::to_string(o.max_evaluations));
+  }
+  if (!(o.axis_pole_tolerance >= 0.0 && o.axis_pole_tolerance < 1e-2)) {
+    fail("axis_pole_tolerance must lie in [0, 1e-2), got " + std::to_string(o.axis_pole_tolerance));
+  }
+  if (!(o.indentation_radius_rel > 0.0 && o.indentation_radius_rel < 1e-2)) {
+    fail("indentation_radius_rel must lie in (0, 1e-2), got " +
+         std::to_string(o.indentation_radius_rel));
+  }
+  if (!(o.det_zero_tolerance >= 0.0 && o.det_zero_tolerance < 1.0)) {
+    fail("det_zero_tolerance must lie in [0, 1), got " + std::to_string(o.det_zero_tolerance));
+  }
+}
 
 NyquistResult evaluate_nyquist_criterion(const LoopFunction& loop,
                                          std::span<const std::complex<double>> open_loop_poles,
@@ -615,7 +629,7 @@ NyquistResult evaluate_nyquist_criterion(const lti::StateSpace& loop,
   // 1e3·ε·‖A‖₁ of an eigenvalue a pole, and a companion-form realization of a rotor loop can
   // have ‖A‖₁ ~ 1e12 where its spectral radius is 1e4, which would swallow the indentations.
   Eigen::MatrixXd a = loop.a(), b = loop.b(), c = loop.c();
-  lti::internal::balance_states(a, b, c);
+  lti::balance_states(a, b, c);
   const lti::HessenbergRealization realization(lti::StateSpace(a, b, c, loop.d()));
   const Eigen::Index m = loop.num_inputs();
   const LoopFunction function = [&](Complex s) -> Eigen::MatrixXcd {

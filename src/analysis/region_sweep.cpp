@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "ambra/analysis/root.hpp"
 #include "ambra/models/amb_loop.hpp"
+#include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::analysis {
 
@@ -103,13 +103,14 @@ RealAxisCut cut_real_axis(const cd* points, int count) {
 
 }  // namespace
 
+void RegionSweepOptions::validate() const {
+  numerics::require_count(angles, 2, 100'000, "region_sweep.angles");
+}
+
 RegionSweep sweep_fixed_angle_regions(const models::AmbMachine& machine, double speed_rad_s,
                                       const std::vector<double>& omega,
                                       const RegionSweepOptions& options) {
-  if (options.angles < 2) {
-    throw std::invalid_argument("sweep_fixed_angle_regions: angles must be at least 2, got " +
-                                std::to_string(options.angles));
-  }
+  options.validate();
   const models::MachineLoop loop(machine, speed_rad_s);
   const int a = options.angles;
   RegionSweep r;
@@ -171,20 +172,6 @@ RegionSweep sweep_fixed_angle_regions(const models::AmbMachine& machine, double 
     r.real_axis[f] = cut_real_axis(z, 2 * a);
   }
   return r;
-}
-
-nlohmann::json to_json(const RegionSweep& s) {
-  nlohmann::json cuts = nlohmann::json::array();
-  for (const RealAxisCut& c : s.real_axis) {
-    cuts.push_back(
-        c.meets ? nlohmann::json{{"lower", json_number(c.lower)}, {"upper", json_number(c.upper)}}
-                : nlohmann::json(nullptr));
-  }
-  return {{"speed_rpm", json_number(s.speed_rpm)},
-          {"angles", s.angles},
-          {"isotropic", s.isotropic},
-          {"frequency_hz", s.frequency_hz},
-          {"real_axis", cuts}};
 }
 
 }  // namespace ambra::analysis

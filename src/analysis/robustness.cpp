@@ -12,8 +12,9 @@
 
 #include "ambra/analysis/generalized_nyquist.hpp"
 #include "ambra/lti/poles_zeros.hpp"
-#include "numerics/golden_section.hpp"
-#include "numerics/real_eigenvalue_crossings.hpp"
+#include "ambra/numerics/golden_section.hpp"
+#include "ambra/numerics/real_eigenvalue_crossings.hpp"
+#include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::analysis {
 
@@ -536,8 +537,17 @@ GainParameters UncertaintyLft::centre() const {
   return p;
 }
 
+void MuSweepOptions::validate() const {
+  frequency.validate();
+  mu.validate();
+  numerics::require_in_open(grid_relative_tolerance, 0.0, 1.0, "mu_sweep.grid_relative_tolerance");
+  numerics::require_count(lower_bound_points, 0, 10'000, "mu_sweep.lower_bound_points");
+  numerics::require_count(peak_refinements, 0, 10'000, "mu_sweep.peak_refinements");
+}
+
 MuSweep sweep_structured_singular_value(const models::AmbMachine& machine, double speed_rad_s,
                                         const GainBox& box, const MuSweepOptions& options) {
+  options.validate();
   const UncertaintyLft lft(machine, speed_rad_s, box);
   MuSweep out;
   out.mixed = options.mixed;
@@ -561,6 +571,7 @@ MuSweep sweep_structured_singular_value(const models::AmbMachine& machine, doubl
     mu.compute_lower = lower;
     const MuBounds b = structured_singular_value(m, structure, mu);
     out.lmi_solves += b.lmi_solves;
+    if (b.status == MuBounds::Status::kSolveLimit) ++out.solve_limited_bounds;
     pt.lower = b.lower;
     pt.upper = b.upper;
     if (b.lower > out.peak_lower) {
@@ -607,6 +618,7 @@ MuSweep sweep_structured_singular_value(const models::AmbMachine& machine, doubl
     mu.compute_lower = false;
     const MuBounds b = structured_singular_value(matrices[i], structure, mu);
     out.lmi_solves += b.lmi_solves;
+    if (b.status == MuBounds::Status::kSolveLimit) ++out.solve_limited_bounds;
     out.points[i].upper = std::min(out.points[i].upper, b.upper);
     best_refined = std::max(best_refined, out.points[i].upper);
     refined.push_back(i);
@@ -789,9 +801,19 @@ WorstCase find_worst_case(const models::AmbMachine& machine, double speed_rad_s,
   return w;
 }
 
+void RobustnessOptions::validate() const {
+  frequency.validate();
+  mu.validate();
+  if (!(relative_tolerance >= 1e-12 && relative_tolerance < 1.0)) {
+    numerics::reject_argument("robustness.relative_tolerance", relative_tolerance,
+                              "must be in [1e-12, 1)");
+  }
+}
+
 RobustnessComparison compare_robustness_methods(const models::AmbMachine& machine,
                                                 double speed_rad_s,
                                                 const RobustnessOptions& options) {
+  options.validate();
   RobustnessComparison r;
   r.machine = machine.name;
   r.speed_rpm = models::rad_s_to_rpm(speed_rad_s);
@@ -829,7 +851,7 @@ RobustnessComparison compare_robustness_methods(const models::AmbMachine& machin
     run("mu_mixed", "mixed mu (D-G scaling LMI), real gains", true,
         [&](const GainBox& b) { return c(b); });
   }
-  run("exact", "worst case over the box by closed-loop eigenvalues (search)", false,
+  run("worst_case_search", "worst case over the box by closed-loop eigenvalues (a search)", false,
       [&](const GainBox& b) {
         return find_worst_case(machine, speed_rad_s, b, true).abscissa < 0.0;
       });
@@ -840,50 +862,6 @@ RobustnessComparison compare_robustness_methods(const models::AmbMachine& machin
   r.mu_lower_margin = r.mu_mixed_full.peak_lower > 0.0 ? 1.0 / r.mu_mixed_full.peak_lower : kInf;
   r.exact_full = find_worst_case(machine, speed_rad_s, r.full_set, false);
   return r;
-}
-
-nlohmann::json to_json(const MuSweep& s) {
-  nlohmann::json points = nlohmann::json::array();
-  for (const MuFrequencyPoint& p : s.points) {
-    points.push_back({{"frequency_hz", p.frequency_hz}, {"lower", p.lower}, {"upper", p.upper}});
-  }
-  nlohmann::json j = {{"mixed", s.mixed},
-                      {"centre_stable", s.centre_stable},
-                      {"peak_upper", s.peak_upper},
-                      {"peak_upper_frequency_hz", s.peak_upper_frequency_hz},
-                      {"peak_lower", s.peak_lower},
-                      {"peak_lower_frequency_hz", s.peak_lower_frequency_hz},
-                      {"margin", s.margin},
-                      {"lmi_solves", s.lmi_solves},
-                      {"points", points}};
-  if (s.destabilizing.size() != 0) {
-    j["destabilizing_parameters"] = std::vector<double>(
-        s.destabilizing.data(), s.destabilizing.data() + s.destabilizing.size());
-    j["destabilizing_pole"] = {s.destabilizing_pole.real(), s.destabilizing_pole.imag()};
-  }
-  return j;
-}
-
-nlohmann::json to_json(const RobustnessComparison& r) {
-  nlohmann::json methods = nlohmann::json::object();
-  for (const MethodComparison& m : r.methods) {
-    methods[m.name] = {
-        {"description", m.description}, {"lower", m.lower},     {"upper", m.upper},
-        {"margin", m.margin},           {"seconds", m.seconds}, {"certified", m.certified}};
-  }
-  nlohmann::json sweep = to_json(r.mu_mixed_full);
-  sweep.erase("points");
-  return {{"machine", r.machine},
-          {"speed_rpm", r.speed_rpm},
-          {"full_set",
-           {{"bearing_lower", r.full_set.bearing_lower},
-            {"bearing_upper", r.full_set.bearing_upper},
-            {"sensor_lower", r.full_set.sensor_lower},
-            {"sensor_upper", r.full_set.sensor_upper}}},
-          {"methods", methods},
-          {"mu_mixed_full_set", sweep},
-          {"mu_lower_bound_margin", r.mu_lower_margin},
-          {"exact_full_set_worst_abscissa", r.exact_full.abscissa}};
 }
 
 }  // namespace ambra::analysis

@@ -8,8 +8,9 @@
 #include <random>
 #include <stdexcept>
 
-#include "numerics/real_eigenvalue_crossings.hpp"
-#include "numerics/semidefinite_program.hpp"
+#include "ambra/numerics/real_eigenvalue_crossings.hpp"
+#include "ambra/numerics/semidefinite_program.hpp"
+#include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::analysis {
 
@@ -588,8 +589,23 @@ void mixed_lower_bound(const Eigen::MatrixXcd& m, const std::vector<PlacedBlock>
 
 }  // namespace
 
+void MuOptions::validate() const {
+  if (!(relative_tolerance >= 1e-12 && relative_tolerance < 1.0)) {
+    numerics::reject_argument("mu.relative_tolerance", relative_tolerance, "must be in [1e-12, 1)");
+  }
+  if (!(std::isfinite(scaling_bound) && scaling_bound > 1.0)) {
+    numerics::reject_argument("mu.scaling_bound", scaling_bound, "must be finite and > 1");
+  }
+  numerics::require_non_negative(real_scaling_ratio, "mu.real_scaling_ratio");
+  numerics::require_count(lower_iterations, 0, 100'000, "mu.lower_iterations");
+  numerics::require_count(lower_starts, 0, 100'000, "mu.lower_starts");
+  numerics::require_count(sweep_points, 1, 100'000, "mu.sweep_points");
+  numerics::require_count(max_lmi_solves, 1, 100'000, "mu.max_lmi_solves");
+}
+
 MuBounds structured_singular_value(const Eigen::MatrixXcd& m_in, const BlockStructure& structure,
                                    const MuOptions& options) {
+  options.validate();
   if (m_in.rows() != m_in.cols()) {
     throw std::invalid_argument("structured singular value: M must be square, it is " +
                                 std::to_string(m_in.rows()) + "×" + std::to_string(m_in.cols()));
@@ -660,6 +676,9 @@ MuBounds structured_singular_value(const Eigen::MatrixXcd& m_in, const BlockStru
   }
   // The certificate in M̃'s own scale, so that it reproduces the reported bound exactly.
   out.upper = std::max(hi * norm, certified_mu_upper_bound(m, out.d_scaling, out.g_scaling));
+  out.bisection_floor = lo * norm;
+  out.status = (hi - lo) > options.relative_tolerance * hi ? MuBounds::Status::kSolveLimit
+                                                            : MuBounds::Status::kConverged;
   return out;
 }
 
@@ -669,6 +688,7 @@ namespace ambra::analysis {
 
 MuCertificate certify_mu_below(const Eigen::MatrixXcd& m_in, const BlockStructure& structure,
                                double beta, const MuCertificate* hint, const MuOptions& options) {
+  options.validate();
   if (m_in.rows() != m_in.cols() || !m_in.allFinite()) {
     throw std::invalid_argument("certify_mu_below: M must be square and finite");
   }

@@ -9,6 +9,8 @@
 #include <string>
 #include <utility>
 
+#include "ambra/numerics/argument_checks.hpp"
+
 namespace ambra::geometry {
 
 namespace {
@@ -353,24 +355,14 @@ double angular_width(double from, double to) {
   return d > 0.0 ? d : d + kTwoPi;
 }
 
-void check_options(const RefinementOptions& o, const char* function) {
-  const std::string f(function);
-  if (o.initial_angles < 3) {
-    throw std::invalid_argument(f + ": initial_angles must be at least 3, but is " +
-                                std::to_string(o.initial_angles));
-  }
-  if (o.max_angles < o.initial_angles) {
-    throw std::invalid_argument(f + ": max_angles (" + std::to_string(o.max_angles) +
-                                ") must be at least initial_angles (" +
-                                std::to_string(o.initial_angles) + ")");
-  }
-  if (!(o.relative_tolerance > 0.0) || !std::isfinite(o.relative_tolerance)) {
-    throw std::invalid_argument(f + ": relative_tolerance must be positive and finite, but is " +
-                                std::to_string(o.relative_tolerance));
-  }
+}  // namespace
+
+void RefinementOptions::validate() const {
+  numerics::require_count(max_angles, 3, 10'000'000, "refinement.max_angles");
+  numerics::require_count(initial_angles, 3, max_angles, "refinement.initial_angles");
+  numerics::require_positive(relative_tolerance, "refinement.relative_tolerance");
 }
 
-}  // namespace
 
 // ---- Ellipse --------------------------------------------------------------------------------
 
@@ -537,7 +529,7 @@ ConvexSet ConvexSet::from_ellipse(const Ellipse& e, const RefinementOptions& opt
         "are " +
         std::to_string(e.semi_axis_a) + " and " + std::to_string(e.semi_axis_b));
   }
-  check_options(options, "ConvexSet::from_ellipse");
+  options.validate();
   return refine_support([&e](double theta) { return e.face(theta); }, options).set;
 }
 
@@ -708,7 +700,7 @@ ConvexSet minkowski_sum(const ConvexSet& a, const ConvexSet& b) {
 
 RefinedSet refine_support(const std::function<SupportFace(double)>& face,
                           const RefinementOptions& options) {
-  check_options(options, "refine_support");
+  options.validate();
   // Samples in a cyclic list by angle: a bisection inserts after its left end, and each interval
   // is split at most once, so a max-heap of (gap, left end) never holds a stale interval.
   struct Node {

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "numerics/golden_section.hpp"
+#include "ambra/numerics/golden_section.hpp"
 
 namespace ambra::geometry {
 

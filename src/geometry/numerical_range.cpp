@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "ambra/numerics/argument_checks.hpp"
+
 namespace ambra::geometry {
 
 namespace {
@@ -50,28 +52,17 @@ void require_matrix(const Eigen::MatrixXcd& a, const char* function) {
   }
 }
 
-void require_options(const NumericalRangeOptions& o, const char* function) {
-  const std::string f(function);
-  const RefinementOptions& r = o.refinement;
-  if (r.initial_angles < 3 || r.max_angles < r.initial_angles) {
-    throw std::invalid_argument(f + ": refinement.initial_angles (" +
-                                std::to_string(r.initial_angles) + ") must be at least 3 and " +
-                                "at most refinement.max_angles (" + std::to_string(r.max_angles) +
-                                ")");
-  }
-  if (!(r.relative_tolerance > 0.0) || !std::isfinite(r.relative_tolerance)) {
-    throw std::invalid_argument(f +
-                                ": refinement.relative_tolerance must be positive and "
-                                "finite, but is " +
-                                std::to_string(r.relative_tolerance));
-  }
-  if (!(o.structure_tolerance >= 0.0) || !std::isfinite(o.structure_tolerance)) {
-    throw std::invalid_argument(f +
-                                ": structure_tolerance must be nonnegative and finite, but "
-                                "is " +
-                                std::to_string(o.structure_tolerance));
+}  // namespace
+
+void NumericalRangeOptions::validate() const {
+  refinement.validate();
+  if (!(structure_tolerance >= 0.0 && structure_tolerance < 1.0)) {
+    numerics::reject_argument("numerical_range.structure_tolerance", structure_tolerance,
+                              "must be finite and in [0, 1)");
   }
 }
+
+namespace {
 
 // Faces of W(A) from the eigenpairs of H(θ) = cos θ·Hr + sin θ·Hi, Hr = (A + Aᴴ)/2 and
 // Hi = (A − Aᴴ)/(2i) formed once. MaxN bounds the size at compile time (Eigen::Dynamic: none), so
@@ -306,7 +297,7 @@ NumericalRange isotropic_range(const Eigen::MatrixXcd& a, const NumericalRangeOp
 NumericalRange numerical_range(const Eigen::MatrixXcd& a, const NumericalRangeOptions& options) {
   const char* f = "numerical_range";
   require_matrix(a, f);
-  require_options(options, f);
+  options.validate();
   if (!options.exploit_structure) {
     return from_refined(adaptive_any(a, options.refinement), NumericalRange::Method::kAdaptive);
   }
@@ -425,7 +416,7 @@ NumericalRange numerical_range_isotropic(const Eigen::MatrixXcd& a,
                                          const NumericalRangeOptions& options) {
   const char* f = "numerical_range_isotropic";
   require_matrix(a, f);
-  require_options(options, f);
+  options.validate();
   if (!is_isotropic(a, options.structure_tolerance)) {
     throw std::invalid_argument(std::string(f) + ": A (" + shape(a) +
                                 ") is not of the form [[P, Q], [−Q, P]] to structure_tolerance");

@@ -4,7 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "io/text_format.hpp"
+#include "ambra/io/enum_names.hpp"
+#include "text_format.hpp"
 
 namespace ambra::io {
 
@@ -184,20 +185,6 @@ bool valid_id(const std::string& id) {
   return true;
 }
 
-const char* level_name(VerdictItem::Level level) {
-  switch (level) {
-    case VerdictItem::Level::kPass:
-      return "pass";
-    case VerdictItem::Level::kWarning:
-      return "warning";
-    case VerdictItem::Level::kFail:
-      return "fail";
-    case VerdictItem::Level::kInformation:
-      break;
-  }
-  return "information";
-}
-
 // Cells that read as numbers align right.
 bool numeric_cell(const std::string& cell) {
   if (cell.empty()) return false;
@@ -296,8 +283,8 @@ std::string render_html_report(const HtmlReport& report) {
        << " for information</p>\n<table class=\"verdict\">";
   for (const auto& v : report.verdict) {
     html << "<tr><td>" << escape_html(v.question) << "</td><td><span class=\"badge "
-         << level_name(v.level) << "\">" << level_name(v.level) << "</span></td><td>"
-         << escape_html(v.answer) << "</td></tr>";
+         << verdict_level_name(v.level) << "\">" << verdict_level_name(v.level)
+         << "</span></td><td>" << escape_html(v.answer) << "</td></tr>";
   }
   html << "</table>\n";
   if (!report.assumptions.empty()) {

@@ -5,9 +5,10 @@
 #include <numbers>
 #include <sstream>
 
+#include "ambra/io/json_format.hpp"
 #include "ambra/io/svg_plot.hpp"
-#include "io/plot_styles.hpp"
-#include "io/text_format.hpp"
+#include "plot_styles.hpp"
+#include "text_format.hpp"
 
 namespace ambra::io {
 
@@ -161,6 +162,119 @@ std::vector<ReportFile> render_limits_figures(const LimitsResult& r) {
        render_line_plot({{"B_CM", r.derating_sweep.values, r.derating_sweep.b_cm, true}}, o8)});
   files.push_back({"sweeps.csv", sweeps_csv.str()});
   return files;
+}
+
+}  // namespace ambra::io
+
+namespace ambra::io {
+
+namespace {
+
+nlohmann::json bound_json(const analysis::BoundMeaning& m) {
+  return {{"bound", json_number(m.bound)},
+          {"margin", json_number(m.margin)},
+          {"best_iso_zone", std::string(1, m.best_zone)}};
+}
+
+nlohmann::json bearing_json(const models::LevitationBearingParameters& b) {
+  return {{"mu0", json_number(b.mu0)},
+          {"N", json_number(b.turns)},
+          {"A_g", json_number(b.gap_area_m2)},
+          {"N2Ag", json_number(b.turns * b.turns * b.gap_area_m2)},
+          {"m", json_number(b.mass_kg)},
+          {"G0", json_number(b.nominal_gap_m)},
+          {"R", json_number(b.resistance_ohm)},
+          {"I0", json_number(b.bias_current_a)},
+          {"gamma", json_number(b.derating)}};
+}
+
+nlohmann::json case_json(const analysis::BoxCase& c) {
+  return {{"B_CM", json_number(c.b_cm)},
+          {"p0", json_number(c.p0_rad_s)},
+          {"z0", json_number(c.z0_rad_s)},
+          {"parameters", bearing_json(c.bearing)}};
+}
+
+}  // namespace
+
+nlohmann::json to_json(const LimitsResult& r) {
+  nlohmann::json j;
+  j["name"] = r.name;
+  j["bearing"] = bearing_json(r.bearing);
+  j["plant"] = {{"L", json_number(r.plant.inductance_h)},
+                {"kI", json_number(r.plant.current_gain)},
+                {"kx", json_number(r.plant.position_gain)},
+                {"R_over_L", json_number(r.plant.electrical_pole_rad_s)},
+                {"p0", json_number(r.plant.p0_rad_s)},
+                {"z0", json_number(r.plant.z0_rad_s)},
+                {"units",
+                 {{"L", "H"},
+                  {"kI", "m/(A s^2)"},
+                  {"kx", "1/s^2"},
+                  {"p0", "rad/s"},
+                  {"z0", "rad/s"},
+                  {"R_over_L", "rad/s"}}}};
+  j["B_CM"] = json_number(r.unconstrained.b_cm);
+  j["bode_integral"] = json_number(r.unconstrained.bode_integral);
+  j["unconstrained"] = {{"S_PM", bound_json(r.unconstrained.sensitivity_pm)},
+                        {"T_PM", bound_json(r.unconstrained.complementary_pm)},
+                        {"S_CM", bound_json(r.unconstrained.sensitivity_cm)},
+                        {"T_CM", bound_json(r.unconstrained.complementary_cm)}};
+  if (r.theorems) {
+    const auto& t = *r.theorems;
+    j["theorems"] = {
+        {"wc", json_number(t.constraint.bandwidth_rad_s)},
+        {"rho", json_number(t.constraint.level)},
+        {"k", t.constraint.relative_degree},
+        {"S_PM", t.sensitivity_pm ? json_number(t.sensitivity_pm->bound) : nlohmann::json()},
+        {"T_PM", json_number(t.complementary_pm.bound)},
+        {"S_CM", json_number(t.sensitivity_cm.bound)},
+        {"T_CM", json_number(t.complementary_cm.bound)},
+        {"raw",
+         {{"theorem3", json_optional(t.theorem3_raw)},
+          {"theorem4", json_number(t.theorem4_raw)},
+          {"theorem5", json_number(t.theorem5_raw)},
+          {"theorem6", json_number(t.theorem6_raw)}}},
+        {"best_iso_zone",
+         {{"S_PM", t.sensitivity_pm ? std::string(1, t.sensitivity_pm->best_zone) : ""},
+          {"S_CM", std::string(1, t.sensitivity_cm.best_zone)}}}};
+  }
+  nlohmann::json sweeps = nlohmann::json::array();
+  for (const auto* s :
+       {&r.sweeps[0], &r.sweeps[1], &r.sweeps[2], &r.sweeps[3], &r.sweeps[4], &r.derating_sweep}) {
+    sweeps.push_back({{"parameter", analysis::parameter_name(s->parameter)},
+                      {"unit", analysis::parameter_unit(s->parameter)},
+                      {"values", json_numbers(s->values)},
+                      {"B_CM", json_numbers(s->b_cm)}});
+  }
+  j["sweeps"] = sweeps;
+  j["derating_0_6_increase"] = json_number(r.derating_0_6_increase);
+  nlohmann::json intervals = nlohmann::json::object();
+  for (const auto& iv : r.box.intervals) {
+    intervals[analysis::parameter_name(iv.parameter)] =
+        nlohmann::json::array({json_number(iv.lower), json_number(iv.upper)});
+  }
+  j["box"] = {{"intervals", intervals},
+              {"best", case_json(r.box.best)},
+              {"worst", case_json(r.box.worst)},
+              {"vertices_checked", r.box.vertices_checked},
+              {"interior_samples", r.box.interior_samples},
+              {"vertices_are_extreme", r.box.vertices_are_extreme},
+              {"method",
+               "all vertices, plus interior Halton samples; B_CM depends on the parameters only "
+               "through eps = sqrt(gamma) I0 (mu0 N^2 A_g)^(3/2) / (2 R sqrt(m) G0^(5/2)), "
+               "monotone in each, so the extremes lie at vertices (docs/limits.md)"}};
+  nlohmann::json surfaces = nlohmann::json::array();
+  for (const auto& c : r.surfaces) {
+    surfaces.push_back({{"bound", c.bound},
+                        {"rho", json_number(c.level)},
+                        {"k", c.relative_degree},
+                        {"wc", json_numbers(c.bandwidth_rad_s)},
+                        {"value", json_numbers(c.value)}});
+  }
+  j["surfaces"] = surfaces;
+  j["verdict"] = r.verdict;
+  return j;
 }
 
 }  // namespace ambra::io

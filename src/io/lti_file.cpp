@@ -6,7 +6,7 @@
 
 #include "ambra/io/input_error.hpp"
 #include "ambra/io/toml_reader.hpp"
-#include "io/text_format.hpp"
+#include "text_format.hpp"
 
 namespace ambra::io {
 
@@ -163,7 +163,7 @@ lti::TransferFunction read_transfer_function(const TableReader& tf) {
   }
 }
 
-LtiModel build_model(TomlDocument& document, std::span<const Override> overrides) {
+models::LtiModel build_model(TomlDocument& document, std::span<const Override> overrides) {
   apply_overrides(document, overrides);
   const TableReader root(document);
   const TableReader system = root.require_table("system");
@@ -185,7 +185,7 @@ LtiModel build_model(TomlDocument& document, std::span<const Override> overrides
 
   std::vector<std::string> applied;
   for (const auto& override_ : overrides) applied.push_back(override_.text());
-  LtiModel model{std::move(name), std::move(description), document.source_name(),
+  models::LtiModel model{std::move(name), std::move(description), document.source_name(),
                  std::move(applied),
                  form == Form::kStateSpace
                      ? std::variant<lti::StateSpace, lti::TransferFunction>(
@@ -198,7 +198,7 @@ LtiModel build_model(TomlDocument& document, std::span<const Override> overrides
 
 }  // namespace
 
-LtiModel read_lti_file(const std::filesystem::path& path, std::span<const Override> overrides) {
+models::LtiModel read_lti_file(const std::filesystem::path& path, std::span<const Override> overrides) {
   TomlDocument document = TomlDocument::from_file(path);
   return build_model(document, overrides);
 }
@@ -266,7 +266,7 @@ std::string format_lti_file(const lti::StateSpace& sys, const std::string& name,
   return t;
 }
 
-LtiModel parse_lti_text(std::string_view toml_text, std::string source_name,
+models::LtiModel parse_lti_text(std::string_view toml_text, std::string source_name,
                         std::span<const Override> overrides) {
   TomlDocument document = TomlDocument::from_text(toml_text, std::move(source_name));
   return build_model(document, overrides);

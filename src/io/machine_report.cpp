@@ -2,13 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
 
+#include "ambra/io/enum_names.hpp"
+#include "ambra/io/json_format.hpp"
 #include "ambra/io/svg_plot.hpp"
-#include "io/plot_styles.hpp"
-#include "io/text_format.hpp"
+#include "plot_styles.hpp"
+#include "text_format.hpp"
 
 namespace ambra::io {
 
@@ -19,19 +23,25 @@ using internal::complex_plane_plot;
 using internal::fixed;
 using internal::log_frequency_plot;
 using internal::row;
+
+// An end of a gain interval; one that is still stable at the search limit says so ("not
+// reached": the interval goes on beyond it).
+std::string gain_end(double value, bool reached) {
+  return reached ? fixed(value) : fixed(value) + " (search limit, not reached)";
+}
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 std::string pole_line(const analysis::ModalPole& p) {
   char buffer[200];
   std::snprintf(buffer, sizeof buffer, "  %12.6g %+12.6g j   %10.5g Hz   zeta %9.5f   %-12s %s\n",
                 p.root.value_rad_s.real(), p.root.value_rad_s.imag(), p.root.natural_frequency_hz,
-                p.root.damping.value_or(0.0), p.mode_name.c_str(), analysis::whirl_name(p.whirl));
+                p.root.damping.value_or(0.0), p.mode_name.c_str(), whirl_name(p.whirl));
   return buffer;
 }
 
 std::string pole_hover(const analysis::ModalPole& p) {
   return fixed(p.root.natural_frequency_hz) + " Hz, zeta " + fixed(p.root.damping.value_or(0.0)) +
-         ", " + p.mode_name + " " + analysis::whirl_name(p.whirl);
+         ", " + p.mode_name + " " + whirl_name(p.whirl);
 }
 
 std::string pole_table(const std::vector<analysis::ModalPole>& poles) {
@@ -64,7 +74,7 @@ std::string format_stability_summary(const analysis::MachineStability& r) {
     s << row("least damped rotor pole", fixed(r.least_damped.root.natural_frequency_hz) +
                                             " Hz, zeta " + fixed(*r.least_damped.root.damping) +
                                             " (" + r.least_damped.mode_name + ", " +
-                                            analysis::whirl_name(r.least_damped.whirl) + ")");
+                                            whirl_name(r.least_damped.whirl) + ")");
   }
   s << "\nClosed-loop poles (Im >= 0)\n" << pole_table(r.closed_loop_poles);
   return s.str();
@@ -100,8 +110,8 @@ std::vector<ReportFile> render_campbell_figures(const analysis::CampbellResult& 
     for (const auto& p : point.poles) {
       csv << point.speed_rpm << ',' << p.root.value_rad_s.real() << ',' << p.root.value_rad_s.imag()
           << ',' << p.root.natural_frequency_hz << ',' << p.root.damping.value_or(0.0) << ','
-          << p.mode_name << ',' << analysis::whirl_name(p.whirl) << ',' << p.whirl_ratio << '\n';
-      std::string whirl = analysis::whirl_name(p.whirl);
+          << p.mode_name << ',' << whirl_name(p.whirl) << ',' << p.whirl_ratio << '\n';
+      std::string whirl = whirl_name(p.whirl);
       if (p.whirl == analysis::Whirl::kDegenerate) {
         whirl = rank[p.mode_name + "/degenerate"]++ % 2 == 0 ? "backward" : "forward";
       }
@@ -156,7 +166,7 @@ std::vector<ReportFile> render_stability_figures(const analysis::MachineStabilit
     s.point_labels.push_back(pole_hover(p));
     csv << p.root.value_rad_s.real() << ',' << p.root.value_rad_s.imag() << ','
         << p.root.natural_frequency_hz << ',' << p.root.damping.value_or(0.0) << ',' << p.mode_name
-        << ',' << analysis::whirl_name(p.whirl) << '\n';
+        << ',' << whirl_name(p.whirl) << '\n';
   }
   std::vector<PlotSeries> series;
   for (auto& [name, s] : by_mode) series.push_back(std::move(s));
@@ -412,16 +422,24 @@ std::string format_generalized_nyquist_summary(
     if (!r.nominal_certified) {
       s << row("certified gain interval", "none: -1 is inside the nominal regions");
     } else {
-      s << row("certified gain interval", "[" + fixed(r.robust_gain.lower) + ", " +
-                                              fixed(r.robust_gain.upper) + "]  (limited at " +
-                                              fixed(r.robust_gain.lower_frequency_hz) + " and " +
-                                              fixed(r.robust_gain.upper_frequency_hz) + " Hz)");
+      const analysis::GainInterval& g = r.robust_gain;
+      s << row("certified gain interval",
+               "[" + gain_end(g.lower, g.lower_reached) + ", " + gain_end(g.upper, g.upper_reached) +
+                   "]  (limited at " +
+                   (g.lower_reached ? fixed(g.lower_frequency_hz) : std::string("-")) + " and " +
+                   (g.upper_reached ? fixed(g.upper_frequency_hz) : std::string("-")) + " Hz)");
     }
-    s << row("exact, common factor k*I", "[" + fixed(r.exact_gain.lower) + ", " +
-                                             fixed(r.exact_gain.upper) + "]  (eigenvalues)");
+    const analysis::GainInterval& e = r.exact_gain;
+    s << row("exact, common factor k*I",
+             e.status == analysis::GainInterval::Status::kNominalNotStable
+                 ? std::string("none: k = 1 is not stable")
+                 : "[" + gain_end(e.lower, e.lower_reached) + ", " +
+                       gain_end(e.upper, e.upper_reached) + "]  (eigenvalues)");
     s << row("design [" + fixed(u.gain_lower, 3) + ", " + fixed(u.gain_upper, 3) + "]",
              r.design_covered ? "covered" : "NOT covered by the certificate");
-    s << row("certified phase, unit gains", "+-" + fixed(r.robust_phase_deg) + " deg");
+    s << row("certified phase, unit gains",
+             "+-" + fixed(r.robust_phase_deg) + " deg" +
+                 (r.robust_phase_reached ? "" : " (search limit, not reached)"));
     s << row("sampled K_B in certified box", std::to_string(r.sampled_gain_matrices) + ", " +
                                                  std::to_string(r.sampled_unstable) + " unstable");
     for (const auto& p : r.performance) {
@@ -495,6 +513,273 @@ std::vector<ReportFile> render_generalized_nyquist_figures(
     }
   }
   return files;
+}
+
+}  // namespace ambra::io
+
+namespace ambra::io {
+
+namespace {
+
+using cd = std::complex<double>;
+
+nlohmann::json complex_vector_json(const Eigen::VectorXcd& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(json_complex(v(i)));
+  return out;
+}
+
+nlohmann::json bands_json(const analysis::GershgorinBands& b) {
+  return {{"centre", complex_vector_json(b.centre)},
+          {"row_radius", json_numbers(b.row_radius)},
+          {"column_radius", json_numbers(b.column_radius)},
+          {"row_ratio_origin", json_number(b.row_ratio_origin)},
+          {"column_ratio_origin", json_number(b.column_ratio_origin)},
+          {"row_ratio_critical", json_number(b.row_ratio_critical)},
+          {"column_ratio_critical", json_number(b.column_ratio_critical)}};
+}
+
+nlohmann::json scaling_json(const analysis::DominanceScaling& s) {
+  return {{"status", scaling_status_name(s.status)},
+          {"perron_root", json_number(s.perron_root)},
+          {"achieved_ratio", json_number(s.achieved_ratio)},
+          {"d", json_numbers(s.d)}};
+}
+
+nlohmann::json sensitivities_json(const analysis::LoopSensitivities& s) {
+  if (s.status == analysis::LoopSensitivities::Status::kSingular) {
+    return {{"status", sensitivity_status_name(s.status)},
+            {"min_return_difference", json_number(s.min_return_difference)}};
+  }
+  return {{"status", sensitivity_status_name(s.status)},
+          {"min_return_difference", json_number(s.min_return_difference)},
+          {"singular_values", json_numbers(s.sensitivity_singular_values)},
+          {"complementary_singular_values", json_numbers(s.complementary_singular_values)},
+          {"max_sensitivity", json_number(s.max_sensitivity)},
+          {"max_complementary", json_number(s.max_complementary)},
+          {"channel_sensitivity", complex_vector_json(s.channel_sensitivity)}};
+}
+
+nlohmann::json grid_peak_json(const analysis::GridPeak& p) {
+  return {{"status", peak_status_name(p.status)},
+          {"value", json_number(p.value)},
+          {"omega_rad_s", json_number(p.omega_rad_s)}};
+}
+
+nlohmann::json channel_peaks_json(const std::vector<analysis::ChannelSensitivityPeak>& peaks) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : peaks) {
+    out.push_back({{"channel", p.channel},
+                   {"peak", json_number(p.peak)},
+                   {"frequency_hz", json_number(p.frequency_hz)},
+                   {"iso14839_zone", std::string(1, p.zone)}});
+  }
+  return out;
+}
+
+nlohmann::json crossings_json(const std::vector<analysis::LocusCrossing>& crossings,
+                              const char* margin) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& c : crossings) {
+    out.push_back({{"branch", c.branch},
+                   {"frequency_hz", json_number(c.frequency_hz)},
+                   {"re", json_number(c.value.real())},
+                   {"im", json_number(c.value.imag())},
+                   {margin, json_number(c.margin)}});
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const analysis::ModalPole& pole) {
+  nlohmann::json j = roots_json({pole.root}).front();
+  j["mode"] = pole.mode_name;
+  j["whirl"] = whirl_name(pole.whirl);
+  j["whirl_ratio"] = json_number(pole.whirl_ratio);
+  return j;
+}
+
+nlohmann::json to_json(const analysis::CampbellResult& r) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const analysis::CampbellPoint& p : r.points) {
+    nlohmann::json poles = nlohmann::json::array();
+    for (const analysis::ModalPole& pole : p.poles) poles.push_back(to_json(pole));
+    points.push_back({{"speed_rpm", json_number(p.speed_rpm)},
+                      {"speed_rad_s", json_number(p.speed_rad_s)},
+                      {"stable", p.stable},
+                      {"poles", poles}});
+  }
+  return {{"machine", r.machine},
+          {"stable_over_range", r.stable_over_range},
+          {"first_unstable_speed_rpm", r.first_unstable_speed_rpm < 0
+                                           ? nlohmann::json(nullptr)
+                                           : json_number(r.first_unstable_speed_rpm)},
+          {"min_damping",
+           {{"damping", json_number(r.min_damping)},
+            {"speed_rpm", json_number(r.min_damping_speed_rpm)},
+            {"frequency_hz", json_number(r.min_damping_frequency_hz)},
+            {"mode", r.min_damping_mode}}},
+          {"points", points}};
+}
+
+nlohmann::json to_json(const analysis::MachineStability& r) {
+  nlohmann::json closed = nlohmann::json::array();
+  for (const analysis::ModalPole& p : r.closed_loop_poles) closed.push_back(to_json(p));
+  return {{"machine", r.machine},
+          {"speed_rpm", json_number(r.speed_rpm)},
+          {"speed_rad_s", json_number(r.speed_rad_s)},
+          {"break_point", r.break_point},
+          {"open_loop_rhp_poles", r.open_loop_rhp_poles},
+          {"closed_loop_rhp_poles", r.closed_loop_rhp_poles},
+          {"closed_loop_stable", r.closed_loop_stable},
+          {"least_damped_rotor_pole",
+           r.least_damped.mode >= 0 ? to_json(r.least_damped) : nlohmann::json(nullptr)},
+          {"closed_loop_poles", closed},
+          {"open_loop_poles", roots_json(r.open_loop_poles)},
+          {"nyquist",
+           {{"status", nyquist_status_name(r.nyquist.status)},
+            {"encirclements_ccw", r.nyquist.encirclements_ccw},
+            {"winding_number_ccw", json_number(r.nyquist.winding_number_ccw)},
+            {"open_loop_rhp_poles", r.nyquist.open_loop_rhp_poles},
+            {"open_loop_axis_poles", r.nyquist.open_loop_axis_poles},
+            {"closed_loop_rhp_poles", r.nyquist.closed_loop_rhp_poles},
+            {"evaluations", r.nyquist.evaluations},
+            {"consistent_with_poles", r.nyquist_consistent}}}};
+}
+
+nlohmann::json to_json(const analysis::MimoFrequencyAnalysis& a) {
+  nlohmann::json out;
+  out["size"] = a.size;
+  out["complex_format"] = "[re, im]";
+  out["omega_rad_s"] = json_numbers(a.loci.omega_rad_s);
+  nlohmann::json valid = nlohmann::json::array();
+  for (const bool v : a.loci.valid) valid.push_back(v);
+  out["valid"] = std::move(valid);
+  nlohmann::json loci = nlohmann::json::array();
+  for (const auto& branch : a.loci.branches) {
+    nlohmann::json b = nlohmann::json::array();
+    for (std::size_t k = 0; k < branch.size(); ++k) {
+      b.push_back(a.loci.valid[k] ? json_complex(branch[k]) : nlohmann::json(nullptr));
+    }
+    loci.push_back(std::move(b));
+  }
+  out["characteristic_loci"] = std::move(loci);
+  nlohmann::json points = nlohmann::json::array();
+  for (const analysis::MimoFrequencyPoint& p : a.points) {
+    nlohmann::json j = {{"omega_rad_s", json_number(p.omega_rad_s)}, {"valid", p.valid}};
+    if (p.valid) {
+      j["gershgorin"] = bands_json(p.bands);
+      if (p.scaled_bands) j["scaled_gershgorin"] = bands_json(*p.scaled_bands);
+      j["dominance_scaling"] = {{"rows_origin", scaling_json(p.rows_origin)},
+                                {"columns_origin", scaling_json(p.columns_origin)},
+                                {"rows_critical", scaling_json(p.rows_critical)},
+                                {"columns_critical", scaling_json(p.columns_critical)}};
+      j["principal_gains"] = json_numbers(p.principal.gains);
+      j["principal_phases_rad"] = json_numbers(p.principal.phases_rad);
+      j["normality"] = {{"henrici_departure", json_number(p.normality.henrici_departure)},
+                        {"commutator", json_number(p.normality.commutator)}};
+      j["sensitivity"] = sensitivities_json(p.sensitivities);
+    }
+    points.push_back(std::move(j));
+  }
+  out["points"] = std::move(points);
+  nlohmann::json channels = nlohmann::json::array();
+  for (const analysis::GridPeak& p : a.channel_sensitivity_peaks) {
+    channels.push_back(grid_peak_json(p));
+  }
+  out["peaks"] = {{"sensitivity", grid_peak_json(a.sensitivity_peak)},
+                  {"complementary", grid_peak_json(a.complementary_peak)},
+                  {"channel_sensitivity", std::move(channels)}};
+  return out;
+}
+
+nlohmann::json to_json(const analysis::MachineLoci& r) {
+  return {{"machine", r.machine},
+          {"speed_rpm", json_number(r.speed_rpm)},
+          {"break_point", r.break_point},
+          {"gain_crossovers", crossings_json(r.gain_crossovers, "phase_margin_deg")},
+          {"phase_crossovers", crossings_json(r.phase_crossovers, "gain_margin")},
+          {"min_phase_margin_deg", json_number(r.min_phase_margin_deg)},
+          {"gain_margin_upper", json_number(r.min_gain_margin_upper)},
+          {"gain_margin_lower", json_number(r.max_gain_margin_lower)},
+          {"max_henrici_near_crossover", json_number(r.max_henrici_near_crossover)},
+          {"gershgorin_rows_exclude_fraction", json_number(r.gershgorin_excludes_fraction)},
+          {"mees_rows_exclude_fraction", json_number(r.mees_excludes_fraction)},
+          {"frequency_analysis", to_json(r.analysis)}};
+}
+
+nlohmann::json to_json(const analysis::MachineSensitivity& r) {
+  auto peak = [](const analysis::GridPeak& p) {
+    return nlohmann::json{{"value", json_number(p.status == analysis::GridPeak::Status::kUnbounded
+                                                    ? std::numeric_limits<double>::infinity()
+                                                    : p.value)},
+                          {"frequency_hz", json_number(p.omega_rad_s / kTwoPi)}};
+  };
+  return {{"machine", r.machine},
+          {"speed_rpm", json_number(r.speed_rpm)},
+          {"iso14839_worst_zone", std::string(1, r.worst_zone)},
+          {"plant_input",
+           {{"max_sensitivity", peak(r.input.sensitivity_peak)},
+            {"max_complementary", peak(r.input.complementary_peak)},
+            {"channels", channel_peaks_json(r.input_channels)},
+            {"frequency_analysis", to_json(r.input)}}},
+          {"plant_output",
+           {{"max_sensitivity", peak(r.output.sensitivity_peak)},
+            {"max_complementary", peak(r.output.complementary_peak)},
+            {"channels", channel_peaks_json(r.output_channels)},
+            {"frequency_analysis", to_json(r.output)}}}};
+}
+
+nlohmann::json to_json(const analysis::GeneralizedNyquistResult& r) {
+  nlohmann::json perf = nlohmann::json::array();
+  for (const auto& p : r.performance) {
+    perf.push_back({{"scale", json_number(p.scale)},
+                    {"penetration", json_number(p.depth)},
+                    {"frequency_hz", json_number(p.frequency_hz)}});
+  }
+  nlohmann::json regions = nlohmann::json::array();
+  for (const analysis::RegionPolygon& p : r.regions) {
+    nlohmann::json vertices = nlohmann::json::array();
+    for (const cd& z : p.vertices) vertices.push_back(json_complex(z));
+    regions.push_back({{"frequency_hz", json_number(p.frequency_hz)},
+                       {"structured", p.structured},
+                       {"vertices", vertices}});
+  }
+  return {
+      {"machine", r.machine},
+      {"speed_rpm", json_number(r.speed_rpm)},
+      {"nominal_stable", r.nominal_stable},
+      {"nominal_certified", r.nominal_certified},
+      {"structured", r.structured},
+      {"gain_set", r.gain_set},
+      {"robust_gain",
+       {{"lower", json_number(r.robust_gain.lower)},
+        {"upper", json_number(r.robust_gain.upper)},
+        {"lower_frequency_hz", json_number(r.robust_gain.lower_frequency_hz)},
+        {"upper_frequency_hz", json_number(r.robust_gain.upper_frequency_hz)}}},
+      {"exact_gain",
+       {{"lower", json_number(r.exact_gain.lower)}, {"upper", json_number(r.exact_gain.upper)}}},
+      {"robust_phase_deg", json_number(r.robust_phase_deg)},
+      {"design_covered", r.design_covered},
+      {"sampled_gain_matrices", r.sampled_gain_matrices},
+      {"sampled_unstable", r.sampled_unstable},
+      {"performance", perf},
+      {"regions", regions}};
+}
+
+nlohmann::json to_json(const analysis::RegionSweep& s) {
+  nlohmann::json cuts = nlohmann::json::array();
+  for (const analysis::RealAxisCut& c : s.real_axis) {
+    cuts.push_back(
+        c.meets ? nlohmann::json{{"lower", json_number(c.lower)}, {"upper", json_number(c.upper)}}
+                : nlohmann::json(nullptr));
+  }
+  return {{"speed_rpm", json_number(s.speed_rpm)},
+          {"angles", s.angles},
+          {"isotropic", s.isotropic},
+          {"frequency_hz", json_numbers(s.frequency_hz)},
+          {"real_axis", cuts}};
 }
 
 }  // namespace ambra::io

@@ -8,11 +8,12 @@
 #include <utility>
 
 #include "ambra/analysis/sensitivity_bounds.hpp"
+#include "ambra/io/enum_names.hpp"
 #include "ambra/io/machine_report.hpp"
 #include "ambra/io/robustness_report.hpp"
 #include "ambra/io/svg_plot.hpp"
-#include "io/plot_styles.hpp"
-#include "io/text_format.hpp"
+#include "plot_styles.hpp"
+#include "text_format.hpp"
 
 namespace ambra::io {
 
@@ -107,20 +108,6 @@ Level zone_level(char zone) {
 std::string speed_of_file(const std::string& name) {
   const auto begin = name.rfind('_') + 1;
   return name.substr(begin, name.find("rpm", begin) - begin);
-}
-
-std::string verdict_level_name(Level level) {
-  switch (level) {
-    case Level::kPass:
-      return "pass";
-    case Level::kWarning:
-      return "warning";
-    case Level::kFail:
-      return "fail";
-    case Level::kInformation:
-      break;
-  }
-  return "information";
 }
 
 std::vector<std::string> bound_row(const std::string& name, const std::string& equation,
@@ -255,14 +242,14 @@ std::vector<VerdictItem> machine_verdict(const MachineReviewInputs& in) {
   }
   for (const auto& r : in.robustness) {
     const auto exact = std::find_if(r.methods.begin(), r.methods.end(),
-                                    [](const auto& m) { return m.name == "exact"; });
+                                    [](const auto& m) { return m.name == "worst_case_search"; });
     if (exact == r.methods.end()) continue;
     const bool robust = exact->margin >= 1.0;
     v.push_back(
         {"Robustly stable for the file's whole set at " + fixed(r.speed_rpm, 5) + " 1/min (K_B " +
              interval(r.full_set.bearing_lower, r.full_set.bearing_upper, 3) + ", K_S " +
              interval(r.full_set.sensor_lower, r.full_set.sensor_upper, 3) + ")?",
-         std::string(robust ? "yes" : "NO") + ": exact-search margin " + fixed(exact->margin) +
+         std::string(robust ? "yes" : "NO") + ": worst-case-search margin " + fixed(exact->margin) +
              (robust ? ""
                      : ", the worst member has a closed-loop eigenvalue at Re = " +
                            fixed(r.exact_full.abscissa) + " 1/s") +
@@ -270,14 +257,14 @@ std::vector<VerdictItem> machine_verdict(const MachineReviewInputs& in) {
          robust ? Level::kPass : Level::kFail});
   }
   if (in.hammer) {
-    const SimulationStudy& h = *in.hammer;
+    const simulation::GainStudy& h = *in.hammer;
     std::string failures;
     for (std::size_t k = 0; k < h.runs.size(); ++k) {
       const double g = h.gain_factors[k];
       if (g < u.gain_lower - 1e-9 || g > u.gain_upper + 1e-9) continue;
       if (h.runs[k].verdict != simulation::Verdict::kStable) {
-        failures += (failures.empty() ? "" : ", ") + fixed(g) + " " +
-                    simulation::verdict_name(h.runs[k].verdict);
+        failures +=
+            (failures.empty() ? "" : ", ") + fixed(g) + " " + verdict_name(h.runs[k].verdict);
       }
     }
     const double impulse = h.options.pulses.empty() ? 0.0 : h.options.pulses.front().impulse_n_s;
@@ -360,8 +347,7 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
     for (const auto& p : s.closed_loop_poles) {
       t.rows.push_back({fixed(p.root.value_rad_s.real(), 6), fixed(p.root.value_rad_s.imag(), 6),
                         fixed(p.root.natural_frequency_hz, 5),
-                        fixed(p.root.damping.value_or(0.0), 4), p.mode_name,
-                        analysis::whirl_name(p.whirl)});
+                        fixed(p.root.damping.value_or(0.0), 4), p.mode_name, whirl_name(p.whirl)});
     }
     stability.blocks.push_back(w.table(std::move(t), tag));
     stability.blocks.push_back(preformatted(format_stability_summary(s), tag));
@@ -495,7 +481,7 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
     robust.blocks.push_back(paragraph(
         "The same real gain uncertainty judged by every method: each one's certified interval "
         "of independent current-stiffness factors (sensors nominal), the margin of the file's "
-        "full set (>= 1 is robustly stable) and its time; the exact worst-case search is the "
+        "full set (>= 1 is robustly stable) and its time; the worst-case search (a search, not a proof) is the "
         "reference."));
     robust.blocks.push_back(w.table(robustness_methods_table(in.robustness)));
     for (const auto& r : in.robustness) {
@@ -518,7 +504,7 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
   }
 
   if (in.hammer) {
-    const SimulationStudy& h = *in.hammer;
+    const simulation::GainStudy& h = *in.hammer;
     HtmlSection large{"large-signal", "Large signals: hammer test", {}};
     large.blocks.push_back(paragraph(
         "Paper 000's hammer test in the time domain: a blow at bearing 1 for each controller gain "
@@ -532,7 +518,7 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
                    "hammer_runs.csv"};
     for (std::size_t k = 0; k < h.runs.size(); ++k) {
       const simulation::SimulationResult& r = h.runs[k];
-      runs.rows.push_back({fixed(h.gain_factors[k]), simulation::verdict_name(r.verdict),
+      runs.rows.push_back({fixed(h.gain_factors[k]), verdict_name(r.verdict),
                            fixed(r.peaks.bearing_radius_m.front() * 1e6),
                            fixed(r.peaks.coil_current_a), fixed(r.peaks.coil_voltage_v),
                            fixed(100.0 * r.peaks.current_limited_fraction),
@@ -562,11 +548,11 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
   json["verdict"] = verdict_json(report.verdict);
   auto list = [](const auto& results) {
     nlohmann::json a = nlohmann::json::array();
-    for (const auto& r : results) a.push_back(analysis::to_json(r));
+    for (const auto& r : results) a.push_back(to_json(r));
     return a;
   };
   json["stability"] = list(in.stability);
-  json["campbell"] = analysis::to_json(in.campbell);
+  json["campbell"] = to_json(in.campbell);
   json["nyquist"] = list(in.nyquist);
   json["loci"] = list(in.loci);
   json["sensitivity"] = list(in.sensitivity);
@@ -718,7 +704,7 @@ std::vector<ReportFile> render_limits_review(const analysis::LimitsResult& r,
   json["command"] = provenance.command;
   json["machine"] = r.name;
   json["verdict"] = verdict_json(report.verdict);
-  json["limits"] = analysis::to_json(r);
+  json["limits"] = to_json(r);
   std::vector<ReportFile> files = w.take();
   files.push_back({"report.json", json.dump(2) + "\n"});
   files.push_back({"report.html", render_html_report(report)});

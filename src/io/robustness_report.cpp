@@ -6,16 +6,17 @@
 #include <numbers>
 #include <sstream>
 
+#include "ambra/io/json_format.hpp"
 #include "ambra/io/svg_plot.hpp"
-#include "io/plot_styles.hpp"
-#include "io/text_format.hpp"
+#include "plot_styles.hpp"
+#include "text_format.hpp"
 
 namespace ambra::io {
 
 namespace {
 
 std::string number(double x, int precision) {
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  if (!std::isfinite(x)) return internal::non_finite_text(x);
   std::ostringstream out;
   out.precision(precision);
   out << x;
@@ -121,6 +122,55 @@ std::vector<ReportFile> render_robustness_figures(
     for (auto& f : render_mu_figure(r)) files.push_back(std::move(f));
   }
   return files;
+}
+
+}  // namespace ambra::io
+
+namespace ambra::io {
+
+nlohmann::json to_json(const analysis::MuSweep& s) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const analysis::MuFrequencyPoint& p : s.points) {
+    points.push_back({{"frequency_hz", json_number(p.frequency_hz)},
+                      {"lower", json_number(p.lower)},
+                      {"upper", json_number(p.upper)}});
+  }
+  nlohmann::json j = {{"mixed", s.mixed},
+                      {"centre_stable", s.centre_stable},
+                      {"peak_upper", json_number(s.peak_upper)},
+                      {"peak_upper_frequency_hz", json_number(s.peak_upper_frequency_hz)},
+                      {"peak_lower", json_number(s.peak_lower)},
+                      {"peak_lower_frequency_hz", json_number(s.peak_lower_frequency_hz)},
+                      {"margin", json_number(s.margin)},
+                      {"lmi_solves", s.lmi_solves},
+                      {"points", points}};
+  if (s.destabilizing.size() != 0) {
+    j["destabilizing_parameters"] = json_numbers(s.destabilizing);
+    j["destabilizing_pole"] = json_complex(s.destabilizing_pole);
+  }
+  return j;
+}
+
+nlohmann::json to_json(const analysis::RobustnessComparison& r) {
+  nlohmann::json methods = nlohmann::json::object();
+  for (const analysis::MethodComparison& m : r.methods) {
+    methods[m.name] = {{"description", m.description},      {"lower", json_number(m.lower)},
+                       {"upper", json_number(m.upper)},     {"margin", json_number(m.margin)},
+                       {"seconds", json_number(m.seconds)}, {"certified", m.certified}};
+  }
+  nlohmann::json sweep = to_json(r.mu_mixed_full);
+  sweep.erase("points");
+  return {{"machine", r.machine},
+          {"speed_rpm", json_number(r.speed_rpm)},
+          {"full_set",
+           {{"bearing_lower", json_number(r.full_set.bearing_lower)},
+            {"bearing_upper", json_number(r.full_set.bearing_upper)},
+            {"sensor_lower", json_number(r.full_set.sensor_lower)},
+            {"sensor_upper", json_number(r.full_set.sensor_upper)}}},
+          {"methods", methods},
+          {"mu_mixed_full_set", sweep},
+          {"mu_lower_bound_margin", json_number(r.mu_lower_margin)},
+          {"exact_full_set_worst_abscissa", json_number(r.exact_full.abscissa)}};
 }
 
 }  // namespace ambra::io

@@ -6,9 +6,11 @@
 #include <set>
 #include <sstream>
 
+#include "ambra/io/enum_names.hpp"
+#include "ambra/io/json_format.hpp"
 #include "ambra/io/svg_plot.hpp"
 #include "ambra/models/amb_loop.hpp"
-#include "io/text_format.hpp"
+#include "text_format.hpp"
 
 namespace ambra::io {
 
@@ -18,7 +20,7 @@ namespace {
 
 // Up to five runs worth drawing: the first, nominal (1), the last stable, the first not stable,
 // and the last.
-std::vector<std::size_t> representative_runs(const SimulationStudy& s) {
+std::vector<std::size_t> representative_runs(const simulation::GainStudy& s) {
   std::set<std::size_t> chosen;
   if (s.runs.empty()) return {};
   chosen.insert(0);
@@ -36,102 +38,77 @@ std::vector<std::size_t> representative_runs(const SimulationStudy& s) {
 
 }  // namespace
 
-void complete_study(const models::AmbMachine& machine, SimulationStudy& study) {
-  study.large_signal_limit = 0.0;
-  for (std::size_t k = 0; k < study.runs.size(); ++k) {
-    if (study.runs[k].verdict != simulation::Verdict::kStable) break;
-    study.large_signal_limit = study.gain_factors[k];
-  }
-  const simulation::SpeedProfile& sp = study.options.speed;
-  const double slow = std::min(sp.speed_rad_s(0.0), sp.speed_rad_s(study.options.duration_s));
-  const double fast = std::max(sp.speed_rad_s(0.0), sp.speed_rad_s(study.options.duration_s));
-  const auto lower = [&](const models::AmbMachine& m) {
-    const analysis::GainInterval a = analysis::exact_common_gain_interval(m, slow);
-    const analysis::GainInterval b = analysis::exact_common_gain_interval(m, fast);
-    analysis::GainInterval both;
-    both.lower = std::max(a.lower, b.lower);
-    both.upper = std::min(a.upper, b.upper);
-    return both;
-  };
-  study.linear_limit_file = lower(machine);
-  study.linear_limit_circuit = simulation::first_bearing_without_magnetics(machine)
-                                   ? study.linear_limit_file
-                                   : lower(simulation::linearized_at_centre(machine));
-}
-
-nlohmann::json to_json(const SimulationStudy& s) {
+nlohmann::json to_json(const simulation::GainStudy& s) {
   const simulation::SimulationOptions& o = s.options;
   nlohmann::json runs = nlohmann::json::array();
   for (std::size_t k = 0; k < s.runs.size(); ++k) {
     const simulation::SimulationResult& r = s.runs[k];
     const simulation::SimulationPeaks& p = r.peaks;
     nlohmann::json peaks = {
-        {"bearing_radius_m", p.bearing_radius_m},
-        {"coil_current_a", p.coil_current_a},
-        {"control_current_a", p.control_current_a},
-        {"coil_voltage_v", p.coil_voltage_v},
-        {"contact_force_n", p.contact_force_n},
-        {"current_limited_fraction", p.current_limited_fraction},
-        {"voltage_saturated_fraction", p.voltage_saturated_fraction},
+        {"bearing_radius_m", json_numbers(p.bearing_radius_m)},
+        {"coil_current_a", json_number(p.coil_current_a)},
+        {"control_current_a", json_number(p.control_current_a)},
+        {"coil_voltage_v", json_number(p.coil_voltage_v)},
+        {"contact_force_n", json_number(p.contact_force_n)},
+        {"current_limited_fraction", json_number(p.current_limited_fraction)},
+        {"voltage_saturated_fraction", json_number(p.voltage_saturated_fraction)},
         {"contact_events", p.contact_events},
-        {"first_contact_s", p.first_contact_s ? nlohmann::json(*p.first_contact_s) : nullptr}};
-    runs.push_back({{"gain_factor", s.gain_factors[k]},
-                    {"verdict", simulation::verdict_name(r.verdict)},
-                    {"integration", simulation::integration_status_name(r.status)},
-                    {"final_time_s", r.final_time_s},
-                    {"late_amplitude_m", r.late_amplitude_m},
-                    {"previous_amplitude_m", r.previous_amplitude_m},
+        {"first_contact_s", json_optional(p.first_contact_s)}};
+    runs.push_back({{"gain_factor", json_number(s.gain_factors[k])},
+                    {"verdict", verdict_name(r.verdict)},
+                    {"integration", integration_status_name(r.status)},
+                    {"final_time_s", json_number(r.final_time_s)},
+                    {"late_amplitude_m", json_number(r.late_amplitude_m)},
+                    {"previous_amplitude_m", json_number(r.previous_amplitude_m)},
                     {"accepted_steps", r.accepted_steps},
                     {"rejected_steps", r.rejected_steps},
                     {"peaks", peaks}});
   }
-  const char* actuator = o.actuator == simulation::ActuatorModel::kNonlinear ? "nonlinear"
-                         : o.actuator == simulation::ActuatorModel::kLinear  ? "linear"
-                                                                             : "none";
-  nlohmann::json controller = {
-      {"timing", o.timing == simulation::ControllerTiming::kSampled ? "sampled" : "continuous"}};
+  nlohmann::json controller = {{"timing", timing_name(o.timing)}};
   if (o.timing == simulation::ControllerTiming::kSampled) {
-    controller["sample_rate_hz"] = o.sample_rate_hz;
-    controller["delay_s"] = o.delay_s;
+    controller["sample_rate_hz"] = json_number(o.sample_rate_hz);
+    controller["delay_s"] = json_number(o.delay_s);
   }
   nlohmann::json pulses = nlohmann::json::array();
   for (const simulation::ForcePulse& p : o.pulses) {
     pulses.push_back({{"bearing", p.bearing + 1},
                       {"direction", p.direction == 0 ? "x" : "y"},
-                      {"impulse_n_s", p.impulse_n_s},
-                      {"duration_s", p.duration_s},
-                      {"start_s", p.start_s}});
+                      {"impulse_n_s", json_number(p.impulse_n_s)},
+                      {"duration_s", json_number(p.duration_s)},
+                      {"start_s", json_number(p.start_s)}});
   }
   nlohmann::json steps = nlohmann::json::array();
   for (const simulation::ForceStep& p : o.steps) {
     steps.push_back({{"bearing", p.bearing + 1},
                      {"direction", p.direction == 0 ? "x" : "y"},
-                     {"force_n", p.force_n},
-                     {"start_s", p.start_s}});
+                     {"force_n", json_number(p.force_n)},
+                     {"start_s", json_number(p.start_s)}});
   }
   return {{"scenario", s.scenario},
-          {"duration_s", o.duration_s},
-          {"actuator", actuator},
+          {"duration_s", json_number(o.duration_s)},
+          {"actuator", actuator_name(o.actuator)},
           {"controller", controller},
           {"speed_rpm",
-           {{"start", models::rad_s_to_rpm(o.speed.start_rad_s)},
-            {"end", models::rad_s_to_rpm(o.speed.speed_rad_s(o.duration_s))},
-            {"ramp_start_s", o.speed.ramp_start_s},
-            {"ramp_end_s", o.speed.ramp_end_s}}},
+           {{"start", json_number(models::rad_s_to_rpm(o.speed.start_rad_s))},
+            {"end", json_number(models::rad_s_to_rpm(o.speed.speed_rad_s(o.duration_s)))},
+            {"ramp_start_s", json_number(o.speed.ramp_start_s)},
+            {"ramp_end_s", json_number(o.speed.ramp_end_s)}}},
           {"pulses", pulses},
           {"steps", steps},
-          {"unbalance_kg_m", o.unbalance.unbalance_kg_m},
-          {"gravity_m_s2", o.gravity_m_s2},
-          {"sensor_noise_m", o.sensor_noise_m},
+          {"unbalance_kg_m", json_numbers(o.unbalance.unbalance_kg_m)},
+          {"gravity_m_s2", json_number(o.gravity_m_s2)},
+          {"sensor_noise_m", json_number(o.sensor_noise_m)},
           {"runs", runs},
-          {"large_signal_limit", s.large_signal_limit},
+          {"large_signal_limit", json_number(s.large_signal_limit)},
           {"linear_limit_circuit",
-           {{"lower", s.linear_limit_circuit.lower}, {"upper", s.linear_limit_circuit.upper}}},
+           {{"lower", json_number(s.linear_limit_circuit.lower)},
+            {"upper", json_number(s.linear_limit_circuit.upper)}}},
           {"linear_limit_file",
-           {{"lower", s.linear_limit_file.lower}, {"upper", s.linear_limit_file.upper}}}};
+           {{"lower", json_number(s.linear_limit_file.lower)},
+            {"upper", json_number(s.linear_limit_file.upper)}}}};
 }
 
-std::string format_simulation_summary(const SimulationStudy& s) {
+std::string format_simulation_summary(const simulation::GainStudy& s) {
   std::ostringstream out;
   const simulation::SimulationOptions& o = s.options;
   out << "Time-domain simulation, scenario " << s.scenario << ": " << decimals(o.duration_s, 3)
@@ -175,13 +152,14 @@ std::string format_simulation_summary(const SimulationStudy& s) {
     for (double v : r.peaks.bearing_radius_m) radii += decimals(v * 1e6, 1) + " ";
     char line[256];
     std::snprintf(
-        line, sizeof line, "  %4.2f  %-11s  %-24s  %8.2f  %8.1f  %7.2f%%  %7.2f%%  %d%s\n",
-        s.gain_factors[k], simulation::verdict_name(r.verdict).c_str(), radii.c_str(),
-        r.peaks.coil_current_a, r.peaks.coil_voltage_v, 100.0 * r.peaks.current_limited_fraction,
-        100.0 * r.peaks.voltage_saturated_fraction, r.peaks.contact_events,
+        line, sizeof line, "  %4.2f  %-11s  %-24s  %8s  %8s  %7s%%  %7s%%  %d%s\n",
+        s.gain_factors[k], verdict_name(r.verdict), radii.c_str(),
+        decimals(r.peaks.coil_current_a, 2).c_str(), decimals(r.peaks.coil_voltage_v, 1).c_str(),
+        decimals(100.0 * r.peaks.current_limited_fraction, 2).c_str(),
+        decimals(100.0 * r.peaks.voltage_saturated_fraction, 2).c_str(), r.peaks.contact_events,
         r.status == simulation::IntegrationStatus::kCompleted
             ? ""
-            : ("  (" + simulation::integration_status_name(r.status) + ")").c_str());
+            : ("  (" + std::string(integration_status_name(r.status)) + ")").c_str());
     out << line;
   }
   const auto interval = [](const analysis::GainInterval& g) {
@@ -194,15 +172,15 @@ std::string format_simulation_summary(const SimulationStudy& s) {
   return out.str();
 }
 
-std::vector<ReportFile> render_simulation_files(const SimulationStudy& s) {
+std::vector<ReportFile> render_simulation_files(const simulation::GainStudy& s) {
   std::vector<ReportFile> files;
   if (s.runs.empty()) return files;
   const bool runup = s.scenario == "runup";
   std::vector<PlotSeries> displacement, orbit, current;
   for (std::size_t k : representative_runs(s)) {
     const simulation::SimulationTrace& tr = s.runs[k].trace;
-    const std::string label = "gain " + decimals(s.gain_factors[k], 2) + " (" +
-                              simulation::verdict_name(s.runs[k].verdict) + ")";
+    const std::string label =
+        "gain " + decimals(s.gain_factors[k], 2) + " (" + verdict_name(s.runs[k].verdict) + ")";
     const Eigen::Index nb = tr.bearing_displacement_m.cols() / 2;
     PlotSeries d{label, {}, {}}, o{label, {}, {}}, c{label, {}, {}};
     const auto rows = static_cast<Eigen::Index>(tr.time_s.size());

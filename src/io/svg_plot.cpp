@@ -10,7 +10,9 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "io/text_format.hpp"
+#include "text_format.hpp"
+
+#include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::io {
 
@@ -137,8 +139,31 @@ const char* series_kind(const PlotSeries& s) {
 
 }  // namespace
 
+void PlotOptions::validate() const {
+  numerics::require_count(width_px, 100, 20'000, "plot.width_px");
+  numerics::require_count(height_px, 100, 20'000, "plot.height_px");
+  const auto axis = [](const std::optional<double>& lo, const std::optional<double>& hi, bool log,
+                       const char* lo_name, const char* hi_name) {
+    for (const auto& [end, name] : {std::pair{lo, lo_name}, std::pair{hi, hi_name}}) {
+      if (!end) continue;
+      if (log) {
+        numerics::require_positive(*end, name);
+      } else {
+        numerics::require_finite(*end, name);
+      }
+    }
+    if (lo && hi && !(*lo < *hi)) {
+      numerics::reject_argument(hi_name, *hi, "must be above " + std::string(lo_name) + " = " +
+                                                  numerics::shortest_decimal(*lo));
+    }
+  };
+  axis(x_min, x_max, log_x, "plot.x_min", "plot.x_max");
+  axis(y_min, y_max, log_y, "plot.y_min", "plot.y_max");
+}
+
 std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOptions& options,
                              PlotAxes* axes) {
+  options.validate();
   Axis x{options.log_x}, y{options.log_y};
   double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo, ylo = xlo, yhi = -xlo;
   for (const auto& s : series) {

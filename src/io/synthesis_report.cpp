@@ -3,19 +3,23 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <numbers>
 #include <sstream>
 #include <variant>
 
+#include "ambra/io/enum_names.hpp"
 #include "ambra/io/html_report.hpp"
+#include "ambra/io/json_format.hpp"
 #include "ambra/io/lti_file.hpp"
 #include "ambra/io/svg_plot.hpp"
+#include "ambra/lti/balancing.hpp"
 #include "ambra/lti/frequency_response.hpp"
 #include "ambra/lti/interconnect.hpp"
-#include "io/plot_styles.hpp"
-#include "io/text_format.hpp"
-#include "lti/balancing.hpp"
+#include "ambra/lti/poles_zeros.hpp"
+#include "plot_styles.hpp"
+#include "text_format.hpp"
 
 namespace ambra::io {
 
@@ -29,9 +33,9 @@ using synthesis::SynthesisTarget;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 std::string design_id(const BearingSynthesisResult& r) {
-  std::string id = synthesis::configuration_name(r.options.configuration);
+  std::string id = configuration_name(r.options.configuration);
   id += '_';
-  id += synthesis::target_name(r.options.target);
+  id += target_name(r.options.target);
   return id;
 }
 
@@ -46,15 +50,6 @@ std::string pad(std::string text, std::size_t width) {
 
 std::string percent_gap(double achieved, double bound) {
   return fixed(100.0 * (achieved - bound) / bound, 3);
-}
-
-// The series realization of L = P C spans fifteen decades (controller gains of 1e13 next to
-// the coil's 1/L): a diagonal state scaling, exact in binary, brings it to a form every
-// analysis of `ambra lti` evaluates accurately. The transfer function is unchanged.
-lti::StateSpace balanced(const lti::StateSpace& g) {
-  Eigen::MatrixXd a = g.a(), b = g.b(), c = g.c();
-  lti::internal::balance_states_with_io(a, b, c);
-  return lti::StateSpace(a, b, c, g.d(), g.input_names(), g.output_names(), g.state_names());
 }
 
 lti::StateSpace plant_of(const models::LevitationBearingParameters& b, BearingConfiguration c) {
@@ -84,11 +79,11 @@ std::string format_bearing_synthesis_summary(const std::string& name,
   bool all_respected = true;
   for (const BearingSynthesisResult& r : designs) {
     const PaperTable3Entry paper = paper_table3(r.options.configuration, r.options.target);
-    std::string label = synthesis::configuration_name(r.options.configuration);
-    label += std::string(" min ||") + synthesis::target_name(r.options.target) + "||";
+    std::string label = configuration_name(r.options.configuration);
+    label += std::string(" min ||") + target_name(r.options.target) + "||";
     s << "  " << pad(label, 14);
     if (r.hinf.status != synthesis::HinfSynthesisResult::Status::kOk) {
-      s << "no controller: " << synthesis::status_name(r.hinf.status) << "\n";
+      s << "no controller: " << synthesis_status_name(r.hinf.status) << "\n";
       all_respected = false;
       continue;
     }
@@ -106,8 +101,8 @@ std::string format_bearing_synthesis_summary(const std::string& name,
   s << "  design        k   wc [rad/s]    rho        T bandwidth [rad/s]  theorem     bound\n";
   for (const BearingSynthesisResult& r : designs) {
     if (r.hinf.status != synthesis::HinfSynthesisResult::Status::kOk) continue;
-    std::string label = synthesis::configuration_name(r.options.configuration);
-    label += std::string(" min ||") + synthesis::target_name(r.options.target) + "||";
+    std::string label = configuration_name(r.options.configuration);
+    label += std::string(" min ||") + target_name(r.options.target) + "||";
     s << "  " << pad(label, 14);
     if (!r.measured) {
       s << "no wc with rho <= 1 among the candidates\n";
@@ -137,32 +132,33 @@ std::vector<ReportFile> render_bearing_synthesis_files(
     const PaperTable3Entry paper = paper_table3(r.options.configuration, r.options.target);
     const bool measured = r.measured.has_value();
     table.rows.push_back(
-        {synthesis::configuration_name(r.options.configuration),
-         synthesis::target_name(r.options.target), fixed(r.achieved, 8),
-         fixed(r.unconstrained_bound, 8), percent_gap(r.achieved, r.unconstrained_bound),
-         fixed(paper.achieved, 5), fixed(paper.bound, 5), fixed(r.hinf.gamma, 8),
-         fixed(r.options.control_weight, 3), std::to_string(r.controller.num_states()),
+        {configuration_name(r.options.configuration), target_name(r.options.target),
+         fixed(r.achieved, 8), fixed(r.unconstrained_bound, 8),
+         percent_gap(r.achieved, r.unconstrained_bound), fixed(paper.achieved, 5),
+         fixed(paper.bound, 5), fixed(r.hinf.gamma, 8), fixed(r.options.control_weight, 3),
+         std::to_string(r.controller.num_states()),
          measured ? std::to_string(r.measured->constraint.relative_degree) : "",
          measured ? fixed(r.measured->constraint.bandwidth_rad_s, 6) : "",
          measured ? fixed(r.measured->constraint.level, 6) : "", r.theorem,
          r.constrained_bound ? fixed(*r.constrained_bound, 8) : ""});
 
     const std::string id = design_id(r);
-    const std::string what = std::string(synthesis::configuration_name(r.options.configuration)) +
-                             " configuration, minimizing ||" +
-                             synthesis::target_name(r.options.target) + "||";
+    const std::string what = std::string(configuration_name(r.options.configuration)) +
+                             " configuration, minimizing ||" + target_name(r.options.target) + "||";
     const lti::StateSpace plant = plant_of(bearing, r.options.configuration);
     const std::string header =
         "ambra synthesize: " + name + ", " + what + " (paper 003, Table 3).\n" + "Achieved " +
         fixed(r.achieved, 6) + " against the bound " + fixed(bound_of(r), 6) +
         "; gamma = " + fixed(r.hinf.gamma, 6) + ", eps = " + fixed(r.options.control_weight, 3) +
         ".\nNegative feedback V_c = -C(s) * measurement; SI units.";
+    // The series realization of L = P C spans fifteen decades (controller gains of 1e13 next to
+    // the coil's 1/L): balanced, every analysis of `ambra lti` evaluates it accurately.
     files.push_back({id + "_controller.toml",
-                     format_lti_file(balanced(r.controller), name + "-" + id + "-controller",
+                     format_lti_file(lti::balance_states_with_io(r.controller), name + "-" + id + "-controller",
                                      "H-infinity controller, " + what, header)});
     files.push_back(
         {id + "_loop.toml",
-         format_lti_file(balanced(lti::rename(lti::series(r.controller, plant), {"e"}, {})),
+         format_lti_file(lti::balance_states_with_io(lti::rename(lti::series(r.controller, plant), {"e"}, {})),
                          name + "-" + id + "-loop",
                          "Loop L = P C of the synthesized design, " + what,
                          header + "\nThe loop L = P C: `ambra lti` closes it as "
@@ -222,7 +218,7 @@ std::string format_controller_section(const models::CrossCoupledController& c, b
     }
   }
   for (const models::ControllerBlock& b : c.blocks) {
-    s << "\n[[controller.blocks]]\ntype = \"" << models::block_kind_name(b.kind) << "\"\n";
+    s << "\n[[controller.blocks]]\ntype = \"" << block_kind_name(b.kind) << "\"\n";
     if (!b.channels.empty()) {
       s << "channels = [";
       for (std::size_t i = 0; i < b.channels.size(); ++i) {
@@ -257,7 +253,7 @@ std::string format_controller_section(const models::CrossCoupledController& c, b
         << "\nzeta_pole = " << internal::toml_float(pz->pole_damping) << "\n";
     } else {
       std::string message = "format_controller_section: a ";
-      message += models::block_kind_name(b.kind);
+      message += block_kind_name(b.kind);
       message += " block cannot be written to a machine file by ambra";
       throw std::invalid_argument(message);
     }
@@ -403,6 +399,130 @@ std::string format_modal_tuning_summary(const std::string& name,
     }
   }
   return s.str();
+}
+
+}  // namespace ambra::io
+
+namespace ambra::io {
+
+nlohmann::json state_space_json(const lti::StateSpace& g) {
+  nlohmann::json poles = nlohmann::json::array();
+  for (const std::complex<double>& p : lti::poles(g)) poles.push_back(json_complex(p));
+  return {{"order", g.num_states()}, {"inputs", g.input_names()}, {"outputs", g.output_names()},
+          {"a", json_matrix(g.a())}, {"b", json_matrix(g.b())},   {"c", json_matrix(g.c())},
+          {"d", json_matrix(g.d())}, {"poles_rad_s", poles}};
+}
+
+nlohmann::json to_json(const synthesis::HinfSynthesisResult& r) {
+  const synthesis::RankConditions& rc = r.rank_conditions;
+  nlohmann::json trials = nlohmann::json::array();
+  for (const synthesis::GammaTrial& t : r.trials) {
+    trials.push_back(
+        {{"gamma", json_number(t.gamma)}, {"admissible", t.admissible}, {"outcome", t.outcome}});
+  }
+  nlohmann::json j = {
+      {"status", synthesis_status_name(r.status)},
+      {"rank_conditions",
+       {{"d12_full_column_rank", rc.d12_full_column_rank},
+        {"d12_relative_min_singular_value", json_number(rc.d12_min_singular_value)},
+        {"d21_full_row_rank", rc.d21_full_row_rank},
+        {"d21_relative_min_singular_value", json_number(rc.d21_min_singular_value)},
+        {"control_no_axis_zeros", rc.control_no_axis_zeros},
+        {"control_axis_zero_distance", json_number(rc.control_axis_zero_distance)},
+        {"measurement_no_axis_zeros", rc.measurement_no_axis_zeros},
+        {"measurement_axis_zero_distance", json_number(rc.measurement_axis_zero_distance)},
+        {"failures", rc.failures()}}},
+      {"trials", trials}};
+  if (r.status == synthesis::HinfSynthesisResult::Status::kOk) {
+    j["gamma"] = json_number(r.gamma);
+    j["gamma_infeasible"] = json_number(r.gamma_infeasible);
+    j["closed_loop_norm"] = json_number(r.closed_loop_norm);
+    j["closed_loop_spectral_abscissa_1_s"] = json_number(r.closed_loop_spectral_abscissa);
+    j["rcond"] = {{"control", json_number(r.rcond[0])},
+                  {"measurement", json_number(r.rcond[1])},
+                  {"x_riccati", json_number(r.rcond[2])},
+                  {"y_riccati", json_number(r.rcond[3])}};
+    j["controller"] = state_space_json(r.controller);
+  }
+  return j;
+}
+
+nlohmann::json to_json(const BearingSynthesisResult& r) {
+  nlohmann::json j = {{"configuration", configuration_name(r.options.configuration)},
+                      {"minimize", target_name(r.options.target)},
+                      {"control_weight", json_number(r.options.control_weight)},
+                      {"p0_rad_s", json_number(r.pole_zero.p0_rad_s)},
+                      {"z0_rad_s", json_number(r.pole_zero.z0_rad_s)},
+                      {"unconstrained_bound", json_number(r.unconstrained_bound)},
+                      {"status", synthesis_status_name(r.hinf.status)},
+                      {"synthesis", to_json(r.hinf)}};
+  if (r.hinf.status != synthesis::HinfSynthesisResult::Status::kOk) return j;
+  j["achieved"] = json_number(r.achieved);
+  j["bound"] = json_number(bound_of(r));
+  j["bound_respected"] = r.bound_respected;
+  j["theorem"] = r.theorem;
+  j["constrained_bound"] = json_optional(r.constrained_bound);
+  if (r.measured) {
+    const auto& c = r.measured->constraint;
+    j["constraint"] = {{"wc_rad_s", json_number(c.bandwidth_rad_s)},
+                       {"rho", json_number(c.level)},
+                       {"k", c.relative_degree},
+                       {"t_bandwidth_rad_s", json_number(r.measured->t_bandwidth_rad_s)},
+                       {"points_per_decade", r.measured->points_per_decade}};
+  } else {
+    j["constraint"] = nullptr;
+  }
+  j["loop"] = {{"stable", r.loop.stable},
+               {"sensitivity_peak", json_number(r.loop.sensitivity)},
+               {"sensitivity_peak_rad_s", json_number(r.loop.sensitivity_peak_rad_s)},
+               {"complementary_peak", json_number(r.loop.complementary)},
+               {"complementary_peak_rad_s", json_number(r.loop.complementary_peak_rad_s)},
+               {"control_sensitivity_peak", json_number(r.loop.control_sensitivity)}};
+  j["controller"] = state_space_json(r.controller);
+  return j;
+}
+
+nlohmann::json to_json(const synthesis::ModalMargins& m) {
+  return {{"speed_rpm", json_number(m.speed_rpm)},
+          {"nominal_stable", m.nominal_stable},
+          {"gain_lower", json_number(m.gain_lower)},
+          {"gain_upper", json_number(m.gain_upper)},
+          {"performance_penetration", json_number(m.penetration)},
+          {"bending_phase_deg", json_number(m.bending_phase_deg)},
+          {"controller_peak_a_per_m", json_number(m.controller_peak_a_per_m)},
+          {"controller_peak_hz", json_number(m.controller_peak_hz)}};
+}
+
+nlohmann::json to_json(const synthesis::ModalChannelParameters& c) {
+  return {{"kp", json_number(c.kp)},
+          {"Ti_s", json_number(c.ti_s)},
+          {"Td_s", json_number(c.td_s)},
+          {"lowpass",
+           {{"omega_rad_s", json_number(c.lowpass_rad_s)}, {"zeta", json_number(c.lowpass_zeta)}}},
+          {"pole_zero_pair",
+           {{"zero_rad_s", json_number(c.pair_zero_rad_s)},
+            {"zeta_zero", json_number(c.pair_zero_zeta)},
+            {"pole_rad_s", json_number(c.pair_pole_rad_s)},
+            {"zeta_pole", json_number(c.pair_pole_zeta)}}}};
+}
+
+nlohmann::json to_json(const synthesis::ModalControllerParameters& p) {
+  return {{"translation", to_json(p.translation)},
+          {"tilt", to_json(p.tilt)},
+          {"Tf_s", json_number(p.derivative_filter_s)}};
+}
+
+nlohmann::json to_json(const synthesis::ModalTuningResult& r) {
+  nlohmann::json original = nlohmann::json::array(), start = nlohmann::json::array(),
+                 redesign = nlohmann::json::array();
+  for (const auto& m : r.original_margins) original.push_back(to_json(m));
+  for (const auto& m : r.start_margins) start.push_back(to_json(m));
+  for (const auto& m : r.redesign_margins) redesign.push_back(to_json(m));
+  return {{"original", original},           {"modal_equivalent", start},
+          {"redesign", redesign},           {"start_parameters", to_json(r.start)},
+          {"parameters", to_json(r.tuned)}, {"start_score", json_number(r.start_score)},
+          {"score", json_number(r.score)},  {"evaluations", r.evaluations},
+          {"targets_met", r.targets_met}};
 }
 
 }  // namespace ambra::io

@@ -10,18 +10,26 @@
 
 namespace ambra::io::internal {
 
-/// v with `digits + 1` significant digits (%g), "inf" for non-finite values.
+/// A number that is not finite as every text output writes it (docs/output-formats.md, "Numbers
+/// that are not finite"): "inf", "-inf", and "undefined" for NaN (never "inf": an undefined value
+/// is not a large one).
+inline std::string non_finite_text(double v) {
+  if (std::isnan(v)) return "undefined";
+  return v > 0 ? "inf" : "-inf";
+}
+
+/// v with `digits + 1` significant digits (%g); non_finite_text() for non-finite values.
 inline std::string fixed(double v, int digits = 4) {
-  if (!std::isfinite(v)) return "inf";
+  if (!std::isfinite(v)) return non_finite_text(v);
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*g", digits + 1, v);
   return buffer;
 }
 
-/// v with exactly `digits` decimals (%.*f: "1.00" for a gain in a table or a file name), "inf"
-/// for non-finite values.
+/// v with exactly `digits` decimals (%.*f: "1.00" for a gain in a table or a file name);
+/// non_finite_text() for non-finite values.
 inline std::string decimals(double v, int digits) {
-  if (!std::isfinite(v)) return "inf";
+  if (!std::isfinite(v)) return non_finite_text(v);
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
   return buffer;

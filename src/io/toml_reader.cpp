@@ -311,6 +311,9 @@ double checked_number(const detail::ReaderState& state, const toml::node& node,
   const auto value = as_number(node);
   if (!value)
     state.fail_at(node, path, with_unit("must be a number", unit) + ", not " + type_phrase(node));
+  // A NaN or an infinity is not finite before it is out of any range: "must be > 0" would
+  // send the user looking for the wrong mistake.
+  if (!std::isfinite(*value)) state.fail_at(node, path, with_unit("must be finite", unit));
   if (!range.contains(*value)) state.fail_at(node, path, with_unit(range.describe(), unit));
   return *value;
 }

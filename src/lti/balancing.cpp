@@ -1,8 +1,8 @@
-#include "lti/balancing.hpp"
+#include "ambra/lti/balancing.hpp"
 
 #include <cmath>
 
-namespace ambra::lti::internal {
+namespace ambra::lti {
 
 void balance_states(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
   const Eigen::Index n = a.rows();
@@ -47,4 +47,11 @@ void balance_states_with_io(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::Matri
   }
 }
 
-}  // namespace ambra::lti::internal
+StateSpace balance_states_with_io(const StateSpace& system) {
+  Eigen::MatrixXd a = system.a(), b = system.b(), c = system.c();
+  balance_states_with_io(a, b, c);
+  return StateSpace(a, b, c, system.d(), system.input_names(), system.output_names(),
+                    system.state_names());
+}
+
+}  // namespace ambra::lti

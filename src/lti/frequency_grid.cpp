@@ -8,6 +8,8 @@
 #include <string>
 #include <utility>
 
+#include "ambra/numerics/argument_checks.hpp"
+
 namespace ambra::lti {
 
 namespace {
@@ -75,19 +77,19 @@ std::vector<double> linear_grid(double omega_min, double omega_max, int n) {
   return w;
 }
 
+void PoleAwareGridOptions::validate() const {
+  numerics::require_count(base_points, 2, 10'000'000, "pole_aware_grid.base_points");
+  numerics::require_count(points_per_resonance, 0, 100'000, "pole_aware_grid.points_per_resonance");
+  numerics::require_non_negative(damping_threshold, "pole_aware_grid.damping_threshold");
+}
+
 std::vector<double> pole_aware_grid(const std::vector<std::complex<double>>& poles,
                                     double omega_min, double omega_max,
                                     const PoleAwareGridOptions& options) {
+  options.validate();
   check_range("pole_aware_grid", omega_min, omega_max, options.base_points);
   check_positive("pole_aware_grid", omega_min);
   check_finite("pole_aware_grid", poles, "pole");
-  if (options.points_per_resonance < 0) {
-    throw std::invalid_argument("pole_aware_grid: points_per_resonance must be >= 0, got " +
-                                std::to_string(options.points_per_resonance));
-  }
-  if (!std::isfinite(options.damping_threshold) || options.damping_threshold < 0.0) {
-    throw std::invalid_argument("pole_aware_grid: damping_threshold must be finite and >= 0");
-  }
 
   std::vector<double> w = log_grid(omega_min, omega_max, options.base_points);
   const int cluster = options.points_per_resonance;

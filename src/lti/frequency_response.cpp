@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "lti/balancing.hpp"
+#include "ambra/lti/balancing.hpp"
 
 namespace ambra::lti {
 
@@ -39,7 +39,7 @@ HessenbergRealization::HessenbergRealization(const StateSpace& sys) : d_(sys.d()
   Eigen::MatrixXd a = sys.a();
   Eigen::MatrixXd b = sys.b();
   Eigen::MatrixXd c = sys.c();
-  internal::balance_states_with_io(a, b, c);
+  balance_states_with_io(a, b, c);
   const Eigen::HessenbergDecomposition<Eigen::MatrixXd> hess(a);
   const Eigen::MatrixXd q = hess.matrixQ();
   h_ = hess.matrixH();

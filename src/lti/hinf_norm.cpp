@@ -10,7 +10,8 @@
 #include <vector>
 
 #include "ambra/lti/frequency_response.hpp"
-#include "lti/balancing.hpp"
+#include "ambra/lti/balancing.hpp"
+#include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::lti {
 
@@ -164,15 +165,13 @@ class SigmaEvaluator {
 
 }  // namespace
 
+void HinfNormOptions::validate() const {
+  numerics::require_in_closed(relative_tolerance, 1e-15, 1.0, "hinf_norm.relative_tolerance");
+  numerics::require_count(max_iterations, 1, 10'000, "hinf_norm.max_iterations");
+}
+
 HinfNorm hinf_norm(const StateSpace& sys, const HinfNormOptions& options) {
-  if (!std::isfinite(options.relative_tolerance) || !(options.relative_tolerance > 0.0)) {
-    throw std::invalid_argument("hinf_norm: relative_tolerance must be finite and > 0, got " +
-                                std::to_string(options.relative_tolerance));
-  }
-  if (options.max_iterations < 1) {
-    throw std::invalid_argument("hinf_norm: max_iterations must be >= 1, got " +
-                                std::to_string(options.max_iterations));
-  }
+  options.validate();
 
   HinfNorm result;
   const double sigma_d = sigma_max(sys.d());
@@ -185,7 +184,7 @@ HinfNorm hinf_norm(const StateSpace& sys, const HinfNormOptions& options) {
   MatrixXd b = sys.b();
   MatrixXd c = sys.c();
   const MatrixXd& d = sys.d();
-  internal::balance_states_with_io(a, b, c);
+  balance_states_with_io(a, b, c);
 
   const Eigen::EigenSolver<MatrixXd> eig_a(a, /*computeEigenvectors=*/false);
   if (eig_a.info() != Eigen::Success) {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "numerics/slicot.hpp"
+#include "ambra/numerics/slicot.hpp"
 
 namespace ambra::lti {
 

@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "lti/balancing.hpp"
+#include "ambra/lti/balancing.hpp"
 
 namespace ambra::lti {
 namespace {
@@ -154,7 +154,7 @@ std::vector<Complex> poles(const StateSpace& sys) {
   // Eigen's eigensolver does not balance; balancing first keeps the eigenvalues of physically
   // scaled models (entries over many decades) accurate, as MATLAB's eig does by default.
   Eigen::MatrixXd a = sys.a(), b = sys.b(), c = sys.c();
-  internal::balance_states(a, b, c);
+  balance_states(a, b, c);
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(a, /*computeEigenvectors=*/false);
   if (solver.info() != Eigen::Success) {
     throw std::runtime_error("poles: the eigenvalue iteration did not converge");
@@ -171,7 +171,7 @@ std::vector<Complex> transmission_zeros(const StateSpace& sys, double tolerance)
   check_relative_tolerance(tolerance, "transmission_zeros");
   if (sys.num_states() == 0) return {};
   System s{sys.a(), sys.b(), sys.c(), sys.d()};
-  internal::balance_states(s.a, s.b, s.c);
+  balance_states(s.a, s.b, s.c);
   scale_signals(s);
   Eigen::MatrixXd system_matrix(s.a.rows() + s.c.rows(), s.a.cols() + s.b.cols());
   system_matrix << s.a, s.b, s.c, s.d;
@@ -246,7 +246,7 @@ DcGain dc_gain(const StateSpace& sys) {
   // ill-conditioned (σ_min/σ_max ~ 1e-18 for a 2×2 with off-diagonals 1e9 and 1e-9) without any
   // pole near the origin.
   Eigen::MatrixXd a = minimal.a(), b = minimal.b(), c = minimal.c();
-  internal::balance_states(a, b, c);
+  balance_states(a, b, c);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd& sv = svd.singularValues();
   if (sv(sv.size() - 1) <= kPoleAtOriginFactor * kEps * sv(0)) {

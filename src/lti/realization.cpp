@@ -23,7 +23,7 @@
 #include "ambra/lti/polynomial.hpp"
 #include "ambra/lti/state_space.hpp"
 #include "ambra/lti/transfer_function.hpp"
-#include "lti/balancing.hpp"
+#include "ambra/lti/balancing.hpp"
 
 namespace ambra::lti {
 namespace {
@@ -92,13 +92,13 @@ void scale_signals(const Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd
 
 SignalScaling balance(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
   SignalScaling scaling{Eigen::VectorXd::Ones(b.cols()), Eigen::VectorXd::Ones(c.rows())};
-  internal::balance_states(a, b, c);
+  balance_states(a, b, c);
   // A alone is reducible for a series connection (controller states drive the plant's, nothing
   // drives back), and balancing it leaves the blocks as far apart as they were; balancing the
   // whole [A B; C 0] couples them through B and C. Without this step a loop L = P·C of an H∞
   // design (controller gains of 1e13 next to the coil's 1/L) lost all its states to the rank
   // threshold 1e-10·‖A‖.
-  internal::balance_states_with_io(a, b, c);
+  balance_states_with_io(a, b, c);
   scale_signals(a, b, c, scaling);
   return scaling;
 }
@@ -455,7 +455,7 @@ StateSpace to_state_space(const TransferFunction& g, double tolerance) {
   // Companion matrices span many decades (the coefficients grow like |root|^k); the realization
   // is returned balanced even when the staircase removes nothing, since every later use of it
   // (eigenvalues, frequency responses) would otherwise inherit that spread.
-  internal::balance_states(a, b, c);
+  balance_states(a, b, c);
   const StateSpace companion(std::move(a), std::move(b), std::move(c), std::move(d),
                              g.input_names(), g.output_names());
   return minimal_realization(companion, tolerance);
@@ -474,7 +474,7 @@ RationalFunction channel_transfer_function(const StateSpace& channel,
   if (n == 0) return static_gain;
   // Eigen's eigensolver does not balance; a diagonal similarity leaves the channel unchanged.
   Eigen::MatrixXd a = channel.a(), b_matrix = channel.b(), c_matrix = channel.c();
-  internal::balance_states(a, b_matrix, c_matrix);
+  balance_states(a, b_matrix, c_matrix);
   const Eigen::VectorXd b = b_matrix.col(0);
   const Eigen::RowVectorXd c = c_matrix.row(0);
   const double b_norm = b.norm();

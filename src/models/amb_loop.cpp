@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "ambra/check.hpp"
+#include "ambra/numerics/check.hpp"
 #include "ambra/lti/interconnect.hpp"
 
 namespace ambra::models {

@@ -207,6 +207,13 @@ void validate_machine(const AmbMachine& machine) {
   if (!(u.cross_coupling >= 0.0 && u.cross_coupling < 1.0)) {
     reject("uncertainty.bearing_cross_coupling", "expected a ratio in [0, 1)");
   }
+  if (u.phase_rad > 0.0 && u.cross_coupling > 0.0) {
+    reject("uncertainty.bearing_phase_deg",
+           "expected 0 when bearing_cross_coupling > 0: the gain sets of the generalized Nyquist "
+           "diagram take a phase error of the diagonal or real cross-coupling, not both "
+           "(docs/machine-files.md, [uncertainty]); study the phase with "
+           "bearing_cross_coupling = 0");
+  }
   if (!(u.sensor_lower > 0.0 && u.sensor_lower <= 1.0 && u.sensor_upper >= 1.0 &&
         std::isfinite(u.sensor_upper))) {
     reject("uncertainty.sensor_gain", "expected [lower, upper] with 0 < lower <= 1 <= upper");

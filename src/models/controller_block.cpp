@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "ambra/check.hpp"
+#include "ambra/numerics/check.hpp"
 
 namespace ambra::models {
 
@@ -77,19 +77,6 @@ lti::StateSpace block_state_space(const ControllerBlockKind& block) {
   }
   const RationalFunction f = block_transfer_function(block);
   return lti::to_state_space(lti::TransferFunction(f.numerator, f.denominator, "u", "y"));
-}
-
-std::string block_kind_name(const ControllerBlockKind& block) {
-  return std::visit(Overloaded{
-                        [](const PidBlock&) { return std::string("pid"); },
-                        [](const LowPass2Block&) { return std::string("lowpass2"); },
-                        [](const LeadLagBlock&) { return std::string("leadlag"); },
-                        [](const NotchBlock&) { return std::string("notch"); },
-                        [](const PoleZeroPairBlock&) { return std::string("polezero"); },
-                        [](const TransferFunctionBlock&) { return std::string("tf"); },
-                        [](const StateSpaceBlock&) { return std::string("ss"); },
-                    },
-                    block);
 }
 
 }  // namespace ambra::models

@@ -4,15 +4,15 @@
 #include <stdexcept>
 #include <string>
 
-#include "ambra/check.hpp"
+#include "ambra/numerics/check.hpp"
 #include "ambra/lti/interconnect.hpp"
 #include "ambra/lti/poles_zeros.hpp"
-#include "models/parameter_checks.hpp"
+#include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::models {
 
 void LevitationBearingParameters::validate() const {
-  using detail::require_positive;
+  using numerics::require_positive;
   require_positive(mu0, "mu0");
   require_positive(turns, "N");
   require_positive(gap_area_m2, "A_g");

@@ -1,4 +1,4 @@
-#include "numerics/semidefinite_program.hpp"
+#include "ambra/numerics/semidefinite_program.hpp"
 
 #include <memory>
 #include <stdexcept>
@@ -6,6 +6,8 @@
 extern "C" {
 #include <dsdp5.h>
 }
+
+#include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::numerics {
 
@@ -52,8 +54,14 @@ std::string reason_text(DSDPTerminationReason r) {
 
 }  // namespace
 
+void SdpOptions::validate() const {
+  require_in_open(gap_tolerance, 0.0, 1.0, "sdp.gap_tolerance");
+  require_count(max_iterations, 1, 100'000, "sdp.max_iterations");
+}
+
 SdpResult solve_semidefinite_program(const Eigen::VectorXd& b, const std::vector<SdpBlock>& blocks,
                                      const SdpOptions& options) {
+  options.validate();
   const int m = static_cast<int>(b.size());
   if (m < 1) throw std::invalid_argument("solve_semidefinite_program: needs at least one variable");
   for (const SdpBlock& block : blocks) {

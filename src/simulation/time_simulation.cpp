@@ -14,9 +14,11 @@
 #include <thread>
 #include <utility>
 
-#include "ambra/check.hpp"
+#include "ambra/numerics/check.hpp"
 #include "ambra/models/amb_loop.hpp"
 #include "ambra/models/magnetic_bearing.hpp"
+#include "ambra/numerics/argument_checks.hpp"
+#include "ambra/lti/discretization.hpp"
 
 namespace ambra::simulation {
 
@@ -43,49 +45,6 @@ double SpeedProfile::angle_rad(double t) const {
   double angle = start_rad_s * ramp_start_s + start_rad_s * ramp_t + 0.5 * a * ramp_t * ramp_t;
   if (t > ramp_end_s) angle += end_rad_s * (t - ramp_end_s);
   return angle;
-}
-
-std::string verdict_name(Verdict v) {
-  switch (v) {
-    case Verdict::kStable:
-      return "stable";
-    case Verdict::kLimitCycle:
-      return "limit_cycle";
-    case Verdict::kUnstable:
-      return "unstable";
-    case Verdict::kContact:
-      return "contact";
-  }
-  return "unknown";
-}
-
-std::string integration_status_name(IntegrationStatus s) {
-  switch (s) {
-    case IntegrationStatus::kCompleted:
-      return "completed";
-    case IntegrationStatus::kStepLimit:
-      return "step_limit";
-    case IntegrationStatus::kStepTooSmall:
-      return "step_too_small";
-    case IntegrationStatus::kNonFinite:
-      return "non_finite";
-  }
-  return "unknown";
-}
-
-lti::StateSpace discretize_bilinear(const lti::StateSpace& continuous, double sample_period_s) {
-  if (!(std::isfinite(sample_period_s) && sample_period_s > 0.0)) {
-    throw std::invalid_argument("discretize_bilinear: the sample period must be finite and > 0");
-  }
-  const double a = 0.5 * sample_period_s;
-  const Eigen::Index n = continuous.num_states();
-  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
-  const Eigen::PartialPivLU<Eigen::MatrixXd> m(identity - a * continuous.a());
-  const Eigen::MatrixXd m_inv = m.inverse();
-  return lti::StateSpace(m_inv * (identity + a * continuous.a()),
-                         sample_period_s * m_inv * continuous.b(), continuous.c() * m_inv,
-                         continuous.d() + a * continuous.c() * m_inv * continuous.b(),
-                         continuous.input_names(), continuous.output_names());
 }
 
 models::AmbMachine linearized_at_centre(const models::AmbMachine& machine) {
@@ -549,6 +508,69 @@ class Model {
 };
 
 void check_options(const AmbMachine& machine, const SimulationOptions& o) {
+  o.validate();
+  const int nb = machine.rotor.num_bearings();
+  const auto check_target = [&](int bearing, int direction, const char* what) {
+    if (bearing < 0 || bearing >= nb || (direction != 0 && direction != 1)) {
+      throw std::invalid_argument(std::string("simulation: ") + what + " needs a bearing in 0.." +
+                                  std::to_string(nb - 1) + " and direction 0 (x) or 1 (y)");
+    }
+  };
+  for (const ForcePulse& p : o.pulses) {
+    check_target(p.bearing, p.direction, "a force pulse");
+    numerics::require_positive(p.duration_s, "simulation: pulse duration_s");
+  }
+  for (const ForceStep& s : o.steps) check_target(s.bearing, s.direction, "a force step");
+  const auto n_b = static_cast<std::size_t>(nb);
+  if (!o.unbalance.unbalance_kg_m.empty() && o.unbalance.unbalance_kg_m.size() != n_b) {
+    throw std::invalid_argument("simulation: unbalance needs one value per bearing plane");
+  }
+  if (!o.unbalance.angle_rad.empty() && o.unbalance.angle_rad.size() != n_b) {
+    throw std::invalid_argument("simulation: unbalance angles need one value per bearing plane");
+  }
+  const Eigen::Index two_n = 2 * machine.rotor.num_modes();
+  if ((o.initial_displacement.size() != 0 && o.initial_displacement.size() != two_n) ||
+      (o.initial_velocity.size() != 0 && o.initial_velocity.size() != two_n)) {
+    throw std::invalid_argument("simulation: initial displacement/velocity need 2n = " +
+                                std::to_string(two_n) + " entries");
+  }
+}
+
+// Largest radial excursion over the rows [begin, end) from the window's mean or, when `angle`
+// is given (unbalance-forced runs), from the least-squares fit c + Σ_h a_h cos hθ + b_h sin hθ
+// (h = 1..3: saturation distorts the forced response into harmonics of the speed) of each column:
+// what remains is the motion the unbalance does not force (a self-excited oscillation).
+double window_amplitude(const Eigen::MatrixXd& displacement, int nb, Eigen::Index begin,
+                        Eigen::Index end, const std::vector<double>* angle = nullptr) {
+  if (end <= begin) return 0.0;
+  const Eigen::Index rows = end - begin;
+  constexpr int harmonics = 3;
+  Eigen::MatrixXd basis = Eigen::MatrixXd::Ones(rows, angle ? 1 + 2 * harmonics : 1);
+  if (angle) {
+    for (Eigen::Index k = 0; k < rows; ++k) {
+      const double theta = (*angle)[static_cast<std::size_t>(begin + k)];
+      for (int h = 1; h <= harmonics; ++h) {
+        basis(k, 2 * h - 1) = std::cos(h * theta);
+        basis(k, 2 * h) = std::sin(h * theta);
+      }
+    }
+  }
+  const auto fit = basis.completeOrthogonalDecomposition();
+  const Eigen::MatrixXd window = displacement.middleRows(begin, rows);
+  const Eigen::MatrixXd residual = window - basis * fit.solve(window);
+  double amplitude = 0.0;
+  for (int b = 0; b < nb; ++b) {
+    for (Eigen::Index k = 0; k < rows; ++k) {
+      amplitude = std::max(amplitude, std::hypot(residual(k, b), residual(k, nb + b)));
+    }
+  }
+  return amplitude;
+}
+
+}  // namespace
+
+void SimulationOptions::validate() const {
+  const SimulationOptions& o = *this;
   const auto positive = [](double v, const char* name) {
     if (!(std::isfinite(v) && v > 0.0)) {
       throw std::invalid_argument(std::string("simulation: ") + name + " must be finite and > 0");
@@ -602,65 +624,7 @@ void check_options(const AmbMachine& machine, const SimulationOptions& o) {
     throw std::invalid_argument("simulation: sensor_noise_m must be finite and >= 0");
   }
   if (o.sensor_noise_m > 0.0) positive(o.noise_rate_hz, "noise_rate_hz");
-  const int nb = machine.rotor.num_bearings();
-  const auto check_target = [&](int bearing, int direction, const char* what) {
-    if (bearing < 0 || bearing >= nb || (direction != 0 && direction != 1)) {
-      throw std::invalid_argument(std::string("simulation: ") + what + " needs a bearing in 0.." +
-                                  std::to_string(nb - 1) + " and direction 0 (x) or 1 (y)");
-    }
-  };
-  for (const ForcePulse& p : o.pulses) {
-    check_target(p.bearing, p.direction, "a force pulse");
-    positive(p.duration_s, "pulse duration_s");
-  }
-  for (const ForceStep& s : o.steps) check_target(s.bearing, s.direction, "a force step");
-  const auto n_b = static_cast<std::size_t>(nb);
-  if (!o.unbalance.unbalance_kg_m.empty() && o.unbalance.unbalance_kg_m.size() != n_b) {
-    throw std::invalid_argument("simulation: unbalance needs one value per bearing plane");
-  }
-  if (!o.unbalance.angle_rad.empty() && o.unbalance.angle_rad.size() != n_b) {
-    throw std::invalid_argument("simulation: unbalance angles need one value per bearing plane");
-  }
-  const Eigen::Index two_n = 2 * machine.rotor.num_modes();
-  if ((o.initial_displacement.size() != 0 && o.initial_displacement.size() != two_n) ||
-      (o.initial_velocity.size() != 0 && o.initial_velocity.size() != two_n)) {
-    throw std::invalid_argument("simulation: initial displacement/velocity need 2n = " +
-                                std::to_string(two_n) + " entries");
-  }
 }
-
-// Largest radial excursion over the rows [begin, end) from the window's mean or, when `angle`
-// is given (unbalance-forced runs), from the least-squares fit c + Σ_h a_h cos hθ + b_h sin hθ
-// (h = 1..3: saturation distorts the forced response into harmonics of the speed) of each column:
-// what remains is the motion the unbalance does not force (a self-excited oscillation).
-double window_amplitude(const Eigen::MatrixXd& displacement, int nb, Eigen::Index begin,
-                        Eigen::Index end, const std::vector<double>* angle = nullptr) {
-  if (end <= begin) return 0.0;
-  const Eigen::Index rows = end - begin;
-  constexpr int harmonics = 3;
-  Eigen::MatrixXd basis = Eigen::MatrixXd::Ones(rows, angle ? 1 + 2 * harmonics : 1);
-  if (angle) {
-    for (Eigen::Index k = 0; k < rows; ++k) {
-      const double theta = (*angle)[static_cast<std::size_t>(begin + k)];
-      for (int h = 1; h <= harmonics; ++h) {
-        basis(k, 2 * h - 1) = std::cos(h * theta);
-        basis(k, 2 * h) = std::sin(h * theta);
-      }
-    }
-  }
-  const auto fit = basis.completeOrthogonalDecomposition();
-  const Eigen::MatrixXd window = displacement.middleRows(begin, rows);
-  const Eigen::MatrixXd residual = window - basis * fit.solve(window);
-  double amplitude = 0.0;
-  for (int b = 0; b < nb; ++b) {
-    for (Eigen::Index k = 0; k < rows; ++k) {
-      amplitude = std::max(amplitude, std::hypot(residual(k, b), residual(k, nb + b)));
-    }
-  }
-  return amplitude;
-}
-
-}  // namespace
 
 SimulationResult simulate(const AmbMachine& machine, const SimulationOptions& options) {
   models::validate_machine(machine);
@@ -670,7 +634,7 @@ SimulationResult simulate(const AmbMachine& machine, const SimulationOptions& op
   const bool sampled = options.timing == ControllerTiming::kSampled;
   const double period = sampled ? 1.0 / options.sample_rate_hz : 0.0;
   std::optional<lti::StateSpace> discrete;
-  if (sampled) discrete = discretize_bilinear(model.controller(), period);
+  if (sampled) discrete = lti::discretize_bilinear(model.controller(), period);
   Eigen::VectorXd discrete_state;
   State z = model.initial_state(discrete ? &*discrete : nullptr, discrete_state);
 

@@ -13,7 +13,7 @@
 #include "ambra/lti/model_reduction.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/lti/transfer_function.hpp"
-#include "numerics/golden_section.hpp"
+#include "ambra/numerics/golden_section.hpp"
 
 namespace ambra::synthesis {
 
@@ -63,14 +63,6 @@ class LoopResponse {
 };
 
 }  // namespace
-
-const char* configuration_name(BearingConfiguration c) {
-  return c == BearingConfiguration::kPositionSensed ? "PM" : "CM";
-}
-
-const char* target_name(SynthesisTarget t) {
-  return t == SynthesisTarget::kSensitivity ? "S" : "T";
-}
 
 void BearingSynthesisOptions::validate() const {
   if (!(std::isfinite(control_weight) && control_weight > 0.0)) {

@@ -11,8 +11,8 @@
 #include "ambra/lti/hinf_norm.hpp"
 #include "ambra/lti/model_reduction.hpp"
 #include "ambra/lti/poles_zeros.hpp"
-#include "lti/balancing.hpp"
-#include "numerics/slicot.hpp"
+#include "ambra/lti/balancing.hpp"
+#include "ambra/numerics/slicot.hpp"
 
 namespace ambra::synthesis {
 
@@ -89,6 +89,7 @@ double natural_frequency_scale(const MatrixXd& a) {
 
 struct Attempt {
   bool admissible = false;
+  bool infeasible = false;  // SB10FD's existence conditions fail (info 6, 7, 8)
   std::string outcome;
   lti::StateSpace controller = lti::StateSpace::Gain(MatrixXd::Zero(1, 1));
   lti::StateSpace closed_loop = lti::StateSpace::Gain(MatrixXd::Zero(1, 1));
@@ -105,7 +106,7 @@ class SuboptimalSolver {
     a_ = plant.system.a();
     b_ = plant.system.b();
     c_ = plant.system.c();
-    lti::internal::balance_states_with_io(a_, b_, c_);
+    lti::balance_states_with_io(a_, b_, c_);
     balanced_ =
         GeneralizedPlant{lti::StateSpace(a_, b_, c_, plant.system.d(), plant.system.input_names(),
                                          plant.system.output_names()),
@@ -148,6 +149,7 @@ class SuboptimalSolver {
     if (info < 0) std::abort();  // an argument ambra built is wrong: a broken invariant
     if (info > 0) {
       r.outcome = sb10fd_diagnosis(info);
+      r.infeasible = info >= 6 && info <= 8;
       return r;
     }
     if (!ak.allFinite() || !bk.allFinite() || !ck.allFinite() || !dk.allFinite()) {
@@ -197,6 +199,23 @@ class SuboptimalSolver {
   GeneralizedPlant balanced_;
   double w0_ = 1.0;
 };
+
+// The refused γ of the trials, each as what it is: shown infeasible by SB10FD's existence
+// conditions, or only not reached (a controller ambra's checks rejected).
+HinfSynthesisResult classify_refused(HinfSynthesisResult result) {
+  for (const GammaTrial& t : result.trials) {
+    if (t.admissible) continue;
+    if (t.infeasible) {
+      result.gamma_infeasible = std::max(result.gamma_infeasible, t.gamma);
+    }
+  }
+  for (const GammaTrial& t : result.trials) {
+    if (!t.admissible && !t.infeasible && t.gamma > result.gamma_infeasible) {
+      result.gamma_not_reached = std::max(result.gamma_not_reached, t.gamma);
+    }
+  }
+  return result;
+}
 
 void take(HinfSynthesisResult& result, Attempt&& attempt, double gamma) {
   result.status = HinfSynthesisResult::Status::kOk;
@@ -350,18 +369,6 @@ ReducedController reduce_controller(const GeneralizedPlant& plant, const lti::St
   return r;
 }
 
-const char* status_name(HinfSynthesisResult::Status status) {
-  switch (status) {
-    case HinfSynthesisResult::Status::kOk:
-      return "ok";
-    case HinfSynthesisResult::Status::kRankConditionsFailed:
-      return "rank_conditions_failed";
-    case HinfSynthesisResult::Status::kNoAdmissibleGamma:
-      return "no_admissible_gamma";
-  }
-  std::abort();
-}
-
 HinfSynthesisResult synthesize_hinf(const GeneralizedPlant& plant,
                                     const HinfSynthesisOptions& options) {
   plant.validate();
@@ -375,18 +382,14 @@ HinfSynthesisResult synthesize_hinf(const GeneralizedPlant& plant,
   const SuboptimalSolver solver(plant, options);
   const auto trial = [&](double gamma) {
     Attempt a = solver.solve(gamma);
-    result.trials.push_back({gamma, a.admissible, a.outcome});
+    result.trials.push_back({gamma, a.admissible, a.infeasible, a.outcome});
     return a;
   };
 
   if (!options.gamma_iteration) {
     Attempt a = trial(options.gamma);
-    if (a.admissible) {
-      take(result, std::move(a), options.gamma);
-    } else {
-      result.gamma_infeasible = options.gamma;
-    }
-    return result;
+    if (a.admissible) take(result, std::move(a), options.gamma);
+    return classify_refused(std::move(result));
   }
 
   double lo = options.gamma_min, hi = 0.0;
@@ -394,10 +397,7 @@ HinfSynthesisResult synthesize_hinf(const GeneralizedPlant& plant,
   if (options.gamma_max > 0.0) {
     Attempt a = trial(options.gamma_max);
     ++iterations;
-    if (!a.admissible) {
-      result.gamma_infeasible = options.gamma_max;
-      return result;
-    }
+    if (!a.admissible) return classify_refused(std::move(result));
     hi = options.gamma_max;
     take(result, std::move(a), hi);
   } else {
@@ -411,10 +411,7 @@ HinfSynthesisResult synthesize_hinf(const GeneralizedPlant& plant,
       }
       lo = g;
     }
-    if (hi == 0.0) {
-      result.gamma_infeasible = lo;
-      return result;
-    }
+    if (hi == 0.0) return classify_refused(std::move(result));
   }
   while (iterations < options.max_iterations && hi - lo > options.relative_tolerance * hi &&
          hi > 1e-12) {
@@ -431,8 +428,7 @@ HinfSynthesisResult synthesize_hinf(const GeneralizedPlant& plant,
       lo = mid;
     }
   }
-  result.gamma_infeasible = lo;
-  return result;
+  return classify_refused(std::move(result));
 }
 
 }  // namespace ambra::synthesis

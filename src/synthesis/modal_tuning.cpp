@@ -11,15 +11,13 @@
 #include <utility>
 #include <variant>
 
-#include "ambra/analysis/root.hpp"
 #include "ambra/models/amb_loop.hpp"
-#include "numerics/golden_section.hpp"
+#include "ambra/numerics/golden_section.hpp"
+#include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::synthesis {
 
 namespace {
-
-using analysis::json_number;
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 // Score of a controller whose nominal loop is unstable at some speed: far below any slack a
@@ -248,10 +246,33 @@ std::vector<ModalMargins> modal_margins(const models::AmbMachine& machine,
   return out;
 }
 
+void ModalTuningOptions::validate() const {
+  numerics::require_count(max_evaluations, 1, 10'000'000, "modal_tuning.max_evaluations");
+  numerics::require_count(restarts, 0, 1000, "modal_tuning.restarts");
+  if (targets.speeds_rpm.empty()) {
+    throw std::invalid_argument("modal_tuning.targets.speeds_rpm: no target speed given");
+  }
+  for (const double rpm : targets.speeds_rpm) {
+    numerics::require_non_negative(rpm, "modal_tuning.targets.speeds_rpm");
+  }
+  numerics::require_finite(targets.performance_clearance, "modal_tuning.targets.performance_clearance");
+  const auto band = [](double lo, double hi, const char* field) {
+    numerics::require_positive(lo, field);
+    numerics::require_positive(hi, field);
+    if (!(hi > lo)) numerics::reject_argument(field, hi, "must be above the band's lower end");
+  };
+  band(targets.bending_band_min_hz, targets.bending_band_max_hz, "modal_tuning.targets.bending_band_hz");
+  band(targets.controller_band_min_hz, targets.controller_band_max_hz,
+       "modal_tuning.targets.controller_band_hz");
+  if (!(targets.controller_gain_ratio > 1.0)) {
+    numerics::reject_argument("modal_tuning.targets.controller_gain_ratio",
+                              targets.controller_gain_ratio, "must be > 1 (inf: no limit)");
+  }
+}
+
 ModalTuningResult tune_modal_controller(const models::AmbMachine& machine,
                                         const ModalTuningOptions& options) {
-  if (options.max_evaluations < 1) throw std::invalid_argument("max_evaluations must be >= 1");
-  if (options.targets.speeds_rpm.empty()) throw std::invalid_argument("no target speed given");
+  options.validate();
   ModalTuningResult r;
   r.original = machine;
   r.start = modal_equivalent(machine);
@@ -368,48 +389,6 @@ ModalTuningResult tune_modal_controller(const models::AmbMachine& machine,
   r.evaluations = evaluations;
   r.targets_met = r.score >= 0.0;
   return r;
-}
-
-nlohmann::json to_json(const ModalMargins& m) {
-  return {{"speed_rpm", json_number(m.speed_rpm)},
-          {"nominal_stable", m.nominal_stable},
-          {"gain_lower", json_number(m.gain_lower)},
-          {"gain_upper", json_number(m.gain_upper)},
-          {"performance_penetration", json_number(m.penetration)},
-          {"bending_phase_deg", json_number(m.bending_phase_deg)},
-          {"controller_peak_a_per_m", json_number(m.controller_peak_a_per_m)},
-          {"controller_peak_hz", json_number(m.controller_peak_hz)}};
-}
-
-nlohmann::json to_json(const ModalChannelParameters& c) {
-  return {{"kp", c.kp},
-          {"Ti_s", c.ti_s},
-          {"Td_s", c.td_s},
-          {"lowpass", {{"omega_rad_s", c.lowpass_rad_s}, {"zeta", c.lowpass_zeta}}},
-          {"pole_zero_pair",
-           {{"zero_rad_s", c.pair_zero_rad_s},
-            {"zeta_zero", c.pair_zero_zeta},
-            {"pole_rad_s", c.pair_pole_rad_s},
-            {"zeta_pole", c.pair_pole_zeta}}}};
-}
-
-nlohmann::json to_json(const ModalControllerParameters& p) {
-  return {{"translation", to_json(p.translation)},
-          {"tilt", to_json(p.tilt)},
-          {"Tf_s", p.derivative_filter_s}};
-}
-
-nlohmann::json to_json(const ModalTuningResult& r) {
-  nlohmann::json original = nlohmann::json::array(), start = nlohmann::json::array(),
-                 redesign = nlohmann::json::array();
-  for (const auto& m : r.original_margins) original.push_back(to_json(m));
-  for (const auto& m : r.start_margins) start.push_back(to_json(m));
-  for (const auto& m : r.redesign_margins) redesign.push_back(to_json(m));
-  return {{"original", original},           {"modal_equivalent", start},
-          {"redesign", redesign},           {"start_parameters", to_json(r.start)},
-          {"parameters", to_json(r.tuned)}, {"start_score", json_number(r.start_score)},
-          {"score", json_number(r.score)},  {"evaluations", r.evaluations},
-          {"targets_met", r.targets_met}};
 }
 
 }  // namespace ambra::synthesis

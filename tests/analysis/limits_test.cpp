@@ -122,14 +122,6 @@ TEST(Limits, TheoremsAtTheRequestedConstraint) {
   EXPECT_DOUBLE_EQ(
       r.theorems->complementary_cm.bound,
       std::max(r.unconstrained.b_cm, theorem6_complementary_cm(p0, z0, *o.constraint)));
-  const nlohmann::json j = to_json(r);
-  for (const char* key : {"S_PM", "T_PM", "S_CM", "T_CM"}) {
-    EXPECT_TRUE(j["theorems"][key].is_number()) << key;
-  }
-  EXPECT_DOUBLE_EQ(j["plant"]["p0"].get<double>(), p0);
-  EXPECT_DOUBLE_EQ(j["B_CM"].get<double>(), r.unconstrained.b_cm);
-  EXPECT_DOUBLE_EQ(j["box"]["worst"]["B_CM"].get<double>(), r.box.worst.b_cm);
-  EXPECT_DOUBLE_EQ(j["box"]["best"]["parameters"]["R"].get<double>(), 1.1);
   // Surfaces: 4 bounds x 3 k x 3 ρ curves.
   EXPECT_EQ(r.surfaces.size(), 36u);
 }

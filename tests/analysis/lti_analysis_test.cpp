@@ -14,8 +14,8 @@ namespace {
 using Complex = std::complex<double>;
 constexpr double kPi = std::numbers::pi;
 
-io::LtiModel model_of(lti::StateSpace ss) { return {"test", "", "memory", {}, std::move(ss)}; }
-io::LtiModel model_of(lti::TransferFunction tf) {
+models::LtiModel model_of(lti::StateSpace ss) { return {"test", "", "memory", {}, std::move(ss)}; }
+models::LtiModel model_of(lti::TransferFunction tf) {
   return {"test", "", "memory", {}, std::move(tf)};
 }
 
@@ -55,19 +55,6 @@ void expect_root(const Root& root, Complex value, double tolerance) {
   EXPECT_NEAR(root.value_rad_s.imag(), value.imag(), tolerance);
   EXPECT_NEAR(root.natural_frequency_rad_s, std::abs(value), tolerance);
   EXPECT_NEAR(root.natural_frequency_hz, std::abs(value) / (2 * kPi), tolerance);
-}
-
-/// Every number in the document is finite: NaN and ±∞ must have become null or strings.
-void expect_all_numbers_finite(const nlohmann::json& j, const std::string& where = "") {
-  if (j.is_number()) {
-    EXPECT_TRUE(std::isfinite(j.get<double>())) << where;
-  } else if (j.is_object()) {
-    for (const auto& [key, value] : j.items()) expect_all_numbers_finite(value, where + "." + key);
-  } else if (j.is_array()) {
-    for (std::size_t i = 0; i < j.size(); ++i) {
-      expect_all_numbers_finite(j[i], where + "[" + std::to_string(i) + "]");
-    }
-  }
 }
 
 TEST(LtiAnalysis, OscillatorMatchesClosedForms) {
@@ -190,7 +177,6 @@ TEST(LtiAnalysis, RosenbrockHasItsRightHalfPlaneZero) {
   EXPECT_NEAR(a.hinf_norm, peak, 1e-6 * peak);
   EXPECT_EQ(a.loop_status, LtiAnalysis::LoopStatus::kNotSiso);
   EXPECT_FALSE(a.loop.has_value());
-  EXPECT_EQ(to_json(a)["loop"], nlohmann::json({{"status", "not_siso"}}));
 }
 
 TEST(LtiAnalysis, UnstableSystemHasNoHinfNorm) {
@@ -204,13 +190,8 @@ TEST(LtiAnalysis, UnstableSystemHasNoHinfNorm) {
   ASSERT_EQ(result.poles.size(), 2U);
   EXPECT_NEAR(*result.poles[1].damping, -1.0, 1e-12);
   EXPECT_EQ(result.hinf_status, lti::HinfNorm::Status::kUnstable);
-  const nlohmann::json j = to_json(result);
-  EXPECT_EQ(j["hinf_norm"]["status"], "unstable");
-  EXPECT_EQ(j["hinf_norm"]["value"], "inf");
-  EXPECT_TRUE(j["hinf_norm"]["peak_frequency_rad_s"].is_null());
-  // G(0) = -1 is still defined.
-  EXPECT_NEAR(j["dc_gain"]["value"][0][0].get<double>(), -1.0, 1e-12);
-  expect_all_numbers_finite(j);
+  EXPECT_TRUE(std::isinf(result.hinf_norm));
+  EXPECT_TRUE(std::isnan(result.hinf_peak.rad_s));
 }
 
 TEST(LtiAnalysis, IntegratorHasUndefinedDcGainAndDamping) {
@@ -225,56 +206,6 @@ TEST(LtiAnalysis, IntegratorHasUndefinedDcGainAndDamping) {
   ASSERT_EQ(a.loop->margins.phase_margins.size(), 1U);
   EXPECT_NEAR(a.loop->margins.phase_margins[0].phase_deg, 90.0, 1e-9);
   EXPECT_NEAR(a.loop->margins.delay_margin_s, kPi / 2, 1e-9);
-  const nlohmann::json j = to_json(a);
-  EXPECT_EQ(j["dc_gain"]["status"], "pole_at_origin");
-  EXPECT_TRUE(j["dc_gain"]["value"].is_null());
-  EXPECT_TRUE(j["poles"][0]["damping"].is_null());
-  expect_all_numbers_finite(j);
-}
-
-TEST(LtiAnalysis, NoGainCrossoverGivesInfiniteDelayMarginAsString) {
-  // |L(jω)| = 0.5/|jω + 1| < 1 everywhere: no gain crossover, delay margin +∞.
-  const lti::TransferFunction loop(lti::Polynomial({0.5}), lti::Polynomial({1.0, 1.0}));
-  const nlohmann::json j = to_json(analyze_lti(model_of(loop)));
-  EXPECT_EQ(j["loop"]["delay_margin_s"], "inf");
-  EXPECT_TRUE(j["loop"]["phase_margins"].empty());
-  expect_all_numbers_finite(j);
-}
-
-TEST(LtiAnalysis, JsonCarriesEveryNumber) {
-  const LtiAnalysis a = analyze_lti(model_of(oscillator()));
-  const nlohmann::json j = to_json(a);
-  EXPECT_EQ(j["analysis"], "lti");
-  EXPECT_EQ(j["order"], 2);
-  EXPECT_EQ(j["inputs"], nlohmann::json::array({"u1"}));
-  EXPECT_EQ(j["stable"], true);
-  EXPECT_EQ(j["poles"][1]["imag_rad_s"].get<double>(), a.poles[1].value_rad_s.imag());
-  EXPECT_EQ(j["poles"][1]["natural_frequency_hz"].get<double>(), a.poles[1].natural_frequency_hz);
-  EXPECT_EQ(j["poles"][1]["damping"].get<double>(), *a.poles[1].damping);
-  EXPECT_EQ(j["hinf_norm"]["value"].get<double>(), a.hinf_norm);
-  EXPECT_EQ(j["hinf_norm"]["peak_frequency_hz"].get<double>(), a.hinf_peak.hz);
-  const auto& pm = j["loop"]["phase_margins"][0];
-  EXPECT_EQ(pm["phase_deg"].get<double>(), a.loop->margins.phase_margins[0].phase_deg);
-  EXPECT_NEAR(pm["frequency_hz"].get<double>(), 2.8 / (2 * kPi), 1e-9);
-  for (const char* key :
-       {"closed_loop_stable", "closed_loop_poles", "gain_margins", "delay_margin_s",
-        "modulus_margin", "sensitivity_peak", "sensitivity_peak_frequency_rad_s",
-        "sensitivity_peak_frequency_hz", "disk_margin"}) {
-    EXPECT_TRUE(j["loop"].contains(key)) << key;
-  }
-  for (const char* key : {"alpha", "gain_lower", "gain_upper", "phase_deg"}) {
-    EXPECT_TRUE(j["loop"]["disk_margin"].contains(key)) << key;
-  }
-  expect_all_numbers_finite(j);
-}
-
-TEST(LtiAnalysis, SummaryShowsUnitsAndTheJsonNumbers) {
-  const LtiAnalysis a = analyze_lti(model_of(oscillator()));
-  const std::string text = format_summary(a);
-  for (const char* part : {"real [rad/s]", "fn [Hz]", "damping [-]", "phase [deg]",
-                           "delay margin [s]", "5.02519", "0.1", "2.8", "-0.2"}) {
-    EXPECT_NE(text.find(part), std::string::npos) << part << "\n" << text;
-  }
 }
 
 TEST(LtiAnalysis, MarginsCanBeSkippedAndIllPosedLoopsAreFlagged) {
@@ -286,7 +217,6 @@ TEST(LtiAnalysis, MarginsCanBeSkippedAndIllPosedLoopsAreFlagged) {
   const lti::StateSpace minus_one(-one, one, one, -one);
   const LtiAnalysis a = analyze_lti(model_of(minus_one));
   EXPECT_EQ(a.loop_status, LtiAnalysis::LoopStatus::kNotWellPosed);
-  EXPECT_EQ(to_json(a)["loop"]["status"], "not_well_posed");
 }
 
 }  // namespace

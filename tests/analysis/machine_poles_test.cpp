@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <complex>
+#include <vector>
 
+#include "ambra/lti/poles_zeros.hpp"
 #include "ambra/models/amb_loop.hpp"
 #include "support/lantto_compressor.hpp"
 
@@ -71,9 +74,6 @@ TEST(MachinePoles, CampbellSweepIsStableWithTheBendingModeLeastDamped) {
   EXPECT_GT(r.min_damping, 0.0);
   EXPECT_LT(r.min_damping, 0.006);  // ζ ≈ 0.003 modal damping, with AMB and speed effects
   for (const CampbellPoint& p : r.points) EXPECT_TRUE(p.stable) << p.speed_rpm;
-  const nlohmann::json j = to_json(r);
-  EXPECT_EQ(j["points"].size(), 11u);
-  EXPECT_TRUE(j["stable_over_range"].get<bool>());
 }
 
 TEST(MachinePoles, CampbellFindsTheSpeedWhereCirculatoryDampingDestabilizes) {
@@ -101,10 +101,50 @@ TEST(MachinePoles, CampbellFindsTheSpeedWhereCirculatoryDampingDestabilizes) {
   EXPECT_TRUE(sweep_campbell(m, options).stable_over_range);
 }
 
+// The rows account for every closed-loop eigenvalue: a row with Im > 0 stands for a conjugate
+// pair, a real row for one eigenvalue, and each eigenvalue of the state-space closed loop (an
+// independent eigensolver, lti::poles) is matched by a row to 1e-6 relative (both are the same
+// matrix's eigenvalues; rounding of the balanced vs unbalanced problems is ~1e-10). At
+// standstill the compressor has a double real pole (−12.3813, the two axes alike) that must
+// appear twice.
+TEST(MachinePoles, RowsAccountForEveryEigenvalue) {
+  const models::AmbMachine m = testing::lantto_compressor();
+  for (double rpm : {0.0, 50000.0}) {
+    const double speed = models::rpm_to_rad_s(rpm);
+    const std::vector<ModalPole> rows = closed_loop_modal_poles(m, speed);
+    const std::vector<std::complex<double>> eigenvalues =
+        lti::poles(models::closed_loop_state_space(m, speed));
+    std::vector<std::complex<double>> listed;
+    for (const ModalPole& p : rows) {
+      listed.push_back(p.root.value_rad_s);
+      if (p.root.value_rad_s.imag() > 0.0) listed.push_back(std::conj(p.root.value_rad_s));
+    }
+    ASSERT_EQ(listed.size(), eigenvalues.size()) << rpm << " 1/min";
+    std::vector<bool> used(listed.size(), false);
+    for (const std::complex<double>& e : eigenvalues) {
+      std::size_t best = listed.size();
+      for (std::size_t k = 0; k < listed.size(); ++k) {
+        if (used[k]) continue;
+        if (best == listed.size() || std::abs(listed[k] - e) < std::abs(listed[best] - e)) best = k;
+      }
+      ASSERT_LT(best, listed.size());
+      EXPECT_LE(std::abs(listed[best] - e), 1e-6 * std::max(1.0, std::abs(e))) << rpm << " " << e;
+      used[best] = true;
+    }
+  }
+}
+
 TEST(MachinePoles, BadOptionsThrow) {
-  CampbellOptions options;
-  options.speeds = 1;
-  EXPECT_THROW(sweep_campbell(testing::lantto_compressor(), options), std::invalid_argument);
+  for (const auto& change : std::vector<void (*)(CampbellOptions&)>{
+           [](CampbellOptions& o) { o.speeds = 1; },
+           [](CampbellOptions& o) { o.speeds = 100'001; },
+           [](CampbellOptions& o) { o.max_speed_rad_s = -1.0; },
+           [](CampbellOptions& o) { o.max_frequency_hz = 0.0; }}) {
+    CampbellOptions options;
+    change(options);
+    EXPECT_THROW(options.validate(), std::invalid_argument);
+    EXPECT_THROW(sweep_campbell(testing::lantto_compressor(), options), std::invalid_argument);
+  }
 }
 
 }  // namespace

@@ -47,15 +47,5 @@ TEST(MachineStability, NyquistAgreesWithEigenvaluesWhenTheGainIsScaled) {
   EXPECT_GT(unstable_cases, 0);  // the range reaches instability, so both outcomes are tested
 }
 
-TEST(MachineStability, JsonCarriesTheRequiredFields) {
-  const MachineStability r = analyze_machine_stability(testing::lantto_compressor(), 0.0);
-  const nlohmann::json j = to_json(r);
-  EXPECT_EQ(j["open_loop_rhp_poles"].get<int>(), 4);
-  EXPECT_TRUE(j["closed_loop_stable"].get<bool>());
-  EXPECT_FALSE(j["closed_loop_poles"].empty());
-  EXPECT_TRUE(j["nyquist"]["consistent_with_poles"].get<bool>());
-  EXPECT_EQ(j["break_point"], "bearing_input");
-}
-
 }  // namespace
 }  // namespace ambra::analysis

@@ -863,21 +863,9 @@ TEST(MimoSensitivity, GridPeaksMatchAScalarScan) {
   EXPECT_TRUE(none.channel_sensitivity_peaks.empty());
 }
 
-// ---- Sequence-level analysis and JSON -------------------------------------------------------
+// ---- Sequence-level analysis ----------------------------------------------------------------
 
-void expect_no_non_finite_numbers(const nlohmann::json& j, const std::string& where) {
-  if (j.is_number_float()) {
-    EXPECT_TRUE(std::isfinite(j.get<double>())) << where;
-  } else if (j.is_array()) {
-    for (std::size_t i = 0; i < j.size(); ++i)
-      expect_no_non_finite_numbers(j[i], where + "[" + std::to_string(i) + "]");
-  } else if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it)
-      expect_no_non_finite_numbers(it.value(), where + "." + it.key());
-  }
-}
-
-TEST(MimoAnalysis, PointsHoldTheSingleMatrixResultsAndJsonIsFinite) {
+TEST(MimoAnalysis, PointsHoldTheSingleMatrixResults) {
   std::mt19937 gen(43);
   const std::vector<double> grid = linear_grid(1.0, 10.0, 12);
   Matrices values;
@@ -887,8 +875,8 @@ TEST(MimoAnalysis, PointsHoldTheSingleMatrixResultsAndJsonIsFinite) {
     l(1, 0) = Complex(0.1, -0.2);
     values.push_back(l);
   }
-  values[4].resize(0, 0);  // a pole of L on the axis
-  values[6](0, 0) = 0.0;   // a centre on the origin: unbounded ratio → null
+  values[4].resize(0, 0);                         // a pole of L on the axis
+  values[6](0, 0) = 0.0;                          // a centre on the origin: unbounded ratio
   values[9] = -Eigen::MatrixXcd::Identity(2, 2);  // a closed-loop pole: singular
   MimoFrequencyOptions options;
   options.band_scaling = Eigen::Vector2d(1.0, 2.0);
@@ -914,31 +902,6 @@ TEST(MimoAnalysis, PointsHoldTheSingleMatrixResultsAndJsonIsFinite) {
   EXPECT_EQ(a.points[9].sensitivities.status, LoopSensitivities::Status::kSingular);
   EXPECT_TRUE(std::isinf(a.points[6].bands.row_ratio_origin));
   EXPECT_EQ(a.points[6].rows_origin.status, DominanceScaling::Status::kUnbounded);
-
-  const nlohmann::json j = to_json(a);
-  expect_no_non_finite_numbers(j, "$");
-  EXPECT_EQ(j["size"], 2);
-  EXPECT_EQ(j["complex_format"], "[re, im]");
-  EXPECT_EQ(j["valid"][4], false);
-  EXPECT_EQ(j["points"][4], nlohmann::json({{"omega_rad_s", grid[4]}, {"valid", false}}));
-  EXPECT_TRUE(j["characteristic_loci"][0][4].is_null());
-  const nlohmann::json& locus = j["characteristic_loci"][1][2];
-  ASSERT_TRUE(locus.is_array());
-  EXPECT_EQ(locus[0].get<double>(), a.loci.branches[1][2].real());
-  EXPECT_EQ(locus[1].get<double>(), a.loci.branches[1][2].imag());
-  EXPECT_TRUE(j["points"][6]["gershgorin"]["row_ratio_origin"].is_null());
-  EXPECT_EQ(j["points"][6]["dominance_scaling"]["rows_origin"]["status"], "unbounded");
-  EXPECT_TRUE(j["points"][6]["dominance_scaling"]["rows_origin"]["perron_root"].is_null());
-  EXPECT_EQ(j["points"][9]["sensitivity"]["status"], "singular");
-  EXPECT_FALSE(j["points"][9]["sensitivity"].contains("singular_values"));
-  EXPECT_EQ(j["points"][0]["sensitivity"]["channel_sensitivity"][1][0].get<double>(),
-            a.points[0].sensitivities.channel_sensitivity(1).real());
-  EXPECT_TRUE(j["points"][0].contains("scaled_gershgorin"));
-  EXPECT_EQ(j["peaks"]["sensitivity"]["status"], "unbounded");
-  EXPECT_TRUE(j["peaks"]["sensitivity"]["value"].is_null());
-  EXPECT_EQ(j["peaks"]["sensitivity"]["omega_rad_s"].get<double>(), grid[9]);
-  EXPECT_FALSE(
-      to_json(analyze_mimo_frequency(grid, values))["points"][0].contains("scaled_gershgorin"));
 
   MimoFrequencyOptions wrong;
   wrong.band_scaling = Eigen::Vector3d::Ones();

@@ -192,17 +192,5 @@ TEST(RegionSweep, BadRequestsAreRejected) {
   EXPECT_THROW(sweep_fixed_angle_regions(m, 0.0, {std::nan("")}), std::invalid_argument);
 }
 
-TEST(RegionSweep, JsonHasOneCutPerFrequencyAndNullWhereThereIsNone) {
-  const RegionSweep s = sweep_fixed_angle_regions(testing::lantto_compressor(), 0.0, test_grid());
-  const nlohmann::json j = to_json(s);
-  ASSERT_EQ(j["real_axis"].size(), s.frequency_hz.size());
-  for (std::size_t f = 0; f < s.frequency_hz.size(); ++f) {
-    EXPECT_EQ(j["real_axis"][f].is_null(), !s.real_axis[f].meets);
-    if (s.real_axis[f].meets) {
-      EXPECT_DOUBLE_EQ(j["real_axis"][f]["lower"].get<double>(), s.real_axis[f].lower);
-    }
-  }
-}
-
 }  // namespace
 }  // namespace ambra::analysis

@@ -107,7 +107,7 @@ TEST(RobustnessComparison, NoMethodClaimsMoreThanTheExactSearch) {
   const RobustnessComparison r = compare_robustness_methods(machine, machine.max_speed_rad_s);
   ASSERT_EQ(r.methods.size(), 6u);
   const MethodComparison& exact = r.methods.back();
-  ASSERT_EQ(exact.name, "exact");
+  ASSERT_EQ(exact.name, "worst_case_search");
   constexpr double kTol = 5e-4;
   for (const MethodComparison& m : r.methods) {
     EXPECT_GE(m.lower, exact.lower * (1.0 - kTol)) << m.name;
@@ -141,12 +141,10 @@ TEST(RobustnessComparison, NoMethodClaimsMoreThanTheExactSearch) {
   const double w = 2.0 * std::numbers::pi * s.peak_lower_frequency_hz;
   EXPECT_NEAR(s.destabilizing_pole.real(), 0.0, 1e-6 * w);
   EXPECT_NEAR(s.destabilizing_pole.imag(), w, 1e-6 * w);
-  const nlohmann::json j = to_json(r);
-  for (const char* name :
-       {"gershgorin", "regions", "structured_regions", "mu_complex", "mu_mixed", "exact"}) {
-    for (const char* key : {"lower", "upper", "seconds"}) {
-      EXPECT_TRUE(j["methods"][name][key].is_number()) << name << "." << key;
-    }
+  // Every interval and time is a number (tests/io/robustness_report_test.cpp: a JSON number).
+  for (const MethodComparison& m : r.methods) {
+    EXPECT_TRUE(std::isfinite(m.lower) && std::isfinite(m.upper) && std::isfinite(m.seconds))
+        << m.name;
   }
 }
 

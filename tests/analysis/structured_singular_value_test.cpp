@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 #include "support/random_matrix.hpp"
 
@@ -225,6 +226,45 @@ TEST(StructuredSingularValue, ZeroMatrixHasZeroMu) {
       structured_singular_value(Eigen::MatrixXcd::Zero(3, 3), scalars(Kind::kRepeatedReal, 3));
   EXPECT_EQ(r.lower, 0.0);
   EXPECT_EQ(r.upper, 0.0);
+}
+
+// A bisection cut short by the LMI budget says so, and its bound is still certified: it is not
+// below the converged bound (which is the LMI's infimum to the tolerance), and the bracket it
+// reports holds the converged bound.
+TEST(StructuredSingularValue, SolveLimitIsAStatusAndTheBoundStaysCertified) {
+  std::mt19937 gen(31);
+  const BlockStructure structure = {{Kind::kRepeatedReal, 1},
+                                    {Kind::kRepeatedReal, 1},
+                                    {Kind::kRepeatedReal, 2},
+                                    {Kind::kRepeatedReal, 2}};
+  const Eigen::MatrixXcd m = testing::random_complex_matrix(gen, 6);
+  const MuBounds converged = structured_singular_value(m, structure);
+  EXPECT_EQ(converged.status, MuBounds::Status::kConverged);
+  EXPECT_LE(converged.upper - converged.bisection_floor, 1e-4 * converged.upper * (1.0 + 1e-12));
+  MuOptions budget;
+  budget.max_lmi_solves = 2;
+  const MuBounds cut = structured_singular_value(m, structure, budget);
+  EXPECT_EQ(cut.status, MuBounds::Status::kSolveLimit);
+  EXPECT_LE(cut.lmi_solves, 2);
+  EXPECT_GE(cut.upper, converged.upper * (1.0 - kBisectionTol));
+  EXPECT_LE(cut.bisection_floor, converged.upper * (1.0 + kBisectionTol));
+  EXPECT_TRUE(certify_mu_below(m, structure, cut.upper * (1.0 + 1e-6)).certified);
+}
+
+TEST(StructuredSingularValue, OptionsAreValidated) {
+  const Eigen::MatrixXcd m = Eigen::MatrixXcd::Identity(2, 2);
+  for (const auto& change : std::vector<void (*)(MuOptions&)>{
+           [](MuOptions& o) { o.relative_tolerance = 0.0; },
+           [](MuOptions& o) { o.scaling_bound = 1.0; },
+           [](MuOptions& o) { o.real_scaling_ratio = -1.0; },
+           [](MuOptions& o) { o.max_lmi_solves = 0; },
+           [](MuOptions& o) { o.sweep_points = 1'000'000; }}) {
+    MuOptions o;
+    change(o);
+    EXPECT_THROW(o.validate(), std::invalid_argument);
+    EXPECT_THROW(structured_singular_value(m, {{Kind::kFullComplex, 2}}, o),
+                 std::invalid_argument);
+  }
 }
 
 TEST(StructuredSingularValue, BadInputThrows) {

@@ -25,7 +25,7 @@ TEST(CliRobustness, JsonCarriesEveryMethodWithItsTime) {
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_NEAR(j["speed_rpm"].get<double>(), 0.0, 1e-12);
   for (const char* name :
-       {"gershgorin", "regions", "structured_regions", "mu_complex", "mu_mixed", "exact"}) {
+       {"gershgorin", "regions", "structured_regions", "mu_complex", "mu_mixed", "worst_case_search"}) {
     ASSERT_TRUE(j["methods"].contains(name)) << name;
     const double lower = j["methods"][name]["lower"].get<double>();
     const double upper = j["methods"][name]["upper"].get<double>();

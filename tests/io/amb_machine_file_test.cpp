@@ -5,13 +5,16 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "ambra/io/enum_names.hpp"
 #include "ambra/io/input_error.hpp"
 #include "ambra/models/magnetic_bearing.hpp"
 #include "io/expect_input_error.hpp"
+#include "support/compressor_magnetics.hpp"
 #include "support/lantto_compressor.hpp"
 
 namespace ambra::io {
@@ -152,6 +155,22 @@ TEST(IoAmbMachineFile, SpeedAboveTheTopSpeed) {
   expect_contains(e.what(), "max_speed_rpm");
 }
 
+// A phase error of K_B's diagonal and real cross-coupling together are refused at the file's
+// field instead of one of them being dropped (the compressor has cross-coupling 0.15); either
+// alone is read.
+TEST(IoAmbMachineFile, PhaseAndCrossCouplingTogetherAreRefused) {
+  const InputError e = error_with({"uncertainty.bearing_phase_deg=5.0"});
+  expect_contains(e.what(), "lantto-compressor.toml");
+  expect_contains(e.what(), "uncertainty.bearing_phase_deg");
+  expect_contains(e.what(), "bearing_cross_coupling");
+  const std::vector<std::string> both = {"uncertainty.bearing_phase_deg=5.0",
+                                         "uncertainty.bearing_cross_coupling=0.0"};
+  const models::AmbMachine phase_only =
+      read_amb_machine_file(kExample, parse_overrides(both)).machine;
+  EXPECT_NEAR(phase_only.uncertainty.phase_rad, 5.0 * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_EQ(phase_only.uncertainty.cross_coupling, 0.0);
+}
+
 TEST(IoAmbMachineFile, BlockChannelsAndOtherBlockKinds) {
   const std::string text = R"(
 [machine]
@@ -193,7 +212,7 @@ channels = [1]
   const AmbMachineFile f = parse_amb_machine_text(text, "one.toml");
   ASSERT_EQ(f.machine.controller.blocks.size(), 4u);
   EXPECT_EQ(f.machine.controller.blocks[3].channels, std::vector<int>{0});
-  EXPECT_EQ(models::block_kind_name(f.machine.controller.blocks[2].kind), "tf");
+  EXPECT_EQ(block_kind_name(f.machine.controller.blocks[2].kind), "tf");
 
   const InputError e = capture_input_error([&] {
     (void)parse_amb_machine_text(
@@ -231,7 +250,7 @@ channels = [2]
       models::modal_structure(f.machine.rotor, models::rigid_body_modes(f.machine.rotor));
   EXPECT_EQ(c.sensor_transform, expected.sensor_transform);
   EXPECT_EQ(c.coupling, expected.coupling);
-  EXPECT_EQ(models::block_kind_name(c.blocks.back().kind), "polezero");
+  EXPECT_EQ(block_kind_name(c.blocks.back().kind), "polezero");
   EXPECT_EQ(c.blocks.back().channels, std::vector<int>{1});
   // Unit DC gain, and the pair's ratio (ω_p/ω_z)² at high frequency.
   const lti::RationalFunction pz = models::block_transfer_function(c.blocks.back().kind);
@@ -264,11 +283,11 @@ channels = [2]
   expect_contains(shape.what(), "3");
 }
 
-// [bearings.magnetics] of both bearings is compressor_bearing_axis() as derived in
+// [bearings.magnetics] of both bearings is the axis derived from the appendix's dimensions in
 // docs/large-signal.md: the geometry bit for bit (the file writes the derived numbers in
 // shortest round-trip form), the iron law fitted through the same two points to 1e-12.
 void expect_compressor_axis(const models::RadialBearingAxisParameters& p) {
-  const models::RadialBearingAxisParameters want = models::compressor_bearing_axis();
+  const models::RadialBearingAxisParameters want = ambra::testing::compressor_bearing_axis_from_dimensions();
   EXPECT_EQ(p.mu0, want.mu0);
   EXPECT_EQ(p.turns_per_pole, want.turns_per_pole);
   EXPECT_EQ(p.poles_per_magnet, want.poles_per_magnet);

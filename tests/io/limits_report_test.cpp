@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "ambra/io/levitation_bearing_file.hpp"
+#include "support/mbc500.hpp"
 #include "support/svg_reading.hpp"
 
 namespace ambra::io {
@@ -75,11 +78,44 @@ TEST(IoLimitsReport, Figure7HasOneCurvePerParameterThroughTheNominalBound) {
     const auto nearest = std::min_element(points.begin(), points.end(), [](auto a, auto b) {
       return std::abs(a.real() - 1.0) < std::abs(b.real() - 1.0);
     });
-    if (std::abs(nearest->real() - 1.0) < 1e-3) {
-      EXPECT_NEAR(nearest->imag() / r.unconstrained.b_cm, 1.0, 1e-3)
-          << svg_attribute(g, "data-label");
-    }
+    // The default sweep (41 points over [0.5, 1.5] of nominal) has its 21st point at 1: the
+    // figure must have drawn it (1e-3: the SVG's printed precision), or the check means nothing.
+    ASSERT_LT(std::abs(nearest->real() - 1.0), 1e-3) << svg_attribute(g, "data-label");
+    EXPECT_NEAR(nearest->imag() / r.unconstrained.b_cm, 1.0, 1e-3)
+        << svg_attribute(g, "data-label");
   }
+}
+
+// The JSON other tools rely on (moved from tests/analysis/limits_test.cpp): the theorems at the
+// requested constraint, the plant, B_CM and the box with its parameters.
+TEST(IoLimitsReport, JsonCarriesTheTheoremsThePlantAndTheBox) {
+  analysis::LimitsOptions o;
+  o.box_interior_samples = 512;
+  o.surface_points = 5;
+  o.constraint = analysis::HighFrequencyConstraint{800.0, 0.5, 2};
+  const analysis::LimitsResult r = analysis::analyze_limits("MBC500", testing::mbc500(), o);
+  const nlohmann::json j = to_json(r);
+  for (const char* key : {"S_PM", "T_PM", "S_CM", "T_CM"}) {
+    EXPECT_TRUE(j["theorems"][key].is_number()) << key;
+  }
+  EXPECT_DOUBLE_EQ(j["plant"]["p0"].get<double>(), r.plant.p0_rad_s);
+  EXPECT_DOUBLE_EQ(j["B_CM"].get<double>(), r.unconstrained.b_cm);
+  EXPECT_DOUBLE_EQ(j["box"]["worst"]["B_CM"].get<double>(), r.box.worst.b_cm);
+  EXPECT_DOUBLE_EQ(j["box"]["best"]["parameters"]["R"].get<double>(), 1.1);
+}
+
+// An infinite bound (p0 = z0 would give one; here set by hand) is the string "inf", as in every
+// other document, not null (docs/output-formats.md, "Numbers that are not finite").
+TEST(IoLimitsReport, JsonWritesAnInfiniteBoundAsInf) {
+  analysis::LimitsOptions o;
+  o.box_interior_samples = 16;
+  o.surface_points = 2;
+  analysis::LimitsResult r = analysis::analyze_limits("MBC500", testing::mbc500(), o);
+  r.unconstrained.b_cm = std::numeric_limits<double>::infinity();
+  r.unconstrained.sensitivity_cm.bound = std::numeric_limits<double>::infinity();
+  const nlohmann::json j = to_json(r);
+  EXPECT_EQ(j["B_CM"], "inf");
+  EXPECT_EQ(j["unconstrained"]["S_CM"]["bound"], "inf");
 }
 
 }  // namespace

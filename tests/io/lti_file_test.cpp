@@ -17,7 +17,7 @@ InputError bad_file_error(const std::string& name) {
 }
 
 TEST(IoLtiFile, ReadsAStateSpaceSystem) {
-  const LtiModel model = read_lti_file(data_path("ss_oscillator.toml"));
+  const models::LtiModel model = read_lti_file(data_path("ss_oscillator.toml"));
   EXPECT_EQ(model.name, "oscillator");
   EXPECT_EQ(model.description, "second-order lightly damped oscillator");
   EXPECT_TRUE(model.source.ends_with("ss_oscillator.toml"));
@@ -35,7 +35,7 @@ TEST(IoLtiFile, ReadsAStateSpaceSystem) {
 }
 
 TEST(IoLtiFile, ReadsASisoTransferFunction) {
-  const LtiModel model = read_lti_file(data_path("tf_first_order.toml"));
+  const models::LtiModel model = read_lti_file(data_path("tf_first_order.toml"));
   ASSERT_TRUE(std::holds_alternative<lti::TransferFunction>(model.system));
   const auto& g = std::get<lti::TransferFunction>(model.system);
   ASSERT_TRUE(g.is_siso());
@@ -45,7 +45,7 @@ TEST(IoLtiFile, ReadsASisoTransferFunction) {
 }
 
 TEST(IoLtiFile, UnlistedMimoChannelsAreZero) {
-  const LtiModel model = read_lti_file(data_path("tf_mimo_partial.toml"));
+  const models::LtiModel model = read_lti_file(data_path("tf_mimo_partial.toml"));
   const auto& g = std::get<lti::TransferFunction>(model.system);
   ASSERT_EQ(g.num_outputs(), 2);
   ASSERT_EQ(g.num_inputs(), 2);
@@ -69,7 +69,7 @@ TEST(IoLtiFile, BundledExamplesAllRead) {
 TEST(IoLtiFile, OverridesApplyBeforeValidation) {
   const std::vector<Override> overrides = {parse_override("state_space.a[1][0]=-9"),
                                            parse_override("system.name=renamed")};
-  const LtiModel model = read_lti_file(data_path("ss_oscillator.toml"), overrides);
+  const models::LtiModel model = read_lti_file(data_path("ss_oscillator.toml"), overrides);
   EXPECT_EQ(std::get<lti::StateSpace>(model.system).a()(1, 0), -9.0);
   EXPECT_EQ(model.name, "renamed");
   EXPECT_EQ(model.overrides,
@@ -248,7 +248,7 @@ TEST(IoLtiFile, FormattedFileReadsBackExactly) {
   const lti::StateSpace sys(a, b, c, d, {"in \"quoted\""}, {"out"}, {"x", "v"});
   const std::string text = format_lti_file(sys, "round-trip", "a \\ test", "first line\nsecond");
   EXPECT_EQ(text.rfind("# first line\n# second\n", 0), 0u) << text;
-  const LtiModel model = parse_lti_text(text, "written.toml");
+  const models::LtiModel model = parse_lti_text(text, "written.toml");
   EXPECT_EQ(model.name, "round-trip");
   EXPECT_EQ(model.description, "a \\ test");
   const auto& back = std::get<lti::StateSpace>(model.system);

@@ -6,11 +6,17 @@
 #include <cmath>
 #include <complex>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "ambra/analysis/machine_frequency.hpp"
+#include "ambra/analysis/machine_poles.hpp"
+#include "ambra/analysis/machine_stability.hpp"
+#include "ambra/analysis/mimo_frequency.hpp"
+#include "ambra/analysis/region_sweep.hpp"
+#include "ambra/lti/frequency_grid.hpp"
 #include "ambra/models/amb_loop.hpp"
 #include "support/lantto_compressor.hpp"
 #include "support/svg_reading.hpp"
@@ -93,6 +99,105 @@ TEST(IoMachineReport, PrincipalGainsAreTheSingularValuesOfTheOpenLoop) {
       EXPECT_NEAR(points[k].imag() / svd.singularValues()(i), 1.0, 2e-4) << k;
     }
   }
+}
+
+// ---- JSON (moved from tests/analysis/machine_{stability,poles}_test.cpp, region_sweep_test.cpp
+// and mimo_frequency_test.cpp) ----------------------------------------------------------------
+
+TEST(IoMachineReport, StabilityJsonCarriesTheRequiredFields) {
+  const analysis::MachineStability r =
+      analysis::analyze_machine_stability(testing::lantto_compressor(), 0.0);
+  const nlohmann::json j = to_json(r);
+  EXPECT_EQ(j["open_loop_rhp_poles"].get<int>(), 4);
+  EXPECT_TRUE(j["closed_loop_stable"].get<bool>());
+  EXPECT_FALSE(j["closed_loop_poles"].empty());
+  EXPECT_TRUE(j["nyquist"]["consistent_with_poles"].get<bool>());
+  EXPECT_EQ(j["break_point"], "bearing_input");
+}
+
+TEST(IoMachineReport, CampbellJsonHasEverySpeed) {
+  analysis::CampbellOptions options;
+  options.speeds = 11;
+  const analysis::CampbellResult r =
+      analysis::sweep_campbell(testing::lantto_compressor(), options);
+  const nlohmann::json j = to_json(r);
+  EXPECT_EQ(j["points"].size(), 11u);
+  EXPECT_TRUE(j["stable_over_range"].get<bool>());
+}
+
+TEST(IoMachineReport, RegionSweepJsonHasOneCutPerFrequencyAndNullWhereThereIsNone) {
+  const std::vector<double> grid =
+      lti::log_grid(2 * std::numbers::pi * 1.0, 2 * std::numbers::pi * 2000.0, 150);
+  const analysis::RegionSweep s =
+      analysis::sweep_fixed_angle_regions(testing::lantto_compressor(), 0.0, grid);
+  const nlohmann::json j = to_json(s);
+  ASSERT_EQ(j["real_axis"].size(), s.frequency_hz.size());
+  for (std::size_t f = 0; f < s.frequency_hz.size(); ++f) {
+    EXPECT_EQ(j["real_axis"][f].is_null(), !s.real_axis[f].meets);
+    if (s.real_axis[f].meets) {
+      EXPECT_DOUBLE_EQ(j["real_axis"][f]["lower"].get<double>(), s.real_axis[f].lower);
+    }
+  }
+}
+
+void expect_no_non_finite_numbers(const nlohmann::json& j, const std::string& where) {
+  if (j.is_number_float()) {
+    EXPECT_TRUE(std::isfinite(j.get<double>())) << where;
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i)
+      expect_no_non_finite_numbers(j[i], where + "[" + std::to_string(i) + "]");
+  } else if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it)
+      expect_no_non_finite_numbers(it.value(), where + "." + it.key());
+  }
+}
+
+// Two loops with a coupling (tests/analysis/mimo_frequency_test.cpp builds the same sequence and
+// checks its analysis): a pole on the axis at grid point 4, a centre on the origin at 6 (an
+// unbounded ratio, written "inf") and a closed-loop pole at 9 (singular I + L).
+TEST(IoMachineReport, FrequencyAnalysisJsonIsFiniteAndMarksUndefinedPoints) {
+  using Complex = std::complex<double>;
+  std::vector<double> grid;
+  for (int k = 0; k < 12; ++k) grid.push_back(1.0 + 9.0 * k / 11.0);
+  std::vector<Eigen::MatrixXcd> values;
+  for (double w : grid) {
+    const Complex s(0.0, w);
+    Eigen::MatrixXcd l(2, 2);
+    l << 2.0 / (s * (1.0 + 0.1 * s)), 0.3 / (1.0 + s), Complex(0.1, -0.2),
+        5.0 / ((1.0 + s) * (1.0 + s));
+    values.push_back(l);
+  }
+  values[4].resize(0, 0);
+  values[6](0, 0) = 0.0;
+  values[9] = -Eigen::MatrixXcd::Identity(2, 2);
+  analysis::MimoFrequencyOptions options;
+  options.band_scaling = Eigen::Vector2d(1.0, 2.0);
+  const analysis::MimoFrequencyAnalysis a = analysis::analyze_mimo_frequency(grid, values, options);
+
+  const nlohmann::json j = to_json(a);
+  expect_no_non_finite_numbers(j, "$");
+  EXPECT_EQ(j["size"], 2);
+  EXPECT_EQ(j["complex_format"], "[re, im]");
+  EXPECT_EQ(j["valid"][4], false);
+  EXPECT_EQ(j["points"][4], nlohmann::json({{"omega_rad_s", grid[4]}, {"valid", false}}));
+  EXPECT_TRUE(j["characteristic_loci"][0][4].is_null());
+  const nlohmann::json& locus = j["characteristic_loci"][1][2];
+  ASSERT_TRUE(locus.is_array());
+  EXPECT_EQ(locus[0].get<double>(), a.loci.branches[1][2].real());
+  EXPECT_EQ(locus[1].get<double>(), a.loci.branches[1][2].imag());
+  EXPECT_EQ(j["points"][6]["gershgorin"]["row_ratio_origin"], "inf");
+  EXPECT_EQ(j["points"][6]["dominance_scaling"]["rows_origin"]["status"], "unbounded");
+  EXPECT_EQ(j["points"][6]["dominance_scaling"]["rows_origin"]["perron_root"], "inf");
+  EXPECT_EQ(j["points"][9]["sensitivity"]["status"], "singular");
+  EXPECT_FALSE(j["points"][9]["sensitivity"].contains("singular_values"));
+  EXPECT_EQ(j["points"][0]["sensitivity"]["channel_sensitivity"][1][0].get<double>(),
+            a.points[0].sensitivities.channel_sensitivity(1).real());
+  EXPECT_TRUE(j["points"][0].contains("scaled_gershgorin"));
+  EXPECT_EQ(j["peaks"]["sensitivity"]["status"], "unbounded");
+  EXPECT_EQ(j["peaks"]["sensitivity"]["value"], "inf");
+  EXPECT_EQ(j["peaks"]["sensitivity"]["omega_rad_s"].get<double>(), grid[9]);
+  EXPECT_FALSE(to_json(analysis::analyze_mimo_frequency(grid, values))["points"][0].contains(
+      "scaled_gershgorin"));
 }
 
 }  // namespace

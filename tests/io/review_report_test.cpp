@@ -209,7 +209,7 @@ TEST(IoReviewReport, RobustnessPageShowsTheMethodsAndTheMuSweep) {
   c.full_set = {0.5, 1.5, 0.9, 1.1};
   c.methods = {{"gershgorin", "bands", 1.0, 1.0, 0.0, 0.01, true},
                {"regions", "regions", 0.45, 2.55, 1.0, 0.1, true},
-               {"exact", "search", 0.45, 2.56, 1.0001, 2.0, false}};
+               {"worst_case_search", "search", 0.45, 2.56, 1.0001, 2.0, false}};
   c.mu_mixed_full.points = {{1.0, 0.1, 0.6}, {10.0, 0.2, 0.9}, {100.0, 0.1, 0.3}};
   c.mu_mixed_full.peak_upper = 0.99;
   c.mu_mixed_full.peak_lower = 0.98;
@@ -237,13 +237,10 @@ TEST(IoReviewReport, RobustnessPageShowsTheMethodsAndTheMuSweep) {
 // one outside it does not (the runs are made up; the simulation is tested on its own).
 TEST(IoReviewReport, HammerPageAndVerdictJudgeTheFilesGainRange) {
   MachineReviewInputs in = compressor_inputs();
-  SimulationStudy h;
-  h.scenario = "hammer";
-  h.options = simulation::hammer_test_options(0.0, 1.0, 5e-4, 0, 0, 0.02);
-  h.gain_factors = {1.0, 2.0};
-  h.runs = simulation::simulate_gain_sweep(in.machine, h.options, h.gain_factors);
+  simulation::GainStudy h = simulation::run_gain_study(
+      in.machine, "hammer", simulation::hammer_test_options(0.0, 1.0, 5e-4, 0, 0, 0.02), {1.0, 2.0});
   h.runs[1].verdict = simulation::Verdict::kLimitCycle;
-  complete_study(in.machine, h);
+  h.large_signal_limit = 1.0;
   in.hammer = h;
   EXPECT_EQ(machine_verdict(in).back().level, VerdictItem::Level::kPass);
   in.hammer->runs[0].verdict = simulation::Verdict::kContact;

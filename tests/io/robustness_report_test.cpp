@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace ambra::io {
@@ -13,7 +15,7 @@ TEST(RobustnessReport, TableNamesEveryMethodAndItsNumbers) {
   r.speed_rpm = 50000.0;
   r.full_set = {0.5, 1.5, 0.9, 1.1};
   r.methods = {{"regions", "", 0.49538, 2.2344, 0.91003, 0.137, true},
-               {"exact", "", 0.49538, 2.2349, 0.91003, 2.98, false}};
+               {"worst_case_search", "", 0.49538, 2.2349, 0.91003, 2.98, false}};
   r.mu_mixed_full.peak_upper = 1.0988;
   r.mu_mixed_full.peak_upper_frequency_hz = 10.477;
   r.mu_mixed_full.margin = 1.0 / 1.0988;
@@ -53,6 +55,35 @@ TEST(RobustnessReport, FilesHoldTheTableAndOneMuFigurePerSpeed) {
                             "data-points=\"1\""),
       std::string::npos);
   EXPECT_EQ(files[2].content, "frequency_hz,mu_upper,mu_lower\n1,0.5,0\n10,0.99,0.3\n");
+}
+
+// Every method's interval and time are JSON numbers (the check of
+// tests/analysis/robustness_test.cpp on the computed comparison, here on one made by hand), and
+// an infinite margin (no lower bound of μ above 0) is "inf", not null.
+TEST(RobustnessReport, JsonCarriesEveryMethodAndWritesAnInfiniteMarginAsInf) {
+  analysis::RobustnessComparison r;
+  r.machine = "test rotor";
+  r.speed_rpm = 50000.0;
+  r.full_set = {0.5, 1.5, 0.9, 1.1};
+  for (const char* name : {"gershgorin", "regions", "structured_regions", "mu_complex", "mu_mixed",
+                           "worst_case_search"}) {
+    r.methods.push_back({name, "", 0.5, 2.2, 0.9, 0.1, true});
+  }
+  r.mu_mixed_full.points = {{1.0, 0.0, 0.5}};
+  r.mu_mixed_full.peak_upper = 1.1;
+  r.mu_mixed_full.margin = 1.0 / 1.1;
+  r.mu_lower_margin = std::numeric_limits<double>::infinity();
+  const nlohmann::json j = to_json(r);
+  for (const char* name : {"gershgorin", "regions", "structured_regions", "mu_complex", "mu_mixed",
+                           "worst_case_search"}) {
+    for (const char* key : {"lower", "upper", "seconds"}) {
+      EXPECT_TRUE(j["methods"][name][key].is_number()) << name << "." << key;
+    }
+  }
+  EXPECT_EQ(j["mu_lower_bound_margin"], "inf");
+  EXPECT_FALSE(j["mu_mixed_full_set"].contains("points"));
+  EXPECT_FALSE(j["mu_mixed_full_set"].contains("destabilizing_pole"));
+  EXPECT_EQ(to_json(r.mu_mixed_full)["points"].size(), 1u);
 }
 
 }  // namespace

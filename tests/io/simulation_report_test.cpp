@@ -14,27 +14,16 @@ models::AmbMachine compressor() {
   return read_amb_machine_file(AMBRA_SOURCE_DIR "/examples/lantto-compressor.toml").machine;
 }
 
-// Three short hammer runs: the study's limits, JSON, summary and files hang together.
-TEST(SimulationReport, StudyCompletesSerializesAndRenders) {
+// Three short hammer runs (their limits: tests/simulation/gain_study_test.cpp): JSON, summary
+// and files carry them.
+TEST(SimulationReport, StudySerializesAndRenders) {
   const models::AmbMachine m = compressor();
-  SimulationStudy study;
-  study.scenario = "hammer";
-  study.options.duration_s = 0.05;
-  study.options.output_rate_hz = 200000.0;  // 10 001 rows: the CSV must thin them to ≤ 5000
-  study.options.pulses.push_back({0, 0, 0.05, 5e-4, 0.0});
-  study.gain_factors = {0.5, 1.0, 3.0};
-  study.runs = simulation::simulate_gain_sweep(m, study.options, study.gain_factors);
-  complete_study(m, study);
-  EXPECT_EQ(study.runs[0].verdict, simulation::Verdict::kStable);
-  EXPECT_EQ(study.runs[1].verdict, simulation::Verdict::kStable);
-  EXPECT_NE(study.runs[2].verdict, simulation::Verdict::kStable);
-  EXPECT_EQ(study.large_signal_limit, 1.0);
-  // At standstill both ends of the run are the same speed: the exact k·I interval there.
+  simulation::SimulationOptions options;
+  options.duration_s = 0.05;
+  options.output_rate_hz = 200000.0;  // 10 001 rows: the CSV must thin them to ≤ 5000
+  options.pulses.push_back({0, 0, 0.05, 5e-4, 0.0});
+  const simulation::GainStudy study = simulation::run_gain_study(m, "hammer", options, {0.5, 1.0, 3.0});
   const analysis::GainInterval file = analysis::exact_common_gain_interval(m, 0.0);
-  EXPECT_EQ(study.linear_limit_file.upper, file.upper);
-  EXPECT_EQ(study.linear_limit_file.lower, file.lower);
-  EXPECT_EQ(study.linear_limit_circuit.upper,
-            analysis::exact_common_gain_interval(simulation::linearized_at_centre(m), 0.0).upper);
 
   const nlohmann::json j = to_json(study);
   ASSERT_EQ(j["runs"].size(), 3u);

@@ -91,6 +91,18 @@ TEST_F(IoTomlReader, NonFiniteNumbersAreRejected) {
   EXPECT_EQ(error.expectation(), "must be finite [m]");
 }
 
+// A NaN where a positive number is wanted is "not finite", not "not > 0".
+TEST(IoTomlReaderNonFinite, NanAndInfinityAreNotFiniteWhateverTheRange) {
+  for (const char* literal : {"nan", "-nan", "inf", "-inf"}) {
+    const TomlDocument document =
+        TomlDocument::from_text(std::string("x = ") + literal + "\n", "nan.toml");
+    const TableReader root(document);
+    const auto error = capture_input_error([&] { (void)root.require_positive("x", "m"); });
+    expect_located(error, "nan.toml", 1, "x");
+    EXPECT_EQ(error.expectation(), "must be finite [m]") << literal;
+  }
+}
+
 TEST_F(IoTomlReader, UnlistedEnumValueListsTheChoicesAndTheClosest) {
   const auto error = capture_input_error([&] {
     bearing.require_enum<Sensor>(

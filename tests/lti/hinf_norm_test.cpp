@@ -17,9 +17,10 @@ namespace {
 using Complex = std::complex<double>;
 using Eigen::MatrixXd;
 
-// The contract of hinf_norm(): with the default options the value is within 1e-10 (relative) of
-// the true norm.
-constexpr double kTol = HinfNormOptions{}.relative_tolerance;
+// The contract of hinf_norm() (its documentation): with the default options the value is within
+// 1e-10 (relative) of the true norm. Written out, not read from the default under test, so that
+// loosening the default fails these tests instead of loosening them.
+constexpr double kTol = 1e-10;
 
 MatrixXd mat(int rows, int cols, std::initializer_list<double> values) {
   MatrixXd m(rows, cols);

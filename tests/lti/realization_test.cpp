@@ -395,7 +395,7 @@ TEST(Realization, CancellationToleranceDecidesNearCommonRoots) {
 // complex pair exactly (SB10FD's central controller inverts it), so 4 of 6 states remain;
 // dc_gain() and the margins agree with a dense evaluation of L.
 TEST(Realization, MultiScaleSeriesLoopKeepsItsStates) {
-  const io::LtiModel model =
+  const models::LtiModel model =
       io::read_lti_file(std::string(AMBRA_SOURCE_DIR) + "/tests/data/mbc500_hinf_pm_loop.toml");
   const StateSpace& l = std::get<StateSpace>(model.system);
   EXPECT_EQ(minimal_realization(l).num_states(), 4);

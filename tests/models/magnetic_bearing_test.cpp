@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "support/lantto_compressor.hpp"
+
 namespace ambra::models {
 namespace {
 
@@ -17,7 +19,7 @@ namespace {
 // μ_r,initial ≈ 1e3 T / (μ0 · 1e-6 A/m) ≈ 8e14, and J_s = 1e3 T is never approached, so the
 // iron takes a fraction ~1e-12 of the MMF at the flux densities used below.
 RadialBearingAxisParameters ideal_iron_axis() {
-  RadialBearingAxisParameters p = compressor_bearing_axis();
+  RadialBearingAxisParameters p = testing::lantto_compressor_bearing_axis();
   p.iron.saturation_polarization_t = 1e3;
   p.iron.knee_field_a_per_m = 1e-6;
   return p;
@@ -43,7 +45,7 @@ double central_difference(const std::function<double(double)>& f, double at, dou
 }
 
 TEST(MagneticBearing, FrohlichKennellyLawRoundTripsAndFitsItsPoints) {
-  const RadialBearingAxisParameters p = compressor_bearing_axis();
+  const RadialBearingAxisParameters p = testing::lantto_compressor_bearing_axis();
   // The fit passes through its two points exactly up to rounding of a few operations: 1e-12.
   EXPECT_NEAR(flux_density_from_field(p.iron, p.mu0, 2500.0) - p.mu0 * 2500.0, 1.53, 1e-12);
   EXPECT_NEAR(flux_density_from_field(p.iron, p.mu0, 10000.0) - p.mu0 * 10000.0, 1.73, 1e-12);
@@ -103,7 +105,7 @@ TEST(MagneticBearing, UnsaturatedCircuitMatchesClosedForms) {
 }
 
 TEST(MagneticBearing, LinearizationMatchesCentralDifferences) {
-  const RadialBearingAxisParameters p = compressor_bearing_axis();
+  const RadialBearingAxisParameters p = testing::lantto_compressor_bearing_axis();
   // Steps: 1e-4 A and 1e-8 m. Truncation error ~ f'''h²/6 relative to f' is ~1e-8 (the force
   // varies on scales of amperes and of the 0.5 mm gap); rounding ~ 1e-16 f / h ~ 1e-9 relative.
   // 1e-6 relative bounds both with margin, and is far below any modelling error it could mask.
@@ -136,7 +138,7 @@ TEST(MagneticBearing, LinearizationMatchesCentralDifferences) {
 }
 
 TEST(MagneticBearing, SymmetryOfTheOpposingPair) {
-  const RadialBearingAxisParameters p = compressor_bearing_axis();
+  const RadialBearingAxisParameters p = testing::lantto_compressor_bearing_axis();
   // Swapping the magnets evaluates the very same floating-point operations, so these are exact.
   EXPECT_EQ(axis_force(p, 0.0, 0.0), 0.0);
   for (double ic : {0.4, 1.7, 2.0, 5.5, 8.0}) {
@@ -154,7 +156,7 @@ TEST(MagneticBearing, SymmetryOfTheOpposingPair) {
 }
 
 TEST(MagneticBearing, SaturationFlattensForceAndBoundsFluxDensity) {
-  const RadialBearingAxisParameters p = compressor_bearing_axis();
+  const RadialBearingAxisParameters p = testing::lantto_compressor_bearing_axis();
   const RadialBearingAxisParameters ideal = ideal_iron_axis();
   const double g = p.nominal_gap_m;
   // Force per current squared is constant in the ideal circuit and must fall as the iron
@@ -186,7 +188,7 @@ TEST(MagneticBearing, SaturationFlattensForceAndBoundsFluxDensity) {
 }
 
 TEST(MagneticBearing, CurrentStiffnessFallsWithLoad) {
-  const RadialBearingAxisParameters p = compressor_bearing_axis();
+  const RadialBearingAxisParameters p = testing::lantto_compressor_bearing_axis();
   const double unloaded = evaluate_axis(p, 0.0, 0.0).current_stiffness_n_per_a;
   // While both coils carry current (i_c < i0) the loaded magnet saturates more with each newton:
   // k_C decreases strictly there. Beyond the clip k_C is one magnet's ∂F/∂i and may first rise
@@ -207,7 +209,7 @@ TEST(MagneticBearing, CurrentStiffnessFallsWithLoad) {
 }
 
 TEST(MagneticBearing, CircuitSolveConvergesOverAWideGrid) {
-  const RadialBearingAxisParameters p = compressor_bearing_axis();
+  const RadialBearingAxisParameters p = testing::lantto_compressor_bearing_axis();
   const double gap_reluctance_per_m = 2.0 / (p.mu0 * p.pole_face_area_m2);
   for (double i : {-1e8, -1e4, -100.0, -10.0, -1.0, -1e-9, 0.0, 1e-300, 1e-9, 0.01, 2.0, 10.0, 37.0,
                    1e3, 1e6, 1e12}) {
@@ -246,7 +248,7 @@ TEST(MagneticBearing, CircuitSolveConvergesOverAWideGrid) {
 }
 
 TEST(MagneticBearing, StaticOperatingPointCarriesTheLoad) {
-  const RadialBearingAxisParameters p = compressor_bearing_axis();
+  const RadialBearingAxisParameters p = testing::lantto_compressor_bearing_axis();
   const double capacity = load_capacity(p);
   for (double load : {-700.0, -100.0, 0.0, 1.0, 250.0, 600.0, 0.99 * capacity}) {
     for (double x : {0.0, 0.1e-3}) {
@@ -270,7 +272,7 @@ TEST(MagneticBearing, StaticOperatingPointCarriesTheLoad) {
 TEST(MagneticBearing, CompressorNumbersBesidePaper000) {
   // The compressor's geometry derived from the appendix (docs/large-signal.md), against the
   // paper's FEM values: k_C = 220 N/A, L_dyn = 42 mH, 850 N static capacity.
-  const RadialBearingAxisParameters p = compressor_bearing_axis();
+  const RadialBearingAxisParameters p = testing::lantto_compressor_bearing_axis();
   EXPECT_NO_THROW(p.validate());
   EXPECT_NEAR(p.pole_angle_rad, std::numbers::pi / 8.0, 1e-15);  // 8 poles: ±22.5°
   const AxisState nominal = evaluate_axis(p, 0.0, 0.0);
@@ -319,7 +321,7 @@ TEST(MagneticBearing, ValidateNamesTheBadField) {
   const auto contains = [](const std::string& s, const std::string& part) {
     return s.find(part) != std::string::npos;
   };
-  const RadialBearingAxisParameters good = compressor_bearing_axis();
+  const RadialBearingAxisParameters good = testing::lantto_compressor_bearing_axis();
   EXPECT_EQ(message_of(good), "");
   struct Case {
     std::function<void(RadialBearingAxisParameters&)> spoil;

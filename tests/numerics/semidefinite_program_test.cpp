@@ -1,4 +1,4 @@
-#include "numerics/semidefinite_program.hpp"
+#include "ambra/numerics/semidefinite_program.hpp"
 
 #include <gtest/gtest.h>
 

@@ -11,17 +11,19 @@
 #include <vector>
 
 #include "ambra/io/amb_machine_file.hpp"
+#include "ambra/io/enum_names.hpp"
 #include "ambra/models/amb_loop.hpp"
+#include "ambra/numerics/check.hpp"
 
 namespace ambra::simulation {
 namespace {
 
-// The compressor of paper 000 with the magnetic circuit derived from its appendix
-// (compressor_bearing_axis) on both bearings, and no touchdown bearings unless a test adds them.
+// The compressor of paper 000 as bundled, with the magnetic circuit the file derives from the
+// appendix on both bearings, and no touchdown bearings unless a test adds them.
 models::AmbMachine compressor() {
   models::AmbMachine m =
       io::read_amb_machine_file(AMBRA_SOURCE_DIR "/examples/lantto-compressor.toml").machine;
-  for (models::RadialBearing& b : m.bearings) b.magnetics = models::compressor_bearing_axis();
+  AMBRA_DEMAND(m.bearings.size() == 2 && m.bearings[0].magnetics && m.bearings[1].magnetics);
   m.touchdown.reset();
   return m;
 }
@@ -226,31 +228,6 @@ TEST(TimeSimulation, ContactIsDetectedAtTheTouchdownBearing) {
   EXPECT_GT(free.peaks.bearing_radius_m[0], 20e-6);
 }
 
-// The bilinear transform's closed form: H_d(e^{jωT}) = H((2/T) tan(ωT/2)).
-TEST(TimeSimulation, BilinearDiscretizationMatchesTheWarpedResponse) {
-  const models::AmbMachine m = compressor();
-  const lti::StateSpace c = models::controller_state_space(m);
-  const double period = 1e-4;
-  const lti::StateSpace d = discretize_bilinear(c, period);
-  for (double f_hz : {10.0, 300.0, 1000.0, 3000.0}) {
-    const double w = 2.0 * std::numbers::pi * f_hz;
-    const std::complex<double> z = std::exp(std::complex<double>(0.0, w * period));
-    const std::complex<double> s(0.0, 2.0 / period * std::tan(w * period / 2.0));
-    const auto response = [](const lti::StateSpace& g, std::complex<double> x) {
-      const Eigen::Index n = g.num_states();
-      return Eigen::MatrixXcd(
-          g.c().cast<std::complex<double>>() *
-              (x * Eigen::MatrixXcd::Identity(n, n) - g.a().cast<std::complex<double>>())
-                  .partialPivLu()
-                  .solve(g.b().cast<std::complex<double>>()) +
-          g.d().cast<std::complex<double>>());
-    };
-    const Eigen::MatrixXcd hd = response(d, z);
-    const Eigen::MatrixXcd hc = response(c, s);
-    EXPECT_LT((hd - hc).norm(), 1e-9 * hc.norm()) << f_hz << " Hz";
-  }
-}
-
 // A fast sampled controller (50 kHz, no delay) gives the continuous answer to within its
 // half-sample lag (ωT/2 ≈ 0.02 rad at the 300 Hz of the rigid modes: a few % of the response);
 // a 2-sample delay at 5 kHz (0.4 ms, 43° at 300 Hz) must change it far more.
@@ -304,7 +281,7 @@ TEST(TimeSimulation, VerdictSeparatesDecayFromSustainedMotion) {
   o.gain_factor = 2.4;
   const SimulationResult high = simulate(m, o);
   EXPECT_TRUE(high.verdict == Verdict::kLimitCycle || high.verdict == Verdict::kUnstable)
-      << verdict_name(high.verdict);
+      << io::verdict_name(high.verdict);
   EXPECT_GT(high.late_amplitude_m, 1e-6);
 }
 

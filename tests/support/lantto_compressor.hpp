@@ -5,8 +5,11 @@
 
 #include <string>
 
+#include "ambra/numerics/check.hpp"
+
 #include "ambra/io/amb_machine_file.hpp"
 #include "ambra/models/amb_machine.hpp"
+#include "ambra/models/magnetic_bearing.hpp"
 
 namespace ambra::testing {
 
@@ -16,6 +19,17 @@ inline std::string lantto_compressor_path() {
 
 inline models::AmbMachine lantto_compressor() {
   return io::read_amb_machine_file(lantto_compressor_path()).machine;
+}
+
+/// The magnetic circuit of the compressor's bearing A as the bundled file gives it ([bearings.
+/// magnetics]; both bearings carry the same, derived from the appendix in docs/large-signal.md).
+inline models::RadialBearingAxisParameters lantto_compressor_bearing_axis() {
+  static const models::RadialBearingAxisParameters axis = [] {
+    const models::AmbMachine machine = lantto_compressor();
+    AMBRA_DEMAND(!machine.bearings.empty() && machine.bearings.front().magnetics.has_value());
+    return *machine.bearings.front().magnetics;
+  }();
+  return axis;
 }
 
 }  // namespace ambra::testing

@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "ambra/io/enum_names.hpp"
 #include "ambra/lti/frequency_response.hpp"
 #include "ambra/lti/interconnect.hpp"
 #include "ambra/lti/poles_zeros.hpp"
@@ -15,6 +16,8 @@ namespace ambra::synthesis {
 namespace {
 
 using Eigen::MatrixXd;
+using io::configuration_name;
+using io::target_name;
 
 std::complex<double> response(const lti::StateSpace& g, double w) {
   return lti::frequency_response_dense(g, std::vector<double>{w}).values[0](0, 0);

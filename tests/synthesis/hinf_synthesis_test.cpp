@@ -170,9 +170,21 @@ TEST(HinfSynthesis, SuboptimalAboveAndBelowTheOptimum) {
   EXPECT_EQ(refused.status, HinfSynthesisResult::Status::kNoAdmissibleGamma);
   ASSERT_EQ(refused.trials.size(), 1u);
   EXPECT_FALSE(refused.trials[0].admissible);
-  // And 0.9 γ_opt is below the true optimum: the iteration's bracket says so too.
-  EXPECT_LE(opt.gamma_infeasible, opt.gamma);
-  EXPECT_GE(opt.gamma_infeasible, opt.gamma * (1.0 - 2e-4));
+  // And 0.9 γ_opt is below the true optimum: SB10FD's existence conditions say so (info 6–8),
+  // which is what "infeasible" means; the iteration's bracket below γ is either such a γ or
+  // one only not reached, within its tolerance of γ.
+  EXPECT_EQ(std::max(refused.gamma_infeasible, refused.gamma_not_reached), below.gamma)
+      << refused.trials[0].outcome;
+  const double bracket = std::max(opt.gamma_infeasible, opt.gamma_not_reached);
+  EXPECT_LE(bracket, opt.gamma);
+  EXPECT_GE(bracket, opt.gamma * (1.0 - 2e-4));
+  for (const GammaTrial& t : opt.trials) {
+    if (t.infeasible) {
+      EXPECT_LE(t.gamma, opt.gamma_infeasible);
+    } else if (!t.admissible) {
+      EXPECT_LE(t.gamma, opt.gamma_not_reached);
+    }
+  }
 }
 
 // Two ways to the closed loop: the LFT of the generalized plant and the S = (1 + GK)⁻¹ built
@@ -252,7 +264,8 @@ TEST(HinfSynthesis, ReducedControllerIsRechecked) {
   ASSERT_EQ(reduced.hankel_singular_values.size(), 4u);
   if (reduced.closed_loop_stable) {
     // Not better than the optimum (γ-iteration's bracket) to the iteration's tolerance.
-    EXPECT_GE(reduced.closed_loop_norm, r.gamma_infeasible * (1.0 - 1e-9));
+    EXPECT_GE(reduced.closed_loop_norm,
+              std::max(r.gamma_infeasible, r.gamma_not_reached) * (1.0 - 1e-9));
   }
 }
 

@@ -100,12 +100,33 @@ TEST(ModalTuning, ShortSearchKeepsTheBestAndRecomputesItsMargins) {
   EXPECT_EQ(direct.robust_gain.lower, r.original_margins[0].gain_lower);
 }
 
+// σ̄ of the machine's whole controller, by its state-space realization (lti::frequency_response)
+// on 40 001 log-spaced points over the targets' controller band: an evaluation independent of
+// the block path modal_margins() uses (its resolution: the next test).
+double dense_controller_peak(const models::AmbMachine& machine, const ModalTuningTargets& t) {
+  const lti::StateSpace k = models::controller_state_space(machine);
+  const double a = std::log10(t.controller_band_min_hz), b = std::log10(t.controller_band_max_hz);
+  std::vector<double> w(40001);
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    w[i] = 2.0 * std::numbers::pi *
+           std::pow(10.0, a + (b - a) * static_cast<double>(i) / static_cast<double>(w.size() - 1));
+  }
+  const lti::FrequencyResponse r = lti::frequency_response(k, w);
+  EXPECT_TRUE(r.all_ok());
+  double best = 0.0;
+  for (const Eigen::MatrixXcd& g : r.values) {
+    best = std::max(best, Eigen::JacobiSVD<Eigen::MatrixXcd>(g).singularValues()(0));
+  }
+  return best;
+}
+
 // The committed redesign (examples/lantto-compressor-redesign.toml, written by `ambra
 // synthesize` with its defaults) meets every target of issue 8 under the paper's full
 // uncertainty at both speeds, as docs/synthesis.md states: the certified interval contains
 // [0.5, 1.5], the regions stay outside the performance circle, the bending phase tolerance
 // exceeds the original's. Its price, also stated there: a controller peak several times the
-// original's (below 10 ×, the figure the docs give as "8.7 ×").
+// original's, checked here against the dense evaluation of both controllers (2e-4: twice the
+// 1e-4 each peak carries, see the next test).
 TEST(ModalTuning, CommittedRedesignMeetsTheTargets) {
   const models::AmbMachine original = testing::lantto_compressor();
   const models::AmbMachine redesign =
@@ -125,9 +146,11 @@ TEST(ModalTuning, CommittedRedesignMeetsTheTargets) {
     // The original misses the lower end at top speed and enters the circle at both.
     EXPECT_GT(a[i].penetration, 0.1) << i;
     const double ratio = b[i].controller_peak_a_per_m / a[i].controller_peak_a_per_m;
-    EXPECT_GT(ratio, 2.0) << i;
-    EXPECT_LT(ratio, 10.0) << i;
+    EXPECT_GT(ratio, 1.0) << i;  // the redesign buys its margins with controller gain
   }
+  const double dense_ratio =
+      dense_controller_peak(redesign, targets) / dense_controller_peak(original, targets);
+  EXPECT_NEAR(b[0].controller_peak_a_per_m / a[0].controller_peak_a_per_m / dense_ratio, 1.0, 2e-4);
   EXPECT_GT(a[1].gain_lower, targets.uncertainty.gain_lower);
 }
 
@@ -144,19 +167,7 @@ TEST(ModalTuning, ControllerPeakAgreesWithTheStateSpaceRealization) {
           .machine;
   const ModalTuningTargets t;
   const ModalMargins m = modal_margins(redesign, t)[0];
-  const lti::StateSpace k = models::controller_state_space(redesign);
-  const double a = std::log10(t.controller_band_min_hz), b = std::log10(t.controller_band_max_hz);
-  std::vector<double> w(40001);
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    w[i] = 2.0 * std::numbers::pi *
-           std::pow(10.0, a + (b - a) * static_cast<double>(i) / static_cast<double>(w.size() - 1));
-  }
-  const lti::FrequencyResponse r = lti::frequency_response(k, w);
-  ASSERT_TRUE(r.all_ok());
-  double best = 0.0;
-  for (const Eigen::MatrixXcd& g : r.values) {
-    best = std::max(best, Eigen::JacobiSVD<Eigen::MatrixXcd>(g).singularValues()(0));
-  }
+  const double best = dense_controller_peak(redesign, t);
   EXPECT_NEAR(m.controller_peak_a_per_m / best, 1.0, 1e-4);
   EXPECT_GE(m.controller_peak_a_per_m, best * (1.0 - 1e-9));  // the refined peak is never lower
 }

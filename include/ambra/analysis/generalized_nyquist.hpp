@@ -1,7 +1,6 @@
 #pragma once
 
 #include <complex>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -34,6 +33,11 @@ struct GeneralizedNyquistOptions {
   /// eigenvalue bisection) and the sampled K_B of the certified box. False leaves exact_gain at
   /// [1, 1] and sampled_gain_matrices at 0 (benchmarks of the certificate alone).
   bool compare_with_eigenvalues = true;
+
+  /// Throws std::invalid_argument naming the field: frequency.validate(), angles in [8, 10⁵],
+  /// every scaling, performance scale and region frequency finite and > 0, 0 < scaling_min ≤
+  /// scaling_max.
+  void validate() const;
 };
 
 /// Figure 4's frequencies: 5, 10, 20, 40, 60, …, 200, 250, 300, …, 800 Hz, then 800–1100 Hz in
@@ -48,11 +52,25 @@ struct RegionPolygon {
   std::vector<std::complex<double>> vertices;
 };
 
+/// The range a gain interval is searched in: factors from kGainSearchLowest to kGainSearchHighest.
+inline constexpr double kGainSearchLowest = 0.01;
+inline constexpr double kGainSearchHighest = 50.0;
+
 /// A gain interval [lower, upper] ∋ 1 of the current-stiffness factors with the frequencies
 /// where each end is limited.
 struct GainInterval {
+  /// kFound: both ends are boundaries (just beyond each, to the bisection's relative 1e-7, a
+  /// factor is not stable, or not certified). kNotReached: at least one end is still stable
+  /// (certified) at the search limit kGainSearchLowest or kGainSearchHighest and is reported as
+  /// that limit (lower_reached/upper_reached say which): the true interval extends beyond it.
+  /// kNominalNotStable: the factor 1 itself is not stable (not certified); lower = upper = 1 then
+  /// carry no meaning.
+  enum class Status { kFound, kNotReached, kNominalNotStable };
+  Status status = Status::kNominalNotStable;
   double lower = 1.0;
   double upper = 1.0;
+  bool lower_reached = false;  ///< lower is a boundary, not the search limit
+  bool upper_reached = false;  ///< upper is a boundary, not the search limit
   double lower_frequency_hz = 0.0;  ///< where the region first touches the critical set
   double upper_frequency_hz = 0.0;
 };
@@ -73,7 +91,10 @@ struct GeneralizedNyquistResult {
   std::string gain_set;           ///< which class of K_B was used
   GainInterval robust_gain;       ///< certified by the regions (independent channel gains)
   GainInterval exact_gain;        ///< k·I on all channels, from closed-loop eigenvalues
+                                  ///< (status kNominalNotStable when not computed)
   double robust_phase_deg = 0.0;  ///< largest ±ψ of a unit-magnitude diagonal K_B certified
+  /// false: ψ = 89° (the search limit) is still certified and robust_phase_deg is that limit.
+  bool robust_phase_reached = false;
   bool design_covered = false;    ///< robust_gain ⊇ the file's [gain_lower, gain_upper]
   int sampled_gain_matrices = 0;  ///< K_B sampled in the certified box (vertices + interior)
   int sampled_unstable = 0;  ///< of those, closed loops with an eigenvalue in Re ≥ 0 (must be 0)
@@ -97,7 +118,5 @@ double numerical_range_support(const Eigen::MatrixXcd& a, double theta);
 GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& machine,
                                                      double speed_rad_s,
                                                      const GeneralizedNyquistOptions& options = {});
-
-nlohmann::json to_json(const GeneralizedNyquistResult& result);
 
 }  // namespace ambra::analysis

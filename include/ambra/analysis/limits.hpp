@@ -1,6 +1,5 @@
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -167,10 +166,5 @@ LimitsResult analyze_limits(const std::string& name, const models::LevitationBea
 
 /// B_CM of a parameter set, from the model's p0 and z0.
 double self_sensing_bound(const models::LevitationBearingParameters& b);
-
-/// JSON with the names other tools rely on: plant.{p0,z0,L,kI,kx}, B_CM, box.{best,worst}.B_CM
-/// with their parameters, theorems.{S_PM,T_PM,S_CM,T_CM} (when a constraint was given), sweeps,
-/// surfaces. Infinite values are written as null.
-nlohmann::json to_json(const LimitsResult& r);
 
 }  // namespace ambra::analysis

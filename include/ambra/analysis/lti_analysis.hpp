@@ -2,13 +2,12 @@
 
 #include <Eigen/Dense>
 #include <complex>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "ambra/analysis/root.hpp"
-#include "ambra/io/lti_file.hpp"
+#include "ambra/models/lti_model.hpp"
 #include "ambra/lti/hinf_norm.hpp"
 #include "ambra/lti/margins.hpp"
 
@@ -20,6 +19,10 @@ struct LtiAnalysisOptions {
   double zero_tolerance = 1e-10;         ///< rank tolerance of lti::transmission_zeros()
   double realization_tolerance = 1e-10;  ///< rank tolerance of lti::to_state_space()
   bool compute_margins = true;           ///< SISO only: margins of the system as a loop L
+
+  /// Throws std::invalid_argument naming the field: hinf valid, zero_tolerance and
+  /// realization_tolerance finite and in (0, 1).
+  void validate() const;
 };
 
 /// A frequency [rad/s] with the same in Hz, for reporting.
@@ -80,15 +83,6 @@ struct LtiAnalysis {
 /// margins of the system as a loop transfer function (lti::stability_margins). Throws
 /// std::invalid_argument from the LTI layer only if the model is inconsistent, which
 /// io::read_lti_file() already rules out.
-LtiAnalysis analyze_lti(const io::LtiModel& model, const LtiAnalysisOptions& options = {});
-
-/// Every number of the analysis as JSON (layout: docs/machine-files.md, "lti output"). Never
-/// emits NaN: an undefined value is null with a status string next to it; +∞ and -∞ are the
-/// strings "inf" and "-inf".
-nlohmann::json to_json(const LtiAnalysis& analysis);
-
-/// A human-readable summary: aligned columns with units in the headers, frequencies in rad/s and
-/// Hz. Shows no number that to_json() does not carry.
-std::string format_summary(const LtiAnalysis& analysis);
+LtiAnalysis analyze_lti(const models::LtiModel& model, const LtiAnalysisOptions& options = {});
 
 }  // namespace ambra::analysis

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <Eigen/Dense>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -19,6 +18,10 @@ struct MachineFrequencyOptions {
   double max_frequency_hz = 2000.0;
   int base_points = 400;
   models::LoopBreakPoint break_point = models::LoopBreakPoint::kBearingInput;
+
+  /// Throws std::invalid_argument naming the field: 0 < min_frequency_hz < max_frequency_hz, both
+  /// finite; base_points in [2, 10⁶].
+  void validate() const;
 };
 
 /// The pole-aware grid (lti::pole_aware_grid) from the poles of the open loop at the break point
@@ -86,8 +89,5 @@ struct MachineSensitivity {
 MachineSensitivity analyze_machine_sensitivity(const models::AmbMachine& machine,
                                                double speed_rad_s,
                                                const MachineFrequencyOptions& options = {});
-
-nlohmann::json to_json(const MachineLoci& result);
-nlohmann::json to_json(const MachineSensitivity& result);
 
 }  // namespace ambra::analysis

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -17,7 +16,6 @@ enum class Whirl {
   kDegenerate,      ///< x and y modes coincide (standstill, isotropic machine): no defined sense
   kNotOscillatory,  ///< real pole
 };
-const char* whirl_name(Whirl w);
 
 /// A closed-loop pole of the machine with the rotor mode that dominates it.
 /// For the eigenvector v of λ (Im λ > 0) with modal parts q_x, q_y, the dominant mode k maximizes
@@ -42,6 +40,10 @@ struct CampbellOptions {
   int speeds = 51;                   ///< equally spaced speeds from 0 to the top speed, ≥ 2
   double max_speed_rad_s = 0.0;      ///< top speed; 0 = the machine's max_speed_rpm
   double max_frequency_hz = 5000.0;  ///< poles above this natural frequency are not reported
+
+  /// Throws std::invalid_argument naming the field: speeds in [2, 10⁵], max_speed_rad_s finite and
+  /// ≥ 0, max_frequency_hz finite and > 0.
+  void validate() const;
 };
 
 struct CampbellPoint {
@@ -63,8 +65,5 @@ struct CampbellResult {
 };
 
 CampbellResult sweep_campbell(const models::AmbMachine& machine, const CampbellOptions& options);
-
-nlohmann::json to_json(const ModalPole& pole);
-nlohmann::json to_json(const CampbellResult& result);
 
 }  // namespace ambra::analysis

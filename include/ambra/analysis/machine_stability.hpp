@@ -1,6 +1,5 @@
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -15,6 +14,9 @@ namespace ambra::analysis {
 struct MachineStabilityOptions {
   models::LoopBreakPoint break_point = models::LoopBreakPoint::kBearingInput;
   NyquistOptions nyquist;  ///< real_system is set: the machine's loop is conjugate symmetric
+
+  /// Throws std::invalid_argument naming the field: nyquist.validate().
+  void validate() const;
 };
 
 /// Nominal stability of a machine at one speed, by two independent routes that must agree:
@@ -41,9 +43,5 @@ MachineStability analyze_machine_stability(const models::AmbMachine& machine, do
                                            const MachineStabilityOptions& options = {});
 
 const char* break_point_name(models::LoopBreakPoint at);
-
-/// JSON with open_loop_rhp_poles, closed_loop_stable, closed_loop_poles, open_loop_poles and the
-/// Nyquist counts (the contour samples are left out).
-nlohmann::json to_json(const MachineStability& result);
 
 }  // namespace ambra::analysis

@@ -2,7 +2,6 @@
 
 #include <Eigen/Dense>
 #include <complex>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <vector>
@@ -37,6 +36,9 @@ struct LociTrackingOptions {
   /// in units of the typical step of the eigenvalues: a pair of orthogonal eigenvectors costs as
   /// much as w steps of eigenvalue distance. 0 matches on eigenvalues only.
   double eigenvector_weight = 1.0;
+
+  /// Throws std::invalid_argument naming the field: eigenvector_weight finite and ≥ 0.
+  void validate() const;
 };
 
 /// Eigenvalues λ_b(jω_k) of L(jω_k), b = 0..n-1, ordered into continuous branches across
@@ -107,6 +109,9 @@ struct DominanceScalingOptions {
   /// Relative floor φ of the perturbation used when Z is reducible: the scaling is the Perron
   /// scaling of Z + φ·max(Z)·(J − I), J the all-ones matrix (positive, hence irreducible).
   double reducible_floor = 1e-10;
+
+  /// Throws std::invalid_argument naming the field: reducible_floor in (0, 1).
+  void validate() const;
 };
 
 /// Result of optimal_dominance_scaling().
@@ -229,6 +234,10 @@ struct MimoFrequencyOptions {
   /// bands of D L D⁻¹. Empty: no scaled bands.
   Eigen::VectorXd band_scaling;
   double singular_tolerance = kDefaultSingularTolerance;  ///< of loop_sensitivities()
+
+  /// Throws std::invalid_argument naming the field: loci and dominance valid, every band_scaling
+  /// entry finite and > 0, singular_tolerance finite and > 0.
+  void validate() const;
 };
 
 /// Everything of this module at one frequency ω_k; all fields but omega_rad_s and valid are
@@ -278,12 +287,5 @@ struct MimoFrequencyAnalysis {
 MimoFrequencyAnalysis analyze_mimo_frequency(std::span<const double> omega_rad_s,
                                              std::span<const Eigen::MatrixXcd> values,
                                              const MimoFrequencyOptions& options = {});
-
-/// The analysis as JSON. A complex number is a two-element array [re, im]; a value that is not
-/// finite (an unbounded ratio or peak) is null, with a status string next to it where the
-/// reason is not evident; an invalid frequency holds only "omega_rad_s" and "valid": false, and
-/// its characteristic loci entries are null. The S and T matrices are not written (their
-/// singular values and diagonal are).
-nlohmann::json to_json(const MimoFrequencyAnalysis& analysis);
 
 }  // namespace ambra::analysis

@@ -59,6 +59,11 @@ struct NyquistOptions {
   /// Otherwise (the default, right for any complex loop function) the whole contour is
   /// evaluated. The lti::StateSpace overload always uses the symmetry.
   bool real_system = false;
+
+  /// Throws std::invalid_argument naming the field: frequencies finite and ≥ 0, base_points in
+  /// [2, 10⁷], max_phase_step_rad in (0, π), max_magnitude_ratio finite and > 1, refinements and
+  /// evaluations within their ranges, the tolerances in their documented intervals.
+  void validate() const;
 };
 
 enum class NyquistStatus {

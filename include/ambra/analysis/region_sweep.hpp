@@ -1,7 +1,6 @@
 #pragma once
 
 #include <complex>
-#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "ambra/models/amb_machine.hpp"
@@ -16,6 +15,9 @@ struct RegionSweepOptions {
   /// 2×2 closed-form eigenproblems per direction instead of one 4×4); false always solves the
   /// n_u×n_u Hermitian eigenproblem (for comparisons and tests). Both give the same set.
   bool exploit_isotropy = true;
+
+  /// Throws std::invalid_argument naming the field: angles in [2, 10⁵].
+  void validate() const;
 };
 
 /// Where the boundary polygon of one region meets the real axis.
@@ -53,9 +55,5 @@ struct RegionSweep {
 RegionSweep sweep_fixed_angle_regions(const models::AmbMachine& machine, double speed_rad_s,
                                       const std::vector<double>& omega,
                                       const RegionSweepOptions& options = {});
-
-/// {"speed_rpm", "angles", "isotropic", "frequency_hz": [...], "real_axis": [{"lower", "upper"}
-/// or null, ...]}; the boundary points are left out (2·angles per frequency).
-nlohmann::json to_json(const RegionSweep& sweep);
 
 }  // namespace ambra::analysis

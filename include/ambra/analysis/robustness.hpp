@@ -2,7 +2,6 @@
 
 #include <Eigen/Dense>
 #include <complex>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -83,6 +82,10 @@ struct MuSweepOptions {
   int lower_bound_points = 6;
   bool mixed = true;          ///< false: complex μ of the complexified structure
   int peak_refinements = 12;  ///< golden-section steps on μ's upper bound around the peak
+
+  /// Throws std::invalid_argument naming the field: frequency and mu valid,
+  /// grid_relative_tolerance in (0, 1), lower_bound_points and peak_refinements in [0, 10⁴].
+  void validate() const;
 };
 
 struct MuFrequencyPoint {
@@ -109,6 +112,9 @@ struct MuSweep {
   GainParameters destabilizing;
   std::complex<double> destabilizing_pole;
   int lmi_solves = 0;
+  /// Upper bounds of the sweep that stopped at MuOptions::max_lmi_solves before reaching the
+  /// relative tolerance (MuBounds::Status::kSolveLimit): still certified, only looser.
+  int solve_limited_bounds = 0;
 };
 
 MuSweep sweep_structured_singular_value(const models::AmbMachine& machine, double speed_rad_s,
@@ -147,6 +153,10 @@ struct RobustnessOptions {
   MuOptions mu{.relative_tolerance = 1e-4, .real_scaling_ratio = 3.0};
   /// Relative precision of the interval ends and margins (bisection).
   double relative_tolerance = 1e-4;
+
+  /// Throws std::invalid_argument naming the field: frequency and mu valid, relative_tolerance
+  /// in [1e-12, 1).
+  void validate() const;
 };
 
 /// One method's answer for the same uncertainty: the certified current-stiffness interval of
@@ -178,8 +188,5 @@ struct RobustnessComparison {
 RobustnessComparison compare_robustness_methods(const models::AmbMachine& machine,
                                                 double speed_rad_s,
                                                 const RobustnessOptions& options = {});
-
-nlohmann::json to_json(const MuSweep& sweep);
-nlohmann::json to_json(const RobustnessComparison& result);
 
 }  // namespace ambra::analysis

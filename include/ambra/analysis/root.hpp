@@ -1,8 +1,6 @@
 #pragma once
 
-#include <Eigen/Dense>
 #include <complex>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
 
@@ -20,15 +18,5 @@ struct Root {
 /// The root of λ: ω_n = |λ|, f_n = ω_n/2π, ζ = −Re λ/|λ| (absent for λ = 0).
 Root make_root(std::complex<double> lambda);
 std::vector<Root> make_roots(const std::vector<std::complex<double>>& values);
-
-/// A number for JSON output: NaN becomes null and ±∞ the strings "inf"/"-inf", so that every
-/// file ambra writes is valid JSON.
-nlohmann::json json_number(double x);
-
-/// A matrix for JSON output: an array of rows of json_number().
-nlohmann::json json_matrix(const Eigen::MatrixXd& m);
-
-/// Roots as [{real_rad_s, imag_rad_s, natural_frequency_rad_s, natural_frequency_hz, damping}].
-nlohmann::json roots_json(const std::vector<Root>& roots);
 
 }  // namespace ambra::analysis

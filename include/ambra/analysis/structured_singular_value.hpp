@@ -57,6 +57,11 @@ struct MuOptions {
   bool compute_lower = true;
   /// Most semidefinite programs per bound (each a DSDP solve); the bound stays certified.
   int max_lmi_solves = 40;
+
+  /// Throws std::invalid_argument naming the field: relative_tolerance in [1e-12, 1),
+  /// scaling_bound finite and > 1, real_scaling_ratio finite and ≥ 0, the iteration counts and
+  /// max_lmi_solves within their ranges (at most 10⁵).
+  void validate() const;
 };
 
 /// Bounds lower ≤ μ_𝚫(M) ≤ upper of the structured singular value
@@ -83,6 +88,13 @@ struct MuBounds {
   Eigen::MatrixXcd d_scaling;
   Eigen::MatrixXcd g_scaling;
   int lmi_solves = 0;  ///< semidefinite programs solved by the bisection
+  /// kConverged: the upper-bound bisection closed to MuOptions::relative_tolerance.
+  /// kSolveLimit: it stopped at MuOptions::max_lmi_solves first; `upper` is still a certified
+  /// upper bound, only looser than asked: the bracket the bisection had left is
+  /// [bisection_floor, upper] (μ itself may lie below bisection_floor too; `lower` bounds it).
+  enum class Status { kConverged, kSolveLimit };
+  Status status = Status::kConverged;
+  double bisection_floor = 0.0;  ///< lowest β the bisection had not excluded (same scale as upper)
 };
 
 /// μ_𝚫(M) bounds for a square complex M (n×n, n = total block size). Upper bound: the LMI above

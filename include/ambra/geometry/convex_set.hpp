@@ -117,6 +117,10 @@ struct RefinementOptions {
   /// the default tolerance, depending on how the splits fall, so the default leaves a factor 2.
   int max_angles = 8192;
   SplitRule split = SplitRule::kChordNormal;
+
+  /// Throws std::invalid_argument naming the field: initial_angles in [3, max_angles], max_angles at
+  /// most 10⁷, relative_tolerance finite and > 0.
+  void validate() const;
 };
 
 struct RefinedSet;

@@ -35,6 +35,10 @@ struct NumericalRangeOptions {
   /// that departure (Hausdorff distance; twice it for the Hermitian case): 1e-12 is a few
   /// thousand roundings of ‖A‖ and six orders below the default refinement tolerance.
   double structure_tolerance = 1e-12;
+
+  /// Throws std::invalid_argument naming the field: refinement.validate(), structure_tolerance
+  /// finite and in [0, 1).
+  void validate() const;
 };
 
 /// W(A), certified: set.inner() ⊂ W(A) ⊂ set.outer() (to rounding).

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,6 +14,12 @@ struct ReportFile {
   std::string name;
   std::string content;
 };
+
+/// limits.json without ambra_version and source (docs/output-formats.md, "limits"), with the
+/// names other tools rely on: plant.{p0,z0,L,kI,kx}, B_CM, box.{best,worst}.B_CM with their
+/// parameters, theorems.{S_PM,T_PM,S_CM,T_CM} (when a constraint was given), sweeps, surfaces.
+/// An infinite bound is "inf" (json_number()).
+nlohmann::json to_json(const analysis::LimitsResult& r);
 
 /// The human summary of `ambra limits`: the plant, Table 3's bounds with their robustness
 /// meaning, the theorems (when a constraint was given), the γ = 0.6 increase, the box's best and

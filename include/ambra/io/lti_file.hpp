@@ -4,26 +4,13 @@
 #include <span>
 #include <string>
 #include <string_view>
-#include <variant>
 #include <vector>
 
 #include "ambra/io/overrides.hpp"
 #include "ambra/lti/state_space.hpp"
-#include "ambra/lti/transfer_function.hpp"
+#include "ambra/models/lti_model.hpp"
 
 namespace ambra::io {
-
-/// A linear time-invariant system read from a system file (format: docs/machine-files.md).
-/// A plain value: nothing in it refers back to the file, and no analysis changes it.
-struct LtiModel {
-  std::string name;                    ///< system.name
-  std::string description;             ///< system.description ("" when absent)
-  std::string source;                  ///< the file it was read from, as named by the caller
-  std::vector<std::string> overrides;  ///< the --set assignments applied, as path=value
-  /// The system as written: [state_space] or [transfer_function]. SI units throughout (time in
-  /// s, so A in 1/s and every pole in rad/s).
-  std::variant<lti::StateSpace, lti::TransferFunction> system;
-};
 
 /// Reads a system file, applies the overrides to it, then validates it. Checks, each failure an
 /// InputError with file, line and field path:
@@ -35,10 +22,10 @@ struct LtiModel {
 /// - transfer function: no zero denominator, every channel proper (deg n ≤ deg d); for MIMO,
 ///   every channel's input and output listed, no channel given twice.
 /// Never prints.
-LtiModel read_lti_file(const std::filesystem::path& path, std::span<const Override> overrides = {});
+models::LtiModel read_lti_file(const std::filesystem::path& path, std::span<const Override> overrides = {});
 
 /// As read_lti_file(), from TOML text; `source_name` stands for the file name in messages.
-LtiModel parse_lti_text(std::string_view toml_text, std::string source_name,
+models::LtiModel parse_lti_text(std::string_view toml_text, std::string source_name,
                         std::span<const Override> overrides = {});
 
 /// A system file (form = "state_space") holding `system`, readable by read_lti_file() and

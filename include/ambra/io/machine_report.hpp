@@ -1,5 +1,6 @@
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -7,9 +8,45 @@
 #include "ambra/analysis/machine_frequency.hpp"
 #include "ambra/analysis/machine_poles.hpp"
 #include "ambra/analysis/machine_stability.hpp"
+#include "ambra/analysis/mimo_frequency.hpp"
+#include "ambra/analysis/region_sweep.hpp"
 #include "ambra/io/limits_report.hpp"
 
 namespace ambra::io {
+
+/// A modal pole (docs/output-formats.md, "Roots"): the root, mode, whirl and whirl_ratio.
+nlohmann::json to_json(const analysis::ModalPole& pole);
+
+/// campbell.json without ambra_version and source: per speed the listed poles, the least damped
+/// one, the first unstable speed (null when stable over the range).
+nlohmann::json to_json(const analysis::CampbellResult& result);
+
+/// poles.json without ambra_version and source: open_loop_rhp_poles, closed_loop_stable,
+/// closed_loop_poles, open_loop_poles and the Nyquist counts (the contour samples are left out).
+nlohmann::json to_json(const analysis::MachineStability& result);
+
+/// The frequency_analysis object of loci.json and sensitivity.json. A complex number is a
+/// two-element array [re, im]; a value that is not finite (an unbounded ratio or peak) is "inf"
+/// (json_number()), with a status string next to it where the reason is not evident; an invalid
+/// frequency holds only "omega_rad_s" and "valid": false, and its characteristic loci entries are
+/// null. The S and T matrices are not written (their singular values and diagonal are).
+nlohmann::json to_json(const analysis::MimoFrequencyAnalysis& analysis);
+
+/// loci.json without ambra_version and source: crossovers, margins, dominance fractions and the
+/// frequency analysis.
+nlohmann::json to_json(const analysis::MachineLoci& result);
+
+/// sensitivity.json without ambra_version and source: peaks at plant input and output, the
+/// channels with their ISO 14839-3 zones, and both frequency analyses.
+nlohmann::json to_json(const analysis::MachineSensitivity& result);
+
+/// nyquist.json of one speed without ambra_version and source: certified and exact gain
+/// intervals, the certified phase, the performance circle and the drawn regions.
+nlohmann::json to_json(const analysis::GeneralizedNyquistResult& result);
+
+/// {"speed_rpm", "angles", "isotropic", "frequency_hz": [...], "real_axis": [{"lower", "upper"}
+/// or null, ...]}; the boundary points are left out (2·angles per frequency).
+nlohmann::json to_json(const analysis::RegionSweep& sweep);
 
 /// Summary of `ambra poles`: open-loop RHP poles, closed-loop stability by eigenvalues and by
 /// the generalized Nyquist criterion, and the closed-loop poles with mode and whirl.

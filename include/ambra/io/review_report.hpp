@@ -39,7 +39,7 @@ struct MachineReviewInputs {
   std::vector<analysis::RobustnessComparison> robustness;
   /// Paper 000's hammer test at standstill over its gain factors (issue 9), when every bearing
   /// has a magnetic circuit; absent otherwise.
-  std::optional<SimulationStudy> hammer;
+  std::optional<simulation::GainStudy> hammer;
 };
 
 /// The verdict a design review asks for, in this order: nominally stable at the analysed

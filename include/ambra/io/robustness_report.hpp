@@ -1,5 +1,6 @@
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,16 @@
 #include "ambra/io/limits_report.hpp"
 
 namespace ambra::io {
+
+/// Mixed μ over frequency: mixed, centre_stable, the peaks of the upper and lower bound with
+/// their frequencies [Hz], margin (1/peak_upper), lmi_solves, points [{frequency_hz, lower,
+/// upper}] and, with a lower bound, destabilizing_parameters and destabilizing_pole [re, im].
+nlohmann::json to_json(const analysis::MuSweep& sweep);
+
+/// robustness.json of one speed (docs/output-formats.md, "robustness"): the full set, every
+/// method's interval, margin and time, the full set's μ sweep without its points, the bound of
+/// μ's lower bound and the exact search's worst abscissa.
+nlohmann::json to_json(const analysis::RobustnessComparison& result);
 
 /// The comparison of methods as a table per speed (`ambra robustness`): each method's
 /// certified interval of independent current-stiffness factors, the margin of the file's full

@@ -4,38 +4,22 @@
 #include <string>
 #include <vector>
 
-#include "ambra/analysis/generalized_nyquist.hpp"
 #include "ambra/io/limits_report.hpp"
-#include "ambra/simulation/time_simulation.hpp"
+#include "ambra/simulation/gain_study.hpp"
 
 namespace ambra::io {
 
-/// One large-signal experiment (`ambra simulate`): a scenario run for several controller gain
-/// factors, with the linear stability limit of the same loop beside it.
-struct SimulationStudy {
-  std::string scenario;                   ///< "hammer", "runup" or "step"
-  simulation::SimulationOptions options;  ///< as run (gain_factor per run below)
-  std::vector<double> gain_factors;
-  std::vector<simulation::SimulationResult> runs;
-  /// Largest gain factor of the list up to which every run is stable (0 when the first is not).
-  double large_signal_limit = 0.0;
-  /// The linear limits: the interval of gain factors around 1 where the closed loop is stable
-  /// (analysis::exact_common_gain_interval, the exact k·I interval of `ambra nyquist`), for the
-  /// magnetic circuit's linearization at the centre and for the file's k_C, k_p, L_dyn; the
-  /// narrower of the intervals at the slowest and fastest speed of the run.
-  analysis::GainInterval linear_limit_circuit;
-  analysis::GainInterval linear_limit_file;
-};
-
-/// Fills large_signal_limit and the two linear limits from the runs and the machine.
-void complete_study(const models::AmbMachine& machine, SimulationStudy& study);
-
-nlohmann::json to_json(const SimulationStudy& study);
-std::string format_simulation_summary(const SimulationStudy& study);
+/// simulate.json without ambra_version and source (docs/output-formats.md, "simulate"): the
+/// scenario as run and per gain factor the verdict, the integration status and the peaks, then the
+/// large-signal and linear limits. A run that diverged may have undefined values: null, with its
+/// `integration` status beside them.
+nlohmann::json to_json(const simulation::GainStudy& study);
+/// The summary of `ambra simulate`: the scenario, one line per gain factor, the limits.
+std::string format_simulation_summary(const simulation::GainStudy& study);
 
 /// Figures and data of a study: displacement at bearing 1 against time, its orbit, the coil
 /// currents (runup: against speed) for up to five representative gains, and one CSV per run
 /// (time, bearing displacements, control and coil currents, contact force; at most 5000 rows).
-std::vector<ReportFile> render_simulation_files(const SimulationStudy& study);
+std::vector<ReportFile> render_simulation_files(const simulation::GainStudy& study);
 
 }  // namespace ambra::io

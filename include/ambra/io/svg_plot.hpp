@@ -70,6 +70,10 @@ struct PlotOptions {
   /// Prefix of the element ids (clip path), unique within an HTML page; empty: derived from the
   /// title and labels.
   std::string id{};
+
+  /// Throws std::invalid_argument naming the field: width_px and height_px in [100, 20000], fixed
+  /// axis ends finite (> 0 on a log axis) with min < max where both are given.
+  void validate() const;
 };
 
 /// The axes a plot was drawn with (after fitting, padding and equal aspect), in data units.

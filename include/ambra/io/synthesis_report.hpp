@@ -1,14 +1,44 @@
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "ambra/io/limits_report.hpp"
+#include "ambra/lti/state_space.hpp"
 #include "ambra/models/levitation_bearing.hpp"
 #include "ambra/synthesis/bearing_synthesis.hpp"
+#include "ambra/synthesis/hinf_synthesis.hpp"
 #include "ambra/synthesis/modal_tuning.hpp"
 
 namespace ambra::io {
+
+/// A state-space system as JSON: order, a, b, c, d (row arrays), the signal names and its poles
+/// [rad/s] as [re, im] pairs.
+nlohmann::json state_space_json(const lti::StateSpace& system);
+
+/// status, gamma, gamma_infeasible, closed_loop_norm, closed_loop_spectral_abscissa_1_s, rcond
+/// (control, measurement, x_riccati, y_riccati), rank_conditions (each check, its value and the
+/// failures), the controller and every γ tried.
+nlohmann::json to_json(const synthesis::HinfSynthesisResult& result);
+
+/// One design of synthesis.json (docs/output-formats.md, "synthesize"): configuration, minimize,
+/// achieved, bound (the larger of the two below), unconstrained_bound, constrained_bound and
+/// theorem, constraint (wc_rad_s, rho, k, t_bandwidth_rad_s), the loop's norms, p0_rad_s,
+/// z0_rad_s, control_weight, the controller (physical units) and the synthesis (to_json of the
+/// normalized problem).
+nlohmann::json to_json(const synthesis::BearingSynthesisResult& result);
+
+/// The margins of one speed: speed_rpm, nominal_stable, gain_lower, gain_upper,
+/// performance_penetration, bending_phase_deg, controller_peak_a_per_m, controller_peak_hz.
+nlohmann::json to_json(const synthesis::ModalMargins& margins);
+/// One modal channel: kp, Ti_s, Td_s, lowpass {omega_rad_s, zeta}, pole_zero_pair.
+nlohmann::json to_json(const synthesis::ModalChannelParameters& channel);
+/// translation, tilt and Tf_s.
+nlohmann::json to_json(const synthesis::ModalControllerParameters& parameters);
+/// synthesis.json of a machine file without name, ambra_version and source: the margins of the
+/// original, its modal equivalent and the redesign per speed, the parameters and the scores.
+nlohmann::json to_json(const synthesis::ModalTuningResult& result);
 
 /// Paper 003's Table 3 entry for a configuration and target: its lower bound and the norm its
 /// μ-synthesis achieved (CM: 11.538 / 11.578 for S, 11.538 / 11.564 for T; PM: 1 / 1.0235 for

@@ -16,6 +16,10 @@ struct PoleAwareGridOptions {
   int base_points = 400;           ///< log-spaced background points over [omega_min, omega_max]
   int points_per_resonance = 41;   ///< extra points clustered around each lightly damped pole
   double damping_threshold = 0.3;  ///< poles with |ζ| below this get a cluster
+
+  /// Throws std::invalid_argument naming the field: base_points in [2, 10⁷], points_per_resonance in
+  /// [0, 10⁵], damping_threshold finite and ≥ 0.
+  void validate() const;
 };
 
 /// A log grid over [omega_min, omega_max] [rad/s] refined around every pole λ = -ζω_n ± jω_d with

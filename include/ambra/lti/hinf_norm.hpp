@@ -8,6 +8,10 @@ namespace ambra::lti {
 struct HinfNormOptions {
   double relative_tolerance = 1e-10;  ///< stop when (upper - lower) ≤ tol · lower
   int max_iterations = 100;
+
+  /// Throws std::invalid_argument naming the field: relative_tolerance in [1e-15, 1] (below the
+  /// rounding of the bisection it could never be met), max_iterations in [1, 10⁴].
+  void validate() const;
 };
 
 /// Result of hinf_norm().

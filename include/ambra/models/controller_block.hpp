@@ -83,7 +83,4 @@ lti::RationalFunction block_transfer_function(const ControllerBlockKind& block);
 /// A minimal SISO state-space realization of the block (input and output named "u", "y").
 lti::StateSpace block_state_space(const ControllerBlockKind& block);
 
-/// Short human name of the block kind ("pid", "lowpass2", ...), as used in machine files.
-std::string block_kind_name(const ControllerBlockKind& block);
-
 }  // namespace ambra::models

@@ -64,12 +64,6 @@ struct RadialBearingAxisParameters {
   void validate() const;
 };
 
-/// The radial bearing axis of the compressor of paper 000 (appendix: 8 poles NSNS, 100 turns per
-/// pole, i0 = 2 A, g0 = 0.5 mm, 10 A, 150 V), with pole width, iron path and steel derived from
-/// the printed dimensions in docs/large-signal.md; nothing is fitted to the paper's k_C, k_p,
-/// L_dyn or load capacity.
-RadialBearingAxisParameters compressor_bearing_axis();
-
 enum class SolveStatus { kConverged, kIterationLimit };
 
 /// The solved magnetic circuit of one electromagnet at coil current i and gap g.

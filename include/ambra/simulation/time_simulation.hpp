@@ -100,6 +100,12 @@ struct SimulationOptions {
   /// Called now and then with the fraction of the duration done (for progress on stderr); may be
   /// empty. Must be safe to call from the simulating thread.
   std::function<void(double)> progress;
+
+  /// Throws std::invalid_argument naming the field for what needs no machine: durations, rates,
+  /// tolerances and the trace size (≤ 2·10⁶ rows) finite and positive, every speed, force, time
+  /// and initial state finite, a delay only with the sampled controller. simulate() also checks
+  /// the bearing indices and sizes against the machine.
+  void validate() const;
 };
 
 /// The recorded run, one row per output instant. Channel order as elsewhere: x of bearings
@@ -124,10 +130,8 @@ struct SimulationTrace {
 ///   oscillation besides the synchronous response).
 /// - kStable: the motion decays (with unbalance: all but the synchronous response decays).
 enum class Verdict { kStable, kLimitCycle, kUnstable, kContact };
-std::string verdict_name(Verdict v);  ///< "stable", "limit_cycle", "unstable", "contact"
 
 enum class IntegrationStatus { kCompleted, kStepLimit, kStepTooSmall, kNonFinite };
-std::string integration_status_name(IntegrationStatus s);
 
 /// Peaks over the whole run (evaluated at every accepted step, not only the recorded rows).
 struct SimulationPeaks {
@@ -205,12 +209,6 @@ std::vector<double> bearing_plane_masses(const models::AmbMachine& machine);
 /// present, so every rigid-body mode is excited).
 Unbalance iso1940_unbalance(const models::AmbMachine& machine, double grade_mm_s,
                             double max_speed_rad_s, double plane_angle_rad = 1.5707963267948966);
-
-/// The controller (inputs sensor signals, outputs current commands, sign excluded) discretized
-/// by the bilinear transform at sample period T: x_{k+1} = Φ x_k + Γ y_k, u_k = C_d x_k + D_d y_k
-/// with Φ = (I − aA)⁻¹(I + aA), Γ = T (I − aA)⁻¹ B, C_d = C (I − aA)⁻¹, D_d = D + a C (I − aA)⁻¹ B,
-/// a = T/2 (trapezoidal integration of the state equation).
-lti::StateSpace discretize_bilinear(const lti::StateSpace& continuous, double sample_period_s);
 
 /// The machine with each bearing's k_C, k_p and L_dyn replaced by its magnetic circuit's
 /// linearization at the centred, unloaded rotor (evaluate_axis at i_c = 0, x = 0): the linear

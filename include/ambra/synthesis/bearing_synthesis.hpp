@@ -19,9 +19,6 @@ enum class BearingConfiguration { kPositionSensed, kSelfSensing };
 /// Which peak the design minimizes.
 enum class SynthesisTarget { kSensitivity, kComplementary };
 
-const char* configuration_name(BearingConfiguration c);  ///< "PM" or "CM"
-const char* target_name(SynthesisTarget t);              ///< "S" or "T"
-
 /// Constraint 1 of paper 003 as one controller meets it: k the relative degree of L = P C, and
 /// for the reported ω_c the smallest level ρ with |T(jω)| ≤ ρ (ω_c/ω)^k for all ω ≥ ω_c.
 struct MeasuredConstraint {
@@ -102,12 +99,6 @@ ConstraintSearch measure_constraint(
 /// itself loses all accuracy where |T| is below ε times its state-space scale).
 double constraint_level(const lti::StateSpace& plant, const lti::StateSpace& controller,
                         double bandwidth_rad_s, int relative_degree, int points_per_decade);
-
-/// configuration, minimize, achieved, bound (the larger of the two below), unconstrained_bound,
-/// constrained_bound and theorem, constraint (wc_rad_s, rho, k, t_bandwidth_rad_s), the loop's
-/// norms, p0_rad_s, z0_rad_s, control_weight, the controller (physical units) and the synthesis
-/// (synthesis::to_json of the normalized problem). Numbers as analysis::json_number writes them.
-nlohmann::json to_json(const BearingSynthesisResult& result);
 
 /// Relative degree of a SISO system: poles minus finite transmission zeros of its minimal
 /// realization (0 for a nonzero D). For a product, take the sum over the factors: a product's

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -85,6 +84,9 @@ struct HinfSynthesisOptions {
 struct GammaTrial {
   double gamma = 0.0;
   bool admissible = false;
+  /// Not admissible by SB10FD's own existence conditions (info 6–8); false when SB10FD returned
+  /// a controller that ambra's checks rejected, or for another failure.
+  bool infeasible = false;
   std::string outcome;  ///< "admissible", or why not (SB10FD's diagnosis, "closed loop
                         ///< unstable", "norm above gamma")
 };
@@ -99,7 +101,16 @@ struct HinfSynthesisResult {
   Status status = Status::kNoAdmissibleGamma;
   RankConditions rank_conditions;
   double gamma = 0.0;             ///< the smallest admissible γ found
-  double gamma_infeasible = 0.0;  ///< the largest γ found not admissible (0 if none tried)
+  /// The largest γ tried that SB10FD found not admissible by the Glover–Doyle existence
+  /// conditions (a Riccati equation without a stabilizing solution, or X, Y not positive
+  /// semidefinite with ρ(XY) < γ²: SB10FD info 6–8), 0 if none: below the optimum to SB10FD's
+  /// numerics.
+  double gamma_infeasible = 0.0;
+  /// The largest γ tried, above gamma_infeasible, where SB10FD returned a controller that ambra's
+  /// checks rejected (closed loop not internally stable, norm above γ, non-finite entries): near
+  /// the optimum the central controller is ill-conditioned, so such a γ is "not reached", not
+  /// shown infeasible (the optimum may lie below it). 0 if none.
+  double gamma_not_reached = 0.0;
   lti::StateSpace controller = lti::StateSpace::Gain(Eigen::MatrixXd::Zero(1, 1));   ///< u = K y
   lti::StateSpace closed_loop = lti::StateSpace::Gain(Eigen::MatrixXd::Zero(1, 1));  ///< w → z
   double closed_loop_norm = 0.0;               ///< ‖F_l(P, K)‖∞ by the Hamiltonian method
@@ -134,16 +145,5 @@ struct ReducedController {
 /// what it achieves, not what the full one was designed for.
 ReducedController reduce_controller(const GeneralizedPlant& plant, const lti::StateSpace& k,
                                     int order);
-
-/// Printable name of a status ("ok", "rank_conditions_failed", "no_admissible_gamma").
-const char* status_name(HinfSynthesisResult::Status status);
-
-/// A state-space system as JSON: a, b, c, d (row arrays), the signal names and its poles
-/// [rad/s] as [re, im] pairs.
-nlohmann::json state_space_json(const lti::StateSpace& system);
-/// status, gamma, gamma_infeasible, closed_loop_norm, closed_loop_spectral_abscissa_1_s, rcond
-/// (control, measurement, x_riccati, y_riccati), rank_conditions (each check, its value and the
-/// failures), the controller and every γ tried.
-nlohmann::json to_json(const HinfSynthesisResult& result);
 
 }  // namespace ambra::synthesis

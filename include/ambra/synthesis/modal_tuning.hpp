@@ -2,7 +2,6 @@
 
 #include <functional>
 #include <limits>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -46,6 +45,11 @@ struct ModalTuningOptions {
   int restarts = 3;            ///< new searches from the best point when one has converged
   /// Progress callback (evaluation count, best score so far); may be empty.
   std::function<void(int, double)> progress;
+
+  /// Throws std::invalid_argument naming the field: max_evaluations in [1, 10⁷], restarts in
+  /// [0, 1000], at least one target speed, every one finite and ≥ 0; the bands 0 < min < max,
+  /// finite; performance_clearance finite; controller_gain_ratio > 1 (∞: no limit).
+  void validate() const;
 };
 
 /// The margins of one controller at one speed, as the tuning scores them.
@@ -110,10 +114,5 @@ struct ModalTuningResult {
 /// from modal_equivalent()). Every number in the result is recomputed on the final controller.
 ModalTuningResult tune_modal_controller(const models::AmbMachine& machine,
                                         const ModalTuningOptions& options = {});
-
-nlohmann::json to_json(const ModalMargins& m);
-nlohmann::json to_json(const ModalChannelParameters& c);
-nlohmann::json to_json(const ModalControllerParameters& p);
-nlohmann::json to_json(const ModalTuningResult& r);
 
 }  // namespace ambra::synthesis

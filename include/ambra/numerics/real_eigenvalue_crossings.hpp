@@ -1,6 +1,6 @@
 #pragma once
 
-// Internal: real eigenvalues of a matrix family A(s) along a real parameter s, found where the
+// Real eigenvalues of a matrix family A(s) along a real parameter s, found where the
 // imaginary part of a followed eigenvalue changes sign. Shared by the mixed-μ lower bounds (one
 // coordinate of Δ swept at a fixed frequency; the frequency swept at a fixed vertex of Δ).
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// Internal: golden-section search, shared by the gain sets (minimum over the circle) and the
+// Golden-section search, shared by the gain sets (minimum over the circle) and the
 // generalized Nyquist diagram (minimum over the D-scaling and between grid angles).
 
 #include <limits>

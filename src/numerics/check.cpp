@@ -1,4 +1,4 @@
-#include "ambra/check.hpp"
+#include "ambra/numerics/check.hpp"
 
 #include <cstdio>
 #include <cstdlib>

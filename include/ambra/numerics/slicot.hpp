@@ -1,5 +1,5 @@
 #pragma once
-// Internal to the library: the SLICOT 5.0 Fortran routines ambra calls (Debian libslicot-dev),
+// The SLICOT 5.0 Fortran routines ambra calls (Debian libslicot-dev),
 // declared with gfortran's calling convention (every argument by reference, INTEGER and LOGICAL
 // 32-bit, column-major arrays, a hidden length per CHARACTER argument appended at the end).
 // Eigen's default column-major storage is passed directly.

@@ -1,6 +1,6 @@
 #pragma once
 
-// Internal: small dense semidefinite programs through DSDP 5.8 (Debian's libdsdp-dev; S. J.
+// Small dense semidefinite programs through DSDP 5.8 (Debian's libdsdp-dev; S. J.
 // Benson, Y. Ye, "DSDP5: Software for semidefinite programming", ACM TOMS 34(3), 2008), in
 // DSDP's dual form
 //
@@ -31,6 +31,10 @@ struct SdpResult {
 struct SdpOptions {
   double gap_tolerance = 1e-6;  ///< relative duality gap at which DSDP stops
   int max_iterations = 200;
+
+  /// Throws std::invalid_argument naming the field: gap_tolerance in (0, 1), max_iterations in
+  /// [1, 10⁵].
+  void validate() const;
 };
 
 /// Solves the program. Throws std::invalid_argument when the sizes do not match, and
