@@ -13,6 +13,18 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(AMBRA_BUILD_TESTS "Build the test suite" ON)
 option(AMBRA_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(AMBRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AMBRA_UNITY_BUILD "Compile the sources in batches of several files per translation unit" ON)
+
+# Most of a translation unit's compile time is spent instantiating the same Eigen, JSON and gtest
+# templates again (a precompiled header saves the parsing, not that), so the full build compiles
+# batches of AMBRA_UNITY_BATCH_SIZE files of one target together: about 40 % less compile time
+# (docs/benchmarks.md, "CI budget"). The sources are written for it (no file-local name is
+# defined twice in a layer); turn it off for quicker rebuilds of single files while developing.
+if(AMBRA_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(AMBRA_UNITY_BATCH_SIZE 8 CACHE STRING "Source files per unity translation unit")
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${AMBRA_UNITY_BATCH_SIZE})
+endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -22,6 +22,13 @@ foreach(layer IN LISTS AMBRA_LAYERS)
   file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/ambra/${layer}/*.hpp
                                       ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.hpp)
   add_library(ambra_${layer} OBJECT ${sources})
+  # The explicit instantiations of Eigen's decompositions stay four translation units of their
+  # own (numerics/eigen_instantiations.hpp): merged, they would be the build's one long pole.
+  foreach(source IN LISTS sources)
+    if(source MATCHES "eigen_instantiations_")
+      set_source_files_properties(${source} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    endif()
+  endforeach()
   target_link_libraries(ambra_${layer} PUBLIC ambra_layer_base)
   foreach(below IN LISTS AMBRA_LAYER_BELOW_${layer})
     target_link_libraries(ambra_${layer} PUBLIC ambra_${below})

@@ -15,7 +15,34 @@ target_compile_definitions(
                       AMBRA_CLI_PATH="$<TARGET_FILE:ambra_cli>"
                       AMBRA_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 add_dependencies(ambra_tests ambra_cli)
-gtest_discover_tests(ambra_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+if(NOT AMBRA_SANITIZE)
+  gtest_discover_tests(ambra_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+else()
+  # Under ASan + UBSan one start of the test program costs about half a second (mapping the
+  # shadow memory, the instrumented static initializers, the leak check at exit), more than most
+  # tests take, so the sanitizer pass runs the suite as a few gtest shards instead of one process
+  # per test; a failing shard's output names the tests that failed. Left out there, and run only
+  # in the optimized pass: the end-to-end runs of whole commands on the compressor, which take
+  # 10-120 s under the sanitizers while the analyses they call are each tested under the
+  # sanitizers at unit level (robustness_test, machine_report_test, hinf_synthesis_test, ...).
+  set(AMBRA_SANITIZER_SKIPS
+      "RobustnessComparison.NoMethodClaimsMoreThanTheExactSearch"
+      "CliReportBrowser.*"
+      "CliRobustness.JsonCarriesEveryMethodWithItsTime"
+      "CliSynthesize.MachineRedesignIsConfirmedByNyquist"
+      "CliReport.MachineReportWritesPageFiguresDataAndVerdict"
+      "EveryCommand/JsonPolicy.*/robustness")
+  list(JOIN AMBRA_SANITIZER_SKIPS ":" AMBRA_SANITIZER_FILTER)
+  set(AMBRA_SANITIZER_SHARDS 8)
+  math(EXPR last_shard "${AMBRA_SANITIZER_SHARDS} - 1")
+  foreach(shard RANGE ${last_shard})
+    add_test(NAME ambra_tests_shard_${shard}
+             COMMAND ambra_tests "--gtest_filter=-${AMBRA_SANITIZER_FILTER}")
+    set_tests_properties(ambra_tests_shard_${shard} PROPERTIES
+      ENVIRONMENT "GTEST_TOTAL_SHARDS=${AMBRA_SANITIZER_SHARDS};GTEST_SHARD_INDEX=${shard}"
+      TIMEOUT 1500)
+  endforeach()
+endif()
 
 # The layers (cmake/ambra_layers.cmake): every include of every layer is allowed (the build runs
 # the same check per layer), and the check does find an upward, a sideways and an internal

@@ -32,8 +32,8 @@ BearingMagnetics analyze_bearing(const models::RadialBearing& b, int index,
       r.spread.current_stiffness_min / r.spread.current_stiffness_nominal;
   r.current_stiffness_factor_upper =
       r.spread.current_stiffness_max / r.spread.current_stiffness_nominal;
-  r.covered_by_uncertainty = u.gain_lower <= r.current_stiffness_factor_lower &&
-                             u.gain_upper >= r.current_stiffness_factor_upper;
+  r.covered_by_uncertainty = u.gains.bearing_lower <= r.current_stiffness_factor_lower &&
+                             u.gains.bearing_upper >= r.current_stiffness_factor_upper;
   return r;
 }
 
@@ -66,8 +66,8 @@ BearingMagneticsResult analyze_bearing_magnetics(const models::AmbMachine& machi
   options.validate();
   BearingMagneticsResult result;
   result.machine_name = machine.name;
-  result.uncertainty_gain_lower = machine.uncertainty.gain_lower;
-  result.uncertainty_gain_upper = machine.uncertainty.gain_upper;
+  result.uncertainty_gain_lower = machine.uncertainty.gains.bearing_lower;
+  result.uncertainty_gain_upper = machine.uncertainty.gains.bearing_upper;
   result.options = options;
   for (std::size_t j = 0; j < machine.bearings.size(); ++j) {
     if (machine.bearings[j].magnetics) {

@@ -10,47 +10,28 @@
 #include <stdexcept>
 #include <string>
 
-#include "ambra/numerics/check.hpp"
+#include "ambra/analysis/robustness.hpp"
+#include "ambra/geometry/numerical_range.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/models/amb_loop.hpp"
-#include "ambra/numerics/golden_section.hpp"
 #include "ambra/numerics/argument_checks.hpp"
+#include "ambra/numerics/check.hpp"
+#include "ambra/numerics/constants.hpp"
+#include "ambra/numerics/golden_section.hpp"
 
 namespace ambra::analysis {
 
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+using numerics::kTwoPi;
 
-// λ_max of the 2×2 Hermitian part of e^{−iθ}M: (a + d)/2 + √(((a − d)/2)² + |b|²).
-double support_2x2(const Eigen::Matrix2cd& m, double theta) {
-  const cd e = std::polar(1.0, -theta);
-  const double a = (e * m(0, 0)).real();
-  const double d = (e * m(1, 1)).real();
-  const cd b = 0.5 * (e * m(0, 1) + std::conj(e * m(1, 0)));
-  return 0.5 * (a + d) + std::hypot(0.5 * (a - d), std::abs(b));
-}
-
-// [[P, Q], [−Q, P]] to rounding relative to the matrix norm.
-bool is_isotropic_4x4(const Eigen::MatrixXcd& a) {
-  if (a.rows() != 4 || a.cols() != 4) return false;
-  const double tol = 1e-12 * std::max(a.norm(), 1e-300);
-  return (a.topLeftCorner(2, 2) - a.bottomRightCorner(2, 2)).norm() <= tol &&
-         (a.topRightCorner(2, 2) + a.bottomLeftCorner(2, 2)).norm() <= tol;
-}
-
+// The machine at each corner of its sensor factors.
 std::vector<models::AmbMachine> sensor_corners(const models::AmbMachine& m) {
-  const int ns = m.rotor.num_sensors();
   std::vector<models::AmbMachine> out;
-  for (int mask = 0; mask < (1 << ns); ++mask) {
-    models::AmbMachine c = m;
-    for (int j = 0; j < ns; ++j) {
-      const double g = (mask >> j) & 1 ? m.uncertainty.sensor_upper : m.uncertainty.sensor_lower;
-      c.sensor_gains[j] = m.sensor_gains[j] * g;            // x of plane j
-      c.sensor_gains[ns + j] = m.sensor_gains[ns + j] * g;  // y of plane j: k11 = k33, k22 = k44
-    }
-    out.push_back(std::move(c));
+  for (const Eigen::VectorXd& c :
+       sensor_factor_corners(m.uncertainty.gains, m.rotor.num_sensors())) {
+    out.push_back(machine_with_sensor_factors(m, c));
   }
   return out;
 }
@@ -266,21 +247,15 @@ class SupportTable {
 bool build_isotropic_table(const models::AmbMachine& machine, double speed,
                            const std::vector<double>& omega, const GeneralizedNyquistOptions& o,
                            SupportTable& t) {
-  const std::vector<models::AmbMachine> corners = sensor_corners(machine);
-  if (machine.rotor.num_bearings() != 2 || 2 * corners.size() > ScaledHalves::kMaxHalves) {
+  // The corners differ from the nominal machine only in the sensor gains, i.e. in the rows of
+  // the plant halves: one evaluation per frequency serves them all.
+  const std::vector<Eigen::VectorXd> row_scales =
+      sensor_factor_corners(machine.uncertainty.gains, machine.rotor.num_sensors());
+  if (machine.rotor.num_bearings() != 2 || 2 * row_scales.size() > ScaledHalves::kMaxHalves) {
     return false;
   }
   const models::MachineLoop loop(machine, speed);
   if (!loop.is_isotropic()) return false;
-  // The corners differ from the nominal machine only in the sensor gains, i.e. in the rows of
-  // the plant halves: one evaluation per frequency serves them all.
-  const int ns = machine.rotor.num_sensors();
-  std::vector<Eigen::VectorXd> row_scales;
-  for (const models::AmbMachine& c : corners) {
-    Eigen::VectorXd g(ns);
-    for (int j = 0; j < ns; ++j) g(j) = c.sensor_gains[j] / machine.sensor_gains[j];
-    row_scales.push_back(g);
-  }
   const double t_lo = std::log(o.scaling_min), t_hi = std::log(o.scaling_max);
   Eigen::MatrixXcd plus, minus, controller_block;
   std::vector<Eigen::Matrix2cd> halves;
@@ -338,7 +313,8 @@ SupportTable build_table(const models::AmbMachine& machine, double speed,
       for (int j = 0; j < o.angles; ++j) {
         const double theta = kTwoPi * j / o.angles;
         double hull = -std::numeric_limits<double>::infinity();
-        for (const auto& l : scaled) hull = std::max(hull, numerical_range_support(l, theta));
+        for (const auto& l : scaled)
+          hull = std::max(hull, geometry::numerical_range_support(l, theta));
         row[j] = std::min(row[j], hull);
       }
     }
@@ -423,8 +399,8 @@ geometry::InverseGainSet bearing_set(const models::AmbMachine& m, double lower, 
     // Neither class contains the other, and a set that silently dropped one would certify
     // gains the machine does not have.
     throw std::invalid_argument(
-        "uncertainty: phase_rad = " + std::to_string(u.phase_rad) + " with cross_coupling = " +
-        std::to_string(u.cross_coupling) +
+        "uncertainty: phase_rad = " + std::to_string(u.phase_rad) +
+        " with cross_coupling = " + std::to_string(u.cross_coupling) +
         ": the gain set takes a phase error or real cross-coupling, not both; set one to 0");
   }
   if (u.cross_coupling > 0.0) {
@@ -546,20 +522,6 @@ std::vector<double> figure4_frequencies_hz() {
   return f;
 }
 
-double numerical_range_support(const Eigen::MatrixXcd& a, double theta) {
-  if (is_isotropic_4x4(a)) {
-    const Eigen::Matrix2cd p = a.topLeftCorner(2, 2);
-    const Eigen::Matrix2cd q = a.topRightCorner(2, 2);
-    const cd i(0, 1);
-    return std::max(support_2x2(p + i * q, theta), support_2x2(p - i * q, theta));
-  }
-  const cd e = std::polar(1.0, -theta);
-  const Eigen::MatrixXcd h = 0.5 * (e * a + (e * a).adjoint());
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(h, Eigen::EigenvaluesOnly)
-      .eigenvalues()
-      .maxCoeff();
-}
-
 void GeneralizedNyquistOptions::validate() const {
   frequency.validate();
   numerics::require_count(angles, 8, 100'000, "generalized_nyquist.angles");
@@ -567,8 +529,9 @@ void GeneralizedNyquistOptions::validate() const {
   numerics::require_positive(scaling_min, "generalized_nyquist.scaling_min");
   numerics::require_positive(scaling_max, "generalized_nyquist.scaling_max");
   if (scaling_max < scaling_min) {
-    numerics::reject_argument("generalized_nyquist.scaling_max", scaling_max,
-                              "must be >= scaling_min = " + numerics::shortest_decimal(scaling_min));
+    numerics::reject_argument(
+        "generalized_nyquist.scaling_max", scaling_max,
+        "must be >= scaling_min = " + numerics::shortest_decimal(scaling_min));
   }
   for (const double k : performance_scales) {
     numerics::require_positive(k, "generalized_nyquist.performance_scales");
@@ -642,8 +605,8 @@ GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& m
     }
     r.robust_gain.lower = std::pow(r.robust_gain.lower, shrink);
     r.robust_gain.upper = std::pow(r.robust_gain.upper, shrink);
-    r.design_covered = r.robust_gain.lower <= machine.uncertainty.gain_lower &&
-                       r.robust_gain.upper >= machine.uncertainty.gain_upper;
+    r.design_covered = r.robust_gain.lower <= machine.uncertainty.gains.bearing_lower &&
+                       r.robust_gain.upper >= machine.uncertainty.gains.bearing_upper;
     const auto phase_certified = [&](double deg) {
       const double psi = deg * std::numbers::pi / 180.0;
       return certified(

@@ -7,12 +7,13 @@
 #include "ambra/lti/interconnect.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/numerics/argument_checks.hpp"
+#include "ambra/numerics/constants.hpp"
 
 namespace ambra::analysis {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using numerics::kInf;
 
 double to_hz(double omega_rad_s) { return omega_rad_s / (2.0 * std::numbers::pi); }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include "ambra/lti/frequency_grid.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/numerics/argument_checks.hpp"
+#include "ambra/numerics/constants.hpp"
 #include "ambra/numerics/golden_section.hpp"
 
 namespace ambra::analysis {
@@ -19,9 +21,8 @@ namespace ambra::analysis {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
+using numerics::kNaN;
+using numerics::kTwoPi;
 
 // The eigenvalue of L0(jω) nearest to `guess`; used to refine a crossing between two grid
 // points by bisection on the same branch.
@@ -71,11 +72,12 @@ LocusCrossing refine_crossing(const models::MachineLoop& loop, models::LoopBreak
 void refine_peak(GridPeak& peak, const std::vector<double>& omega,
                  const std::function<double(double)>& value_at) {
   if (peak.status != GridPeak::Status::kOk || omega.size() < 2) return;
-  const auto it = std::lower_bound(omega.begin(), omega.end(), peak.omega_rad_s);
-  if (it == omega.end()) return;
-  const std::size_t k = static_cast<std::size_t>(it - omega.begin());
-  const double lo = std::log(omega[k == 0 ? 0 : k - 1]);
-  const double hi = std::log(omega[std::min(k + 1, omega.size() - 1)]);
+  // The neighbours strictly below and above the peak's point, so that a repeated point cannot
+  // shrink the bracket to one side of the peak.
+  const auto below = std::lower_bound(omega.begin(), omega.end(), peak.omega_rad_s);
+  const auto above = std::upper_bound(omega.begin(), omega.end(), peak.omega_rad_s);
+  const double lo = std::log(below == omega.begin() ? omega.front() : *std::prev(below));
+  const double hi = std::log(above == omega.end() ? omega.back() : *above);
   const numerics::GoldenMinimum best = numerics::golden_section_minimum(
       [&](double log_w) {
         const double v = value_at(std::exp(log_w));
@@ -136,9 +138,9 @@ void MachineFrequencyOptions::validate() const {
   numerics::require_positive(min_frequency_hz, "frequency.min_frequency_hz");
   numerics::require_positive(max_frequency_hz, "frequency.max_frequency_hz");
   if (!(max_frequency_hz > min_frequency_hz)) {
-    numerics::reject_argument("frequency.max_frequency_hz", max_frequency_hz,
-                              "must be above min_frequency_hz = " +
-                                  numerics::shortest_decimal(min_frequency_hz));
+    numerics::reject_argument(
+        "frequency.max_frequency_hz", max_frequency_hz,
+        "must be above min_frequency_hz = " + numerics::shortest_decimal(min_frequency_hz));
   }
   numerics::require_count(base_points, 2, 1'000'000, "frequency.base_points");
 }

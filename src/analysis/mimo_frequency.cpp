@@ -8,8 +8,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "ambra/numerics/check.hpp"
 #include "ambra/numerics/argument_checks.hpp"
+#include "ambra/numerics/check.hpp"
+#include "ambra/numerics/constants.hpp"
 
 namespace ambra::analysis {
 
@@ -17,8 +18,8 @@ namespace {
 
 using Complex = std::complex<double>;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+using numerics::kInf;
+using numerics::kTwoPi;
 // Power steps polishing a Perron vector (see perron()). The Perron vector is their fixed point,
 // so they cannot spoil an accurate one; a poor one improves by max |λ + ρ|/(2ρ) over the other
 // eigenvalues λ per step (0 for a 2-cycle, cos(π/n) for an n-cycle, far less for dense Z). 100

@@ -8,11 +8,12 @@
 #include <string>
 #include <utility>
 
-#include "ambra/numerics/check.hpp"
+#include "ambra/lti/balancing.hpp"
 #include "ambra/lti/frequency_grid.hpp"
 #include "ambra/lti/frequency_response.hpp"
 #include "ambra/lti/poles_zeros.hpp"
-#include "ambra/lti/balancing.hpp"
+#include "ambra/numerics/check.hpp"
+#include "ambra/numerics/constants.hpp"
 
 namespace ambra::analysis {
 
@@ -20,11 +21,11 @@ namespace {
 
 using Complex = std::complex<double>;
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kHalfPi = kPi / 2.0;
-constexpr double kTwoPi = 2.0 * kPi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using numerics::kHalfPi;
+using numerics::kInf;
+using numerics::kNaN;
+using numerics::kPi;
+using numerics::kTwoPi;
 
 // The closing half circle starts at 10× the largest pole magnitude: there the Laurent series of
 // det(I + L) about ∞ converges at least geometrically with ratio 1/10, so det being constant on

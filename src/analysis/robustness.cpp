@@ -12,9 +12,10 @@
 
 #include "ambra/analysis/generalized_nyquist.hpp"
 #include "ambra/lti/poles_zeros.hpp"
+#include "ambra/numerics/argument_checks.hpp"
+#include "ambra/numerics/constants.hpp"
 #include "ambra/numerics/golden_section.hpp"
 #include "ambra/numerics/real_eigenvalue_crossings.hpp"
-#include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::analysis {
 
@@ -22,7 +23,7 @@ using cd = std::complex<double>;
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using numerics::kInf;
 
 double centre_of(double lo, double hi) { return 0.5 * (lo + hi); }
 // Half-width relative to the centre: the factor is c(1 + w δ), |δ| ≤ 1.
@@ -102,22 +103,6 @@ MethodAnswer search_method(const std::function<bool(const GainBox&)>& certifies,
   return a;
 }
 
-std::vector<Eigen::VectorXd> sensor_corners(const GainBox& box, int planes) {
-  std::vector<Eigen::VectorXd> corners;
-  if (box.sensor_lower == box.sensor_upper) {
-    corners.push_back(Eigen::VectorXd::Constant(planes, box.sensor_lower));
-    return corners;
-  }
-  for (unsigned mask = 0; mask < (1u << planes); ++mask) {
-    Eigen::VectorXd c(planes);
-    for (int j = 0; j < planes; ++j) {
-      c(j) = ((mask >> j) & 1u) ? box.sensor_upper : box.sensor_lower;
-    }
-    corners.push_back(c);
-  }
-  return corners;
-}
-
 // ---- Gershgorin bands -------------------------------------------------------------------------
 
 struct Disc {
@@ -181,7 +166,8 @@ class GershgorinCertifier {
       : machine_(machine), speed_(speed), omega_(omega) {}
 
   bool operator()(const GainBox& box) {
-    const std::vector<Eigen::VectorXd> corners = sensor_corners(box, sensor_planes(machine_));
+    const std::vector<Eigen::VectorXd> corners =
+        sensor_factor_corners(box, sensor_planes(machine_));
     std::vector<const GershgorinBands*> bands;
     for (const Eigen::VectorXd& c : corners) bands.push_back(&bands_for(c));
     const int n = bearing_channels(machine_);
@@ -358,10 +344,7 @@ bool regions_certify(const models::AmbMachine& machine, double speed, const Gain
   models::AmbMachine m = machine;
   m.uncertainty.cross_coupling = 0.0;
   m.uncertainty.phase_rad = 0.0;
-  m.uncertainty.sensor_lower = box.sensor_lower;
-  m.uncertainty.sensor_upper = box.sensor_upper;
-  m.uncertainty.gain_lower = box.bearing_lower;
-  m.uncertainty.gain_upper = box.bearing_upper;
+  m.uncertainty.gains = box;
   GeneralizedNyquistOptions options;
   options.frequency = frequency;
   options.structured = structured;
@@ -425,6 +408,22 @@ CrossingLowerBound crossing_lower_bound(const UncertaintyLft& lft, double f_lo, 
   return best;
 }
 }  // namespace
+
+std::vector<Eigen::VectorXd> sensor_factor_corners(const GainBox& box, int planes) {
+  std::vector<Eigen::VectorXd> corners;
+  if (box.sensor_lower == box.sensor_upper) {
+    corners.push_back(Eigen::VectorXd::Constant(planes, box.sensor_lower));
+    return corners;
+  }
+  for (unsigned mask = 0; mask < (1u << planes); ++mask) {
+    Eigen::VectorXd c(planes);
+    for (int j = 0; j < planes; ++j) {
+      c(j) = ((mask >> j) & 1u) ? box.sensor_upper : box.sensor_lower;
+    }
+    corners.push_back(c);
+  }
+  return corners;
+}
 
 models::AmbMachine machine_with_sensor_factors(const models::AmbMachine& machine,
                                                const Eigen::VectorXd& sensor_factors) {
@@ -818,7 +817,7 @@ RobustnessComparison compare_robustness_methods(const models::AmbMachine& machin
   r.machine = machine.name;
   r.speed_rpm = models::rad_s_to_rpm(speed_rad_s);
   const models::GainUncertainty& u = machine.uncertainty;
-  r.full_set = {u.gain_lower, u.gain_upper, u.sensor_lower, u.sensor_upper};
+  r.full_set = u.gains;
   check_box(r.full_set);
   const double tol = options.relative_tolerance;
   const std::vector<double> omega = machine_frequency_grid(machine, speed_rad_s, options.frequency);

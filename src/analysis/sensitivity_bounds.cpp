@@ -9,13 +9,14 @@
 #include <string>
 
 #include "ambra/numerics/clausen.hpp"
+#include "ambra/numerics/constants.hpp"
 
 namespace ambra::analysis {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kHalfPi = std::numbers::pi / 2.0;
+using numerics::kHalfPi;
+using numerics::kPi;
 
 void require_positive(double v, const char* name) {
   if (!(std::isfinite(v) && v > 0.0)) {

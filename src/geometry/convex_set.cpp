@@ -10,15 +10,17 @@
 #include <utility>
 
 #include "ambra/numerics/argument_checks.hpp"
+#include "ambra/numerics/constants.hpp"
+#include "plane_coordinates.hpp"
 
 namespace ambra::geometry {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kTwoPi = 2.0 * kPi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kTiny = std::numeric_limits<double>::min();
+using numerics::kInf;
+using numerics::kPi;
+using numerics::kTiny;
+using numerics::kTwoPi;
 // Resolution of the polygons relative to max |z|: vertices within this of a neighbour, or of the
 // line through their neighbours, are dropped. Coordinates computed from eigenvectors, corners of
 // tangent lines and clipped edges carry errors of a few ε·max|z| ≈ 1e-15·max|z| (a corner of two
@@ -32,19 +34,11 @@ constexpr double kConsistencyTolerance = 1e-9;
 
 double cross(Complex a, Complex b) { return a.real() * b.imag() - a.imag() * b.real(); }
 double dot(Complex a, Complex b) { return a.real() * b.real() + a.imag() * b.imag(); }
-// Re(e^{-iθ} z) for (c, s) = (cos θ, sin θ).
-double along(Complex z, double c, double s) { return z.real() * c + z.imag() * s; }
-// Im(e^{-iθ} z): the coordinate along the tangent direction i·e^{iθ}.
-double tangential(Complex z, double c, double s) { return z.imag() * c - z.real() * s; }
+using internal::along;
+using internal::reduce_angle;
+using internal::tangential;
 
 bool finite(Complex z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); }
-
-double reduce_angle(double theta) {
-  double t = std::fmod(theta, kTwoPi);
-  if (t < 0.0) t += kTwoPi;
-  if (t >= kTwoPi) t = 0.0;
-  return t;
-}
 
 double max_abs(const std::vector<Complex>& points) {
   double m = 0.0;
@@ -362,7 +356,6 @@ void RefinementOptions::validate() const {
   numerics::require_count(initial_angles, 3, max_angles, "refinement.initial_angles");
   numerics::require_positive(relative_tolerance, "refinement.relative_tolerance");
 }
-
 
 // ---- Ellipse --------------------------------------------------------------------------------
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "ambra/numerics/constants.hpp"
 #include "ambra/numerics/golden_section.hpp"
 
 namespace ambra::geometry {
@@ -16,9 +17,9 @@ namespace {
 
 using Complex = std::complex<double>;
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using numerics::kInf;
+using numerics::kPi;
+using numerics::kTwoPi;
 // Angles of the scan that starts every global extremum of h_V in the reports (a quarter
 // degree). h_V is R-Lipschitz (R = max |v|), so the scan alone is within R·π/1440 ≈ 2e-3·R of
 // the extremum; the golden-section refinement of the best scanned bracket then converges to

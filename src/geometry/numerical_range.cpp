@@ -10,14 +10,16 @@
 #include <vector>
 
 #include "ambra/numerics/argument_checks.hpp"
+#include "ambra/numerics/constants.hpp"
+#include "plane_coordinates.hpp"
 
 namespace ambra::geometry {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kTwoPi = 2.0 * kPi;
-constexpr double kTiny = std::numeric_limits<double>::min();
+using numerics::kPi;
+using numerics::kTiny;
+using numerics::kTwoPi;
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 // λ_max(H(θ)) counts as repeated (the face at θ is a segment) when the next eigenvalue is within
 // this of it, relative to ‖A‖_F. The eigenvalues of H(θ) are accurate to a few ε·‖A‖ ≈ 1e-15, and
@@ -27,15 +29,9 @@ constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 // most that much.
 constexpr double kFlatTolerance = 1e-12;
 
-double along(Complex z, double c, double s) { return z.real() * c + z.imag() * s; }
-double tangential(Complex z, double c, double s) { return z.imag() * c - z.real() * s; }
-
-double reduce_angle(double theta) {
-  double t = std::fmod(theta, kTwoPi);
-  if (t < 0.0) t += kTwoPi;
-  if (t >= kTwoPi) t = 0.0;
-  return t;
-}
+using internal::along;
+using internal::reduce_angle;
+using internal::tangential;
 
 std::string shape(const Eigen::MatrixXcd& m) {
   return std::to_string(m.rows()) + "×" + std::to_string(m.cols());
@@ -422,6 +418,40 @@ NumericalRange numerical_range_isotropic(const Eigen::MatrixXcd& a,
                                 ") is not of the form [[P, Q], [−Q, P]] to structure_tolerance");
   }
   return isotropic_range(a, options);
+}
+
+namespace {
+
+// λ_max of the 2×2 Hermitian part of e^{−iθ}M: (a + d)/2 + √(((a − d)/2)² + |b|²).
+double support_2x2(const Eigen::Matrix2cd& m, double theta) {
+  const Complex e = std::polar(1.0, -theta);
+  const double a = (e * m(0, 0)).real();
+  const double d = (e * m(1, 1)).real();
+  const Complex b = 0.5 * (e * m(0, 1) + std::conj(e * m(1, 0)));
+  return 0.5 * (a + d) + std::hypot(0.5 * (a - d), std::abs(b));
+}
+
+double support_by_eigenvalues(const Eigen::MatrixXcd& a, double theta) {
+  const Complex e = std::polar(1.0, -theta);
+  const Eigen::MatrixXcd h = 0.5 * (e * a + (e * a).adjoint());
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(h, Eigen::EigenvaluesOnly)
+      .eigenvalues()
+      .maxCoeff();
+}
+
+}  // namespace
+
+double numerical_range_support(const Eigen::MatrixXcd& a, double theta) {
+  require_matrix(a, "numerical_range_support");
+  if (a.rows() == 2) return support_2x2(a, theta);
+  if (!is_isotropic(a)) return support_by_eigenvalues(a, theta);
+  const Eigen::Index m = a.rows() / 2;
+  const Eigen::MatrixXcd p = 0.5 * (a.topLeftCorner(m, m) + a.bottomRightCorner(m, m));
+  const Eigen::MatrixXcd q = 0.5 * (a.topRightCorner(m, m) - a.bottomLeftCorner(m, m));
+  const Complex i(0.0, 1.0);
+  if (m == 2) return std::max(support_2x2(p + i * q, theta), support_2x2(p - i * q, theta));
+  return std::max(support_by_eigenvalues(p + i * q, theta),
+                  support_by_eigenvalues(p - i * q, theta));
 }
 
 }  // namespace ambra::geometry

@@ -90,12 +90,12 @@ void read_pair(const TableReader& t, std::string_view key, std::string_view unit
 }
 
 void read_uncertainty(const TableReader& t, models::GainUncertainty& u) {
-  read_pair(t, "bearing_gain", "-", u.gain_lower, u.gain_upper);
+  read_pair(t, "bearing_gain", "-", u.gains.bearing_lower, u.gains.bearing_upper);
   u.phase_rad = t.number_or("bearing_phase_deg", 0.0, "deg", NumberRange::NonNegative()) *
                 3.14159265358979323846 / 180.0;
   u.cross_coupling =
       t.number_or("bearing_cross_coupling", u.cross_coupling, "-", NumberRange::NonNegative());
-  read_pair(t, "sensor_gain", "-", u.sensor_lower, u.sensor_upper);
+  read_pair(t, "sensor_gain", "-", u.gains.sensor_lower, u.gains.sensor_upper);
   read_pair(t, "structured_band_hz", "Hz", u.structured_min_hz, u.structured_max_hz);
   u.performance_radius =
       t.number_or("performance_radius", u.performance_radius, "-", NumberRange::Positive());
@@ -224,7 +224,7 @@ void report_at_magnetics_field(const MagneticsReaders& m, const std::string& key
   root.fail(head, e.expectation());
 }
 
-AmbMachineFile build(TomlDocument& document, std::span<const Override> overrides) {
+AmbMachineFile build_machine_file(TomlDocument& document, std::span<const Override> overrides) {
   apply_overrides(document, overrides);
   const TableReader root(document);
   AmbMachineFile f;
@@ -360,13 +360,13 @@ AmbMachineFile build(TomlDocument& document, std::span<const Override> overrides
 AmbMachineFile read_amb_machine_file(const std::filesystem::path& path,
                                      std::span<const Override> overrides) {
   TomlDocument document = TomlDocument::from_file(path);
-  return build(document, overrides);
+  return build_machine_file(document, overrides);
 }
 
 AmbMachineFile parse_amb_machine_text(std::string_view toml_text, std::string source_name,
                                       std::span<const Override> overrides) {
   TomlDocument document = TomlDocument::from_text(toml_text, std::move(source_name));
-  return build(document, overrides);
+  return build_machine_file(document, overrides);
 }
 
 bool is_amb_machine_file(const std::filesystem::path& path) {

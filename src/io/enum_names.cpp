@@ -192,6 +192,30 @@ const char* block_kind_name(const models::ControllerBlockKind& block) {
                     block);
 }
 
+const char* gain_interval_status_name(analysis::GainInterval::Status status) {
+  switch (status) {
+    case analysis::GainInterval::Status::kFound:
+      return "found";
+    case analysis::GainInterval::Status::kNotReached:
+      return "not_reached";
+    case analysis::GainInterval::Status::kNominalNotStable:
+      return "nominal_not_stable";
+  }
+  return "nominal_not_stable";
+}
+
+const char* operating_point_status_name(models::OperatingPointStatus status) {
+  switch (status) {
+    case models::OperatingPointStatus::kFound:
+      return "found";
+    case models::OperatingPointStatus::kExceedsCurrentLimit:
+      return "exceeds_current_limit";
+    case models::OperatingPointStatus::kIterationLimit:
+      return "iteration_limit";
+  }
+  return "iteration_limit";
+}
+
 const char* verdict_level_name(VerdictItem::Level level) {
   switch (level) {
     case VerdictItem::Level::kPass:

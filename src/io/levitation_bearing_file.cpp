@@ -74,7 +74,8 @@ void read_limits(const TableReader& t, analysis::LimitsOptions& o) {
   }
 }
 
-LevitationBearingFile build(TomlDocument& document, std::span<const Override> overrides) {
+LevitationBearingFile build_bearing_file(TomlDocument& document,
+                                         std::span<const Override> overrides) {
   apply_overrides(document, overrides);
   const TableReader root(document);
   LevitationBearingFile f;
@@ -109,14 +110,14 @@ LevitationBearingFile build(TomlDocument& document, std::span<const Override> ov
 LevitationBearingFile read_levitation_bearing_file(const std::filesystem::path& path,
                                                    std::span<const Override> overrides) {
   TomlDocument document = TomlDocument::from_file(path);
-  return build(document, overrides);
+  return build_bearing_file(document, overrides);
 }
 
 LevitationBearingFile parse_levitation_bearing_text(std::string_view toml_text,
                                                     std::string source_name,
                                                     std::span<const Override> overrides) {
   TomlDocument document = TomlDocument::from_text(toml_text, std::move(source_name));
-  return build(document, overrides);
+  return build_bearing_file(document, overrides);
 }
 
 }  // namespace ambra::io

@@ -15,6 +15,7 @@
 #include "ambra/lti/frequency_grid.hpp"
 #include "ambra/lti/frequency_response.hpp"
 #include "ambra/lti/poles_zeros.hpp"
+#include "ambra/numerics/constants.hpp"
 #include "plot_styles.hpp"
 #include "text_format.hpp"
 
@@ -22,7 +23,7 @@ namespace ambra::io {
 
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+using numerics::kTwoPi;
 
 std::vector<std::complex<double>> values(const std::vector<analysis::Root>& roots) {
   std::vector<std::complex<double>> v;
@@ -205,12 +206,6 @@ void write_roots(std::ostringstream& out, const std::string& indent, const std::
   table.write(out, indent + "  ");
 }
 
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& name : names) out += (out.empty() ? "" : ", ") + name;
-  return out;
-}
-
 }  // namespace
 
 nlohmann::json to_json(const LtiAnalysis& a) {
@@ -277,11 +272,14 @@ std::string format_lti_summary(const LtiAnalysis& a) {
   fields.emplace_back("system", a.name);
   if (!a.description.empty()) fields.emplace_back("description", a.description);
   fields.emplace_back("file", a.source);
-  fields.emplace_back("overrides", a.overrides.empty() ? "none" : join(a.overrides));
+  fields.emplace_back("overrides",
+                      a.overrides.empty() ? "none" : internal::comma_separated(a.overrides));
   fields.emplace_back("form", a.form == "state_space" ? "state space" : "transfer function");
   fields.emplace_back("order", std::to_string(a.order) + (a.order == 1 ? " state" : " states"));
-  fields.emplace_back("inputs", std::to_string(a.inputs.size()) + " (" + join(a.inputs) + ")");
-  fields.emplace_back("outputs", std::to_string(a.outputs.size()) + " (" + join(a.outputs) + ")");
+  fields.emplace_back(
+      "inputs", std::to_string(a.inputs.size()) + " (" + internal::comma_separated(a.inputs) + ")");
+  fields.emplace_back("outputs", std::to_string(a.outputs.size()) + " (" +
+                                     internal::comma_separated(a.outputs) + ")");
   fields.emplace_back("stable", a.stable ? "yes" : "no");
   std::size_t width = 0;
   for (const auto& field : fields) width = std::max(width, field.first.size());

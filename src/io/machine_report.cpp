@@ -11,6 +11,7 @@
 #include "ambra/io/enum_names.hpp"
 #include "ambra/io/json_format.hpp"
 #include "ambra/io/svg_plot.hpp"
+#include "ambra/numerics/constants.hpp"
 #include "plot_styles.hpp"
 #include "text_format.hpp"
 
@@ -29,7 +30,7 @@ using internal::row;
 std::string gain_end(double value, bool reached) {
   return reached ? fixed(value) : fixed(value) + " (search limit, not reached)";
 }
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+using numerics::kTwoPi;
 
 std::string pole_line(const analysis::ModalPole& p) {
   char buffer[200];
@@ -410,7 +411,8 @@ std::string format_generalized_nyquist_summary(
   s << "Generalized Nyquist diagram (eigenvalue regions x gain sets, paper 000): " << first.machine
     << "\n\n";
   s << row("gain set of K_B", first.gain_set);
-  s << row("sensor sensitivity K_S", "[" + fixed(u.sensor_lower) + ", " + fixed(u.sensor_upper) +
+  s << row("sensor sensitivity K_S", "[" + fixed(u.gains.sensor_lower) + ", " +
+                                         fixed(u.gains.sensor_upper) +
                                          "], x and y of a plane equal (4 corners)");
   s << row("structured regions", first.structured
                                      ? fixed(u.structured_min_hz) + " .. " +
@@ -424,8 +426,8 @@ std::string format_generalized_nyquist_summary(
     } else {
       const analysis::GainInterval& g = r.robust_gain;
       s << row("certified gain interval",
-               "[" + gain_end(g.lower, g.lower_reached) + ", " + gain_end(g.upper, g.upper_reached) +
-                   "]  (limited at " +
+               "[" + gain_end(g.lower, g.lower_reached) + ", " +
+                   gain_end(g.upper, g.upper_reached) + "]  (limited at " +
                    (g.lower_reached ? fixed(g.lower_frequency_hz) : std::string("-")) + " and " +
                    (g.upper_reached ? fixed(g.upper_frequency_hz) : std::string("-")) + " Hz)");
     }
@@ -435,8 +437,9 @@ std::string format_generalized_nyquist_summary(
                  ? std::string("none: k = 1 is not stable")
                  : "[" + gain_end(e.lower, e.lower_reached) + ", " +
                        gain_end(e.upper, e.upper_reached) + "]  (eigenvalues)");
-    s << row("design [" + fixed(u.gain_lower, 3) + ", " + fixed(u.gain_upper, 3) + "]",
-             r.design_covered ? "covered" : "NOT covered by the certificate");
+    s << row(
+        "design [" + fixed(u.gains.bearing_lower, 3) + ", " + fixed(u.gains.bearing_upper, 3) + "]",
+        r.design_covered ? "covered" : "NOT covered by the certificate");
     s << row("certified phase, unit gains",
              "+-" + fixed(r.robust_phase_deg) + " deg" +
                  (r.robust_phase_reached ? "" : " (search limit, not reached)"));
@@ -731,6 +734,20 @@ nlohmann::json to_json(const analysis::MachineSensitivity& r) {
             {"frequency_analysis", to_json(r.output)}}}};
 }
 
+namespace {
+
+// An interval of gain factors with its search status: an end that is not reached is the search
+// limit, and the true interval extends beyond it.
+nlohmann::json gain_interval_json(const analysis::GainInterval& g) {
+  return {{"status", gain_interval_status_name(g.status)},
+          {"lower", json_number(g.lower)},
+          {"upper", json_number(g.upper)},
+          {"lower_reached", g.lower_reached},
+          {"upper_reached", g.upper_reached}};
+}
+
+}  // namespace
+
 nlohmann::json to_json(const analysis::GeneralizedNyquistResult& r) {
   nlohmann::json perf = nlohmann::json::array();
   for (const auto& p : r.performance) {
@@ -746,26 +763,24 @@ nlohmann::json to_json(const analysis::GeneralizedNyquistResult& r) {
                        {"structured", p.structured},
                        {"vertices", vertices}});
   }
-  return {
-      {"machine", r.machine},
-      {"speed_rpm", json_number(r.speed_rpm)},
-      {"nominal_stable", r.nominal_stable},
-      {"nominal_certified", r.nominal_certified},
-      {"structured", r.structured},
-      {"gain_set", r.gain_set},
-      {"robust_gain",
-       {{"lower", json_number(r.robust_gain.lower)},
-        {"upper", json_number(r.robust_gain.upper)},
-        {"lower_frequency_hz", json_number(r.robust_gain.lower_frequency_hz)},
-        {"upper_frequency_hz", json_number(r.robust_gain.upper_frequency_hz)}}},
-      {"exact_gain",
-       {{"lower", json_number(r.exact_gain.lower)}, {"upper", json_number(r.exact_gain.upper)}}},
-      {"robust_phase_deg", json_number(r.robust_phase_deg)},
-      {"design_covered", r.design_covered},
-      {"sampled_gain_matrices", r.sampled_gain_matrices},
-      {"sampled_unstable", r.sampled_unstable},
-      {"performance", perf},
-      {"regions", regions}};
+  nlohmann::json robust_gain = gain_interval_json(r.robust_gain);
+  robust_gain["lower_frequency_hz"] = json_number(r.robust_gain.lower_frequency_hz);
+  robust_gain["upper_frequency_hz"] = json_number(r.robust_gain.upper_frequency_hz);
+  return {{"machine", r.machine},
+          {"speed_rpm", json_number(r.speed_rpm)},
+          {"nominal_stable", r.nominal_stable},
+          {"nominal_certified", r.nominal_certified},
+          {"structured", r.structured},
+          {"gain_set", r.gain_set},
+          {"robust_gain", robust_gain},
+          {"exact_gain", gain_interval_json(r.exact_gain)},
+          {"robust_phase_deg", json_number(r.robust_phase_deg)},
+          {"robust_phase_reached", r.robust_phase_reached},
+          {"design_covered", r.design_covered},
+          {"sampled_gain_matrices", r.sampled_gain_matrices},
+          {"sampled_unstable", r.sampled_unstable},
+          {"performance", perf},
+          {"regions", regions}};
 }
 
 nlohmann::json to_json(const analysis::RegionSweep& s) {

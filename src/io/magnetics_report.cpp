@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "ambra/io/enum_names.hpp"
 #include "ambra/io/svg_plot.hpp"
 
 namespace ambra::io {
@@ -37,18 +38,6 @@ bool same_sweep(const analysis::BearingMagnetics& a, const analysis::BearingMagn
 }
 
 }  // namespace
-
-const char* operating_point_status_name(models::OperatingPointStatus status) {
-  switch (status) {
-    case models::OperatingPointStatus::kFound:
-      return "found";
-    case models::OperatingPointStatus::kExceedsCurrentLimit:
-      return "exceeds_current_limit";
-    case models::OperatingPointStatus::kIterationLimit:
-      return "iteration_limit";
-  }
-  return "unknown";
-}
 
 std::string format_magnetics_summary(const analysis::BearingMagneticsResult& result) {
   std::string s = "ambra magnetics: " + result.machine_name + "\n";

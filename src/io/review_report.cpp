@@ -173,7 +173,7 @@ std::vector<VerdictItem> machine_verdict(const MachineReviewInputs& in) {
   for (std::size_t k = 0; k < in.nyquist.size(); ++k) {
     const auto& r = in.nyquist[k];
     const std::string at = " at " + fixed(r.speed_rpm, 5) + " 1/min";
-    const std::string required = interval(u.gain_lower, u.gain_upper, 3);
+    const std::string required = interval(u.gains.bearing_lower, u.gains.bearing_upper, 3);
     if (!in.stability[k].closed_loop_stable || !r.nominal_stable) {
       any_unstable = true;
       v.push_back({"Certified gain and phase tolerance" + at + "?",
@@ -261,7 +261,7 @@ std::vector<VerdictItem> machine_verdict(const MachineReviewInputs& in) {
     std::string failures;
     for (std::size_t k = 0; k < h.runs.size(); ++k) {
       const double g = h.gain_factors[k];
-      if (g < u.gain_lower - 1e-9 || g > u.gain_upper + 1e-9) continue;
+      if (g < u.gains.bearing_lower - 1e-9 || g > u.gains.bearing_upper + 1e-9) continue;
       if (h.runs[k].verdict != simulation::Verdict::kStable) {
         failures +=
             (failures.empty() ? "" : ", ") + fixed(g) + " " + verdict_name(h.runs[k].verdict);
@@ -270,7 +270,7 @@ std::vector<VerdictItem> machine_verdict(const MachineReviewInputs& in) {
     const double impulse = h.options.pulses.empty() ? 0.0 : h.options.pulses.front().impulse_n_s;
     v.push_back({"Large-signal stable in the hammer test (" + fixed(impulse) +
                      " N*s at bearing 1, standstill) for every gain in " +
-                     interval(u.gain_lower, u.gain_upper, 3) + "?",
+                     interval(u.gains.bearing_lower, u.gains.bearing_upper, 3) + "?",
                  std::string(failures.empty() ? "yes" : "NO (" + failures + ")") +
                      ": stable up to gain " + fixed(h.large_signal_limit) +
                      " of the gains run; linear interval " +
@@ -301,9 +301,9 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
   const auto& n0 = in.nyquist.front();
   report.assumptions = {
       "Current-stiffness factors K_B: " + n0.gain_set + ", required " +
-          interval(u.gain_lower, u.gain_upper, 3) + " with phase +-" +
+          interval(u.gains.bearing_lower, u.gains.bearing_upper, 3) + " with phase +-" +
           fixed(u.phase_rad * 180.0 / std::numbers::pi, 3) + " deg.",
-      "Sensor factors K_S in " + interval(u.sensor_lower, u.sensor_upper, 3) +
+      "Sensor factors K_S in " + interval(u.gains.sensor_lower, u.gains.sensor_upper, 3) +
           ", x and y of a plane equal (the regions include the 4 sensor corners).",
       n0.structured ? "Structured (D-scaled, D = diag(1, d, 1, d)) regions in " +
                           fixed(u.structured_min_hz) + "-" + fixed(u.structured_max_hz) + " Hz."
@@ -481,7 +481,8 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
     robust.blocks.push_back(paragraph(
         "The same real gain uncertainty judged by every method: each one's certified interval "
         "of independent current-stiffness factors (sensors nominal), the margin of the file's "
-        "full set (>= 1 is robustly stable) and its time; the worst-case search (a search, not a proof) is the "
+        "full set (>= 1 is robustly stable) and its time; the worst-case search (a search, not a "
+        "proof) is the "
         "reference."));
     robust.blocks.push_back(w.table(robustness_methods_table(in.robustness)));
     for (const auto& r : in.robustness) {

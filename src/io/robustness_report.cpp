@@ -143,6 +143,7 @@ nlohmann::json to_json(const analysis::MuSweep& s) {
                       {"peak_lower_frequency_hz", json_number(s.peak_lower_frequency_hz)},
                       {"margin", json_number(s.margin)},
                       {"lmi_solves", s.lmi_solves},
+                      {"solve_limited_bounds", s.solve_limited_bounds},
                       {"points", points}};
   if (s.destabilizing.size() != 0) {
     j["destabilizing_parameters"] = json_numbers(s.destabilizing);

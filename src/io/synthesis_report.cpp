@@ -18,6 +18,7 @@
 #include "ambra/lti/frequency_response.hpp"
 #include "ambra/lti/interconnect.hpp"
 #include "ambra/lti/poles_zeros.hpp"
+#include "ambra/numerics/constants.hpp"
 #include "plot_styles.hpp"
 #include "text_format.hpp"
 
@@ -30,7 +31,7 @@ using synthesis::BearingConfiguration;
 using synthesis::BearingSynthesisResult;
 using synthesis::SynthesisTarget;
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+using numerics::kTwoPi;
 
 std::string design_id(const BearingSynthesisResult& r) {
   std::string id = configuration_name(r.options.configuration);
@@ -153,16 +154,17 @@ std::vector<ReportFile> render_bearing_synthesis_files(
         ".\nNegative feedback V_c = -C(s) * measurement; SI units.";
     // The series realization of L = P C spans fifteen decades (controller gains of 1e13 next to
     // the coil's 1/L): balanced, every analysis of `ambra lti` evaluates it accurately.
-    files.push_back({id + "_controller.toml",
-                     format_lti_file(lti::balance_states_with_io(r.controller), name + "-" + id + "-controller",
-                                     "H-infinity controller, " + what, header)});
+    files.push_back(
+        {id + "_controller.toml",
+         format_lti_file(lti::balance_states_with_io(r.controller), name + "-" + id + "-controller",
+                         "H-infinity controller, " + what, header)});
     files.push_back(
         {id + "_loop.toml",
-         format_lti_file(lti::balance_states_with_io(lti::rename(lti::series(r.controller, plant), {"e"}, {})),
-                         name + "-" + id + "-loop",
-                         "Loop L = P C of the synthesized design, " + what,
-                         header + "\nThe loop L = P C: `ambra lti` closes it as "
-                                  "u = r - y and reports its margins.")});
+         format_lti_file(
+             lti::balance_states_with_io(lti::rename(lti::series(r.controller, plant), {"e"}, {})),
+             name + "-" + id + "-loop", "Loop L = P C of the synthesized design, " + what,
+             header + "\nThe loop L = P C: `ambra lti` closes it as "
+                      "u = r - y and reports its margins.")});
 
     // |S| and |T| from p0/100 to 1000 times T's bandwidth, in Hz.
     const double top = std::max(1e3 * r.pole_zero.p0_rad_s,
@@ -261,12 +263,12 @@ std::string format_controller_section(const models::CrossCoupledController& c, b
   if (u != nullptr) {
     const double deg = 180.0 / std::numbers::pi;
     s << "\n[uncertainty]\n"
-      << "bearing_gain = [" << internal::toml_float(u->gain_lower) << ", "
-      << internal::toml_float(u->gain_upper)
+      << "bearing_gain = [" << internal::toml_float(u->gains.bearing_lower) << ", "
+      << internal::toml_float(u->gains.bearing_upper)
       << "]\nbearing_phase_deg = " << internal::toml_float(u->phase_rad * deg)
       << "\nbearing_cross_coupling = " << internal::toml_float(u->cross_coupling)
-      << "\nsensor_gain = [" << internal::toml_float(u->sensor_lower) << ", "
-      << internal::toml_float(u->sensor_upper) << "]\nstructured_band_hz = ["
+      << "\nsensor_gain = [" << internal::toml_float(u->gains.sensor_lower) << ", "
+      << internal::toml_float(u->gains.sensor_upper) << "]\nstructured_band_hz = ["
       << internal::toml_float(u->structured_min_hz) << ", "
       << internal::toml_float(u->structured_max_hz)
       << "]\nperformance_radius = " << internal::toml_float(u->performance_radius) << "\n";
@@ -318,10 +320,10 @@ std::string format_modal_tuning_summary(const std::string& name,
   std::ostringstream s;
   const double deg = 180.0 / std::numbers::pi;
   s << "Modal controller redesign: " << name << " (paper 000, section 5)\n";
-  s << "  targets: certified current-stiffness interval >= [" << fixed(t.uncertainty.gain_lower)
-    << ", " << fixed(t.uncertainty.gain_upper) << "] with +-"
-    << fixed(t.uncertainty.phase_rad * deg) << " deg phase and sensors ["
-    << fixed(t.uncertainty.sensor_lower) << ", " << fixed(t.uncertainty.sensor_upper)
+  s << "  targets: certified current-stiffness interval >= ["
+    << fixed(t.uncertainty.gains.bearing_lower) << ", " << fixed(t.uncertainty.gains.bearing_upper)
+    << "] with +-" << fixed(t.uncertainty.phase_rad * deg) << " deg phase and sensors ["
+    << fixed(t.uncertainty.gains.sensor_lower) << ", " << fixed(t.uncertainty.gains.sensor_upper)
     << "]; regions outside the circle r = " << fixed(t.uncertainty.performance_radius)
     << " around -1;\n"
     << "           bending phase tolerance (" << fixed(t.bending_band_min_hz) << "-"
@@ -362,7 +364,8 @@ std::string format_modal_tuning_summary(const std::string& name,
   rows("modal equivalent", r.start_margins);
   rows("redesign", r.redesign_margins);
   s << "  (penetration > 0: inside the circle; the interval must contain ["
-    << fixed(t.uncertainty.gain_lower) << ", " << fixed(t.uncertainty.gain_upper) << "])\n";
+    << fixed(t.uncertainty.gains.bearing_lower) << ", " << fixed(t.uncertainty.gains.bearing_upper)
+    << "])\n";
   s << "\nTargets met: " << (r.targets_met ? "yes" : "NO") << "\n";
   if (!r.targets_met) {
     for (std::size_t i = 0; i < r.redesign_margins.size(); ++i) {
@@ -372,14 +375,14 @@ std::string format_modal_tuning_summary(const std::string& name,
         s << "  at " << fixed(m.speed_rpm) << " 1/min the nominal loop is unstable\n";
         continue;
       }
-      if (m.gain_lower > t.uncertainty.gain_lower) {
+      if (m.gain_lower > t.uncertainty.gains.bearing_lower) {
         s << "  at " << fixed(m.speed_rpm) << " 1/min the certificate stops at "
           << fixed(m.gain_lower) << " x the current stiffness, above "
-          << fixed(t.uncertainty.gain_lower) << "\n";
+          << fixed(t.uncertainty.gains.bearing_lower) << "\n";
       }
-      if (m.gain_upper < t.uncertainty.gain_upper) {
+      if (m.gain_upper < t.uncertainty.gains.bearing_upper) {
         s << "  at " << fixed(m.speed_rpm) << " 1/min it stops at " << fixed(m.gain_upper)
-          << ", below " << fixed(t.uncertainty.gain_upper) << "\n";
+          << ", below " << fixed(t.uncertainty.gains.bearing_upper) << "\n";
       }
       if (m.penetration > -t.performance_clearance) {
         s << "  at " << fixed(m.speed_rpm) << " 1/min the regions enter the circle by "
@@ -417,8 +420,10 @@ nlohmann::json to_json(const synthesis::HinfSynthesisResult& r) {
   const synthesis::RankConditions& rc = r.rank_conditions;
   nlohmann::json trials = nlohmann::json::array();
   for (const synthesis::GammaTrial& t : r.trials) {
-    trials.push_back(
-        {{"gamma", json_number(t.gamma)}, {"admissible", t.admissible}, {"outcome", t.outcome}});
+    trials.push_back({{"gamma", json_number(t.gamma)},
+                      {"admissible", t.admissible},
+                      {"infeasible", t.infeasible},
+                      {"outcome", t.outcome}});
   }
   nlohmann::json j = {
       {"status", synthesis_status_name(r.status)},
@@ -436,6 +441,7 @@ nlohmann::json to_json(const synthesis::HinfSynthesisResult& r) {
   if (r.status == synthesis::HinfSynthesisResult::Status::kOk) {
     j["gamma"] = json_number(r.gamma);
     j["gamma_infeasible"] = json_number(r.gamma_infeasible);
+    j["gamma_not_reached"] = json_number(r.gamma_not_reached);
     j["closed_loop_norm"] = json_number(r.closed_loop_norm);
     j["closed_loop_spectral_abscissa_1_s"] = json_number(r.closed_loop_spectral_abscissa);
     j["rcond"] = {{"control", json_number(r.rcond[0])},

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace ambra::io::internal {
 
@@ -100,6 +101,13 @@ inline std::string toml_matrix(const Eigen::MatrixXd& m, const char* row_prefix 
   }
   t += close;
   return t;
+}
+
+/// The items separated by ", " (names in messages and summaries).
+inline std::string comma_separated(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
 }
 
 }  // namespace ambra::io::internal

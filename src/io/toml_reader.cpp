@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "ambra/io/input_error.hpp"
+#include "text_format.hpp"
 
 namespace ambra::io {
 
@@ -67,12 +68,6 @@ std::optional<double> as_number(const toml::node& node) {
   if (const auto* f = node.as_floating_point()) return f->get();
   if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
   return std::nullopt;
-}
-
-std::string join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
-  return out;
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -411,7 +406,7 @@ std::size_t TableReader::require_choice(std::string_view key,
                                         std::span<const std::string_view> choices) const {
   std::vector<std::string> names;
   for (const auto choice : choices) names.push_back(quote_text(choice));
-  const std::string listing = "one of " + join(names);
+  const std::string listing = "one of " + internal::comma_separated(names);
   const toml::node& node = require_node(key, listing);
   const auto* string = node.as_string();
   if (string == nullptr) {
@@ -591,8 +586,9 @@ void TableReader::finish() const {
   }
   const std::string where =
       first.table_path.empty() ? "at the top level" : "in [" + first.table_path + "]";
-  message += allowed.empty() ? " (no keys are read " + where + ")"
-                             : " (allowed " + where + ": " + join(allowed) + ")";
+  message += allowed.empty()
+                 ? " (no keys are read " + where + ")"
+                 : " (allowed " + where + ": " + internal::comma_separated(allowed) + ")";
   if (unknown.size() > 1) {
     message += " and " + std::to_string(unknown.size() - 1) + " more unknown key" +
                (unknown.size() > 2 ? "s" : "");

@@ -1,5 +1,6 @@
 #include "ambra/lti/balancing.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ambra::lti {
@@ -52,6 +53,11 @@ StateSpace balance_states_with_io(const StateSpace& system) {
   balance_states_with_io(a, b, c);
   return StateSpace(a, b, c, system.d(), system.input_names(), system.output_names(),
                     system.state_names());
+}
+
+double power_of_two_ratio(double from, double to) {
+  const long exponent = std::lround(std::log2(to) - std::log2(from));
+  return std::ldexp(1.0, static_cast<int>(std::clamp(exponent, -1000L, 1000L)));
 }
 
 }  // namespace ambra::lti

@@ -113,7 +113,15 @@ std::vector<double> pole_aware_grid(const std::vector<std::complex<double>>& pol
     }
   }
   std::sort(w.begin(), w.end());
-  w.erase(std::unique(w.begin(), w.end()), w.end());
+  // Repeated poles (x and y of an isotropic machine, a pole that is both open- and closed-loop,
+  // conjugate partners) give clusters that agree to rounding, not bit for bit; points closer than
+  // kMergeTolerance·ω are one point. That is far below the spacing of any cluster this grid
+  // resolves (|ζ|·ω·π/(points_per_resonance + 1) ≈ 7e-8·ω at |ζ| = 1e-6 with 41 points), and it
+  // keeps the grid strictly increasing, which a peak bracketed by its two neighbours needs.
+  constexpr double kMergeTolerance = 1e-12;
+  w.erase(std::unique(w.begin(), w.end(),
+                      [](double a, double b) { return b - a <= kMergeTolerance * b; }),
+          w.end());
   return w;
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "ambra/lti/balancing.hpp"
+#include "ambra/numerics/constants.hpp"
 
 namespace ambra::lti {
 
@@ -13,7 +14,7 @@ namespace {
 using Complex = std::complex<double>;
 using RowMajorComplex = Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
+using numerics::kEps;
 // Eigenvalues from a backward-stable QR iteration are exact for a matrix within about
 // n·ε·‖A‖ of A; 1e3·ε·‖A‖ is that scale with room for n up to ~1e3 states.
 constexpr double kPoleDistanceFactor = 1e3 * kEps;

@@ -9,9 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "ambra/lti/frequency_response.hpp"
 #include "ambra/lti/balancing.hpp"
+#include "ambra/lti/frequency_response.hpp"
 #include "ambra/numerics/argument_checks.hpp"
+#include "ambra/numerics/constants.hpp"
 
 namespace ambra::lti {
 
@@ -20,7 +21,7 @@ namespace {
 using Complex = std::complex<double>;
 using Eigen::MatrixXd;
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
+using numerics::kEps;
 
 // Backward-stable eigenvalues are exact for a matrix within ~n·ε·‖A‖ of A, so a real part
 // within 1e3·ε·‖A‖₁ of zero (room for n up to ~1e3) cannot be told apart from the axis: such a

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ambra/lti/hinf_norm.hpp"
+#include "ambra/numerics/constants.hpp"
 
 namespace ambra::lti {
 
@@ -19,8 +20,8 @@ namespace {
 using Complex = std::complex<double>;
 using Ascending = std::vector<double>;  // c[k] multiplies ω^k (or x^k)
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using numerics::kEps;
+using numerics::kInf;
 
 // Companion-matrix roots of a real polynomial are real to the last bit when simple (a 1×1 block
 // of the real Schur form); a root whose imaginary part is up to 1e-4 of its modulus is a near

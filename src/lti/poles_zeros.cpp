@@ -24,12 +24,13 @@
 #include <vector>
 
 #include "ambra/lti/balancing.hpp"
+#include "ambra/numerics/constants.hpp"
 
 namespace ambra::lti {
 namespace {
 
 using Complex = std::complex<double>;
-constexpr double kEps = std::numeric_limits<double>::epsilon();
+using numerics::kEps;
 
 // dc_gain reports a pole at the origin when σ_min(A) of the minimal realization is within this
 // many eps of σ_max(A): the factor HessenbergRealization uses for "s is at a pole", so that
@@ -47,11 +48,6 @@ void sort_roots(std::vector<Complex>& roots) {
   std::sort(roots.begin(), roots.end(), [](const Complex& x, const Complex& y) {
     return x.real() < y.real() || (x.real() == y.real() && x.imag() < y.imag());
   });
-}
-
-double power_of_two_ratio(double from, double to) {
-  const long exponent = std::lround(std::log2(to) - std::log2(from));
-  return std::ldexp(1.0, static_cast<int>(std::clamp(exponent, -1000L, 1000L)));
 }
 
 // The system with A balanced and the inputs and outputs scaled, by powers of two (exact): zeros

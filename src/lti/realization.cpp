@@ -20,16 +20,17 @@
 #include <string>
 #include <vector>
 
+#include "ambra/lti/balancing.hpp"
 #include "ambra/lti/polynomial.hpp"
 #include "ambra/lti/state_space.hpp"
 #include "ambra/lti/transfer_function.hpp"
-#include "ambra/lti/balancing.hpp"
+#include "ambra/numerics/constants.hpp"
 
 namespace ambra::lti {
 namespace {
 
 using Complex = std::complex<double>;
-constexpr double kEps = std::numeric_limits<double>::epsilon();
+using numerics::kEps;
 
 // Two denominator roots of one column are taken as the same pole when they agree to this
 // relative accuracy. Simple roots of different polynomials agree to ~1e-13 (eps times a modest
@@ -58,11 +59,6 @@ void check_relative_tolerance(double tolerance, const char* function, const char
 
 // 2^k closest (in log scale) to to/from, for positive finite from and to. Working with the
 // logarithms avoids overflow of the ratio itself.
-double power_of_two_ratio(double from, double to) {
-  const long exponent = std::lround(std::log2(to) - std::log2(from));
-  return std::ldexp(1.0, static_cast<int>(std::clamp(exponent, -1000L, 1000L)));
-}
-
 struct SignalScaling {
   Eigen::VectorXd input;   // B_scaled = B diag(input)
   Eigen::VectorXd output;  // C_scaled = diag(output) C

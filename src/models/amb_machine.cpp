@@ -54,7 +54,7 @@ void require_definite(const Eigen::MatrixXd& m, bool strictly, const std::string
   }
 }
 
-void require_positive(double value, const std::string& field) {
+void require_positive_field(double value, const std::string& field) {
   if (!(std::isfinite(value) && value > 0.0)) reject(field, "expected a finite positive number");
 }
 
@@ -143,17 +143,17 @@ void validate_machine(const AmbMachine& machine) {
   for (int j = 0; j < nb; ++j) {
     const RadialBearing& b = machine.bearings[j];
     const std::string at = "bearings[" + std::to_string(j) + "].";
-    require_positive(b.current_stiffness_n_per_a, at + "kc");
-    require_positive(b.dynamic_inductance_h, at + "L_dyn");
-    require_positive(b.current_feedback_v_per_a, at + "kI");
+    require_positive_field(b.current_stiffness_n_per_a, at + "kc");
+    require_positive_field(b.dynamic_inductance_h, at + "L_dyn");
+    require_positive_field(b.current_feedback_v_per_a, at + "kI");
     if (!(std::isfinite(b.negative_stiffness_n_per_m) && b.negative_stiffness_n_per_m >= 0.0)) {
       reject(at + "kp", "expected a finite non-negative number");
     }
     if (b.magnetics) validate_magnetics(*b.magnetics, at);
   }
   if (const std::optional<TouchdownBearing>& td = machine.touchdown) {
-    require_positive(td->clearance_m, "touchdown.clearance_m");
-    require_positive(td->contact_stiffness_n_per_m, "touchdown.contact_stiffness_n_per_m");
+    require_positive_field(td->clearance_m, "touchdown.clearance_m");
+    require_positive_field(td->contact_stiffness_n_per_m, "touchdown.contact_stiffness_n_per_m");
     if (!(std::isfinite(td->contact_damping_n_s_per_m) && td->contact_damping_n_s_per_m >= 0.0)) {
       reject("touchdown.contact_damping_n_s_per_m", "expected a finite non-negative number");
     }
@@ -175,7 +175,7 @@ void validate_machine(const AmbMachine& machine) {
                                 " gains (x then y for each sensor plane)");
   }
   for (std::size_t j = 0; j < machine.sensor_gains.size(); ++j) {
-    require_positive(machine.sensor_gains[j], "sensors.gains");
+    require_positive_field(machine.sensor_gains[j], "sensors.gains");
   }
   const int nc = machine.controller.num_channels(r.num_sensors());
   if (machine.controller.sensor_transform.size() != 0) {
@@ -197,8 +197,8 @@ void validate_machine(const AmbMachine& machine) {
     reject("controller.channel_names", "expected " + std::to_string(nc) + " names");
   }
   const GainUncertainty& u = machine.uncertainty;
-  if (!(u.gain_lower > 0.0 && u.gain_lower <= 1.0 && u.gain_upper >= 1.0 &&
-        std::isfinite(u.gain_upper))) {
+  if (!(u.gains.bearing_lower > 0.0 && u.gains.bearing_lower <= 1.0 &&
+        u.gains.bearing_upper >= 1.0 && std::isfinite(u.gains.bearing_upper))) {
     reject("uncertainty.bearing_gain", "expected [lower, upper] with 0 < lower <= 1 <= upper");
   }
   if (!(u.phase_rad >= 0.0 && u.phase_rad < 1.5707963267948966)) {
@@ -214,8 +214,8 @@ void validate_machine(const AmbMachine& machine) {
            "(docs/machine-files.md, [uncertainty]); study the phase with "
            "bearing_cross_coupling = 0");
   }
-  if (!(u.sensor_lower > 0.0 && u.sensor_lower <= 1.0 && u.sensor_upper >= 1.0 &&
-        std::isfinite(u.sensor_upper))) {
+  if (!(u.gains.sensor_lower > 0.0 && u.gains.sensor_lower <= 1.0 && u.gains.sensor_upper >= 1.0 &&
+        std::isfinite(u.gains.sensor_upper))) {
     reject("uncertainty.sensor_gain", "expected [lower, upper] with 0 < lower <= 1 <= upper");
   }
   if (!(u.structured_min_hz > 0.0 && u.structured_max_hz >= u.structured_min_hz &&

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "ambra/numerics/constants.hpp"
+
 namespace ambra::numerics {
 
 namespace {
@@ -36,7 +38,7 @@ double zeta_even(int k) {
 }  // namespace
 
 double clausen_cl2(double theta) {
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  using numerics::kTwoPi;
   if (!std::isfinite(theta)) return std::nan("");
   // Reduce to [0, π] with period 2π and odd symmetry.
   double t = std::fmod(theta, kTwoPi);

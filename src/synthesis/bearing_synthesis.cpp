@@ -13,6 +13,7 @@
 #include "ambra/lti/model_reduction.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/lti/transfer_function.hpp"
+#include "ambra/numerics/constants.hpp"
 #include "ambra/numerics/golden_section.hpp"
 
 namespace ambra::synthesis {
@@ -21,7 +22,7 @@ namespace {
 
 using Eigen::MatrixXd;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using numerics::kInf;
 // Constraint 1 is checked from ω_c up to this factor above it: by then |T| ω^k has reached its
 // asymptote C A^{k-1} B for every loop ambra synthesizes (poles within 10⁴ p0).
 constexpr double kTailDecades = 6.0;

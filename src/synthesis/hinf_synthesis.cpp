@@ -8,10 +8,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "ambra/lti/balancing.hpp"
 #include "ambra/lti/hinf_norm.hpp"
 #include "ambra/lti/model_reduction.hpp"
 #include "ambra/lti/poles_zeros.hpp"
-#include "ambra/lti/balancing.hpp"
+#include "ambra/numerics/constants.hpp"
 #include "ambra/numerics/slicot.hpp"
 
 namespace ambra::synthesis {
@@ -20,7 +21,7 @@ namespace {
 
 using Eigen::MatrixXd;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using numerics::kInf;
 
 // The γ-iteration gives up above this γ: a plant needing more is, to working precision, not
 // stabilizable with a bounded closed loop (or so badly scaled that the answer means nothing).

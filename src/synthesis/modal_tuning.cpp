@@ -12,8 +12,8 @@
 #include <variant>
 
 #include "ambra/models/amb_loop.hpp"
-#include "ambra/numerics/golden_section.hpp"
 #include "ambra/numerics/argument_checks.hpp"
+#include "ambra/numerics/golden_section.hpp"
 
 namespace ambra::synthesis {
 
@@ -89,8 +89,8 @@ double score_of(const std::vector<ModalMargins>& margins, const std::vector<Moda
                   0.1
             : std::numeric_limits<double>::infinity();
     score =
-        std::min({score, std::log(t.uncertainty.gain_lower / m.gain_lower) / 0.1,
-                  std::log(m.gain_upper / t.uncertainty.gain_upper) / 0.1,
+        std::min({score, std::log(t.uncertainty.gains.bearing_lower / m.gain_lower) / 0.1,
+                  std::log(m.gain_upper / t.uncertainty.gains.bearing_upper) / 0.1,
                   (-m.penetration - t.performance_clearance) / 0.05,
                   (m.bending_phase_deg - original[i].bending_phase_deg) / 10.0, controller_slack});
   }
@@ -255,13 +255,15 @@ void ModalTuningOptions::validate() const {
   for (const double rpm : targets.speeds_rpm) {
     numerics::require_non_negative(rpm, "modal_tuning.targets.speeds_rpm");
   }
-  numerics::require_finite(targets.performance_clearance, "modal_tuning.targets.performance_clearance");
+  numerics::require_finite(targets.performance_clearance,
+                           "modal_tuning.targets.performance_clearance");
   const auto band = [](double lo, double hi, const char* field) {
     numerics::require_positive(lo, field);
     numerics::require_positive(hi, field);
     if (!(hi > lo)) numerics::reject_argument(field, hi, "must be above the band's lower end");
   };
-  band(targets.bending_band_min_hz, targets.bending_band_max_hz, "modal_tuning.targets.bending_band_hz");
+  band(targets.bending_band_min_hz, targets.bending_band_max_hz,
+       "modal_tuning.targets.bending_band_hz");
   band(targets.controller_band_min_hz, targets.controller_band_max_hz,
        "modal_tuning.targets.controller_band_hz");
   if (!(targets.controller_gain_ratio > 1.0)) {

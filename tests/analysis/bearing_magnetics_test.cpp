@@ -10,13 +10,12 @@
 #include <vector>
 
 #include "ambra/io/amb_machine_file.hpp"
+#include "support/lantto_compressor.hpp"
 
 namespace ambra::analysis {
 namespace {
 
-models::AmbMachine compressor() {
-  return io::read_amb_machine_file(AMBRA_SOURCE_DIR "/examples/lantto-compressor.toml").machine;
-}
+using testing::lantto_compressor;
 
 std::string message_of(const std::function<void()>& f) {
   try {
@@ -33,11 +32,11 @@ models::RadialBearingAxisParameters at_gap(models::RadialBearingAxisParameters p
 }
 
 TEST(BearingMagnetics, SweepHasOnePointPerGapAndLoad) {
-  const models::AmbMachine m = compressor();
+  const models::AmbMachine m = lantto_compressor();
   const BearingMagneticsResult r = analyze_bearing_magnetics(m);
   EXPECT_EQ(r.machine_name, m.name);
-  EXPECT_EQ(r.uncertainty_gain_lower, m.uncertainty.gain_lower);
-  EXPECT_EQ(r.uncertainty_gain_upper, m.uncertainty.gain_upper);
+  EXPECT_EQ(r.uncertainty_gain_lower, m.uncertainty.gains.bearing_lower);
+  EXPECT_EQ(r.uncertainty_gain_upper, m.uncertainty.gains.bearing_upper);
   EXPECT_EQ(r.options.gap_factors, (std::vector<double>{0.9, 1.0, 1.1}));
   EXPECT_EQ(r.options.max_load_fraction, 0.8);
   EXPECT_EQ(r.options.load_steps, 9);
@@ -96,7 +95,7 @@ TEST(BearingMagnetics, SweepHasOnePointPerGapAndLoad) {
 }
 
 TEST(BearingMagnetics, CurrentStiffnessFactorsComeFromTheExtremePoints) {
-  const models::AmbMachine m = compressor();
+  const models::AmbMachine m = lantto_compressor();
   const BearingMagneticsResult r = analyze_bearing_magnetics(m);
   for (std::size_t j = 0; j < r.bearings.size(); ++j) {
     const BearingMagnetics& b = r.bearings[j];
@@ -144,8 +143,8 @@ TEST(BearingMagnetics, CurrentStiffnessFactorsComeFromTheExtremePoints) {
     EXPECT_EQ(b.centred.control_inductance_h, centred.control_inductance_h);
 
     // Coverage against the file's [uncertainty] bearing_gain.
-    const bool expected = m.uncertainty.gain_lower <= kc_min / nominal &&
-                          m.uncertainty.gain_upper >= kc_max / nominal;
+    const bool expected = m.uncertainty.gains.bearing_lower <= kc_min / nominal &&
+                          m.uncertainty.gains.bearing_upper >= kc_max / nominal;
     EXPECT_EQ(b.covered_by_uncertainty, expected);
   }
 
@@ -154,13 +153,13 @@ TEST(BearingMagnetics, CurrentStiffnessFactorsComeFromTheExtremePoints) {
   // ones computed here, and far below the factors' distance from 1.
   const BearingMagnetics& a = r.bearings.front();
   models::AmbMachine narrow = m;
-  narrow.uncertainty.gain_lower = a.current_stiffness_factor_lower + 0.01;
-  narrow.uncertainty.gain_upper = a.current_stiffness_factor_upper + 0.01;
+  narrow.uncertainty.gains.bearing_lower = a.current_stiffness_factor_lower + 0.01;
+  narrow.uncertainty.gains.bearing_upper = a.current_stiffness_factor_upper + 0.01;
   EXPECT_FALSE(analyze_bearing_magnetics(narrow).bearings.front().covered_by_uncertainty);
-  narrow.uncertainty.gain_lower = a.current_stiffness_factor_lower - 0.01;
-  narrow.uncertainty.gain_upper = a.current_stiffness_factor_upper - 0.01;
+  narrow.uncertainty.gains.bearing_lower = a.current_stiffness_factor_lower - 0.01;
+  narrow.uncertainty.gains.bearing_upper = a.current_stiffness_factor_upper - 0.01;
   EXPECT_FALSE(analyze_bearing_magnetics(narrow).bearings.front().covered_by_uncertainty);
-  narrow.uncertainty.gain_upper = a.current_stiffness_factor_upper + 0.01;
+  narrow.uncertainty.gains.bearing_upper = a.current_stiffness_factor_upper + 0.01;
   EXPECT_TRUE(analyze_bearing_magnetics(narrow).bearings.front().covered_by_uncertainty);
 }
 
@@ -223,13 +222,13 @@ TEST(BearingMagnetics, ValidateNamesTheBadField) {
   // The analysis validates at its entry, before any work.
   BearingMagneticsOptions bad;
   bad.load_steps = 0;
-  const models::AmbMachine m = compressor();
+  const models::AmbMachine m = lantto_compressor();
   EXPECT_NE(message_of([&] { analyze_bearing_magnetics(m, bad); }).find("load_steps = 0"),
             std::string::npos);
 }
 
 TEST(BearingMagnetics, MachineWithoutMagneticsIsRefused) {
-  models::AmbMachine m = compressor();
+  models::AmbMachine m = lantto_compressor();
   // Only the second bearing with a circuit: it keeps its index in the machine.
   m.bearings[0].magnetics.reset();
   const BearingMagneticsResult r = analyze_bearing_magnetics(m);

@@ -40,7 +40,7 @@ TEST(GeneralizedNyquist, IsotropicSupportEqualsTheGeneralEigenvalueRoute) {
       const Eigen::MatrixXcd h = 0.5 * (e * l + (e * l).adjoint());
       const double expected =
           Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(h).eigenvalues().maxCoeff();
-      EXPECT_NEAR(numerical_range_support(l, theta), expected, 1e-12 * l.norm()) << hz;
+      EXPECT_NEAR(geometry::numerical_range_support(l, theta), expected, 1e-12 * l.norm()) << hz;
     }
   }
 }
@@ -71,7 +71,7 @@ TEST(GeneralizedNyquist, WithoutUncertaintyTheRegionsApproachTheExactScalarLimit
   // asserted, which a grid-only certificate or a lost refinement would miss at the upper end.
   models::AmbMachine m = testing::lantto_compressor();
   m.uncertainty.cross_coupling = 0.0;
-  m.uncertainty.sensor_lower = m.uncertainty.sensor_upper = 1.0;
+  m.uncertainty.gains.sensor_lower = m.uncertainty.gains.sensor_upper = 1.0;
   const GeneralizedNyquistResult r = analyze_generalized_nyquist(m, 0.0, quick_options());
   EXPECT_EQ(r.sampled_unstable, 0);
   EXPECT_GE(r.robust_gain.lower, r.exact_gain.lower);
@@ -182,10 +182,10 @@ TEST(GeneralizedNyquist, InteriorSensorGainsStayInsideTheCornerHull) {
         const double theta = 2 * std::numbers::pi * j / 90;
         double hull = -std::numeric_limits<double>::infinity();
         for (const auto& c : corners) {
-          hull = std::max(hull, numerical_range_support(
+          hull = std::max(hull, geometry::numerical_range_support(
                                     c.open_loop(s, models::LoopBreakPoint::kBearingInput), theta));
         }
-        const double h = numerical_range_support(l, theta);
+        const double h = geometry::numerical_range_support(l, theta);
         EXPECT_LE(h, hull + 1e-10 * l.norm()) << hz << " Hz, K_S (" << ga << ", " << gb << ")";
         if (h > hull - 0.02 * l.norm()) ++tight;
       }

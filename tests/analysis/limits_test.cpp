@@ -31,7 +31,7 @@ double b_cm_closed_form(const LevitationBearingParameters& p) {
   return (1.0 + sigma) / (1.0 - sigma);
 }
 
-LimitsOptions quick_options() {
+LimitsOptions quick_limits_options() {
   LimitsOptions o;
   o.box_interior_samples = 512;
   o.surface_points = 5;
@@ -39,7 +39,7 @@ LimitsOptions quick_options() {
 }
 
 TEST(Limits, Table3AndTheDimensionlessForm) {
-  const LimitsResult r = analyze_limits("MBC500", mbc500(), quick_options());
+  const LimitsResult r = analyze_limits("MBC500", mbc500(), quick_limits_options());
   // Model (eigenvalues + QZ) against the scalar bisection: both accurate to ~1e-13, but B_CM
   // amplifies p0's error by 2σ/(1-σ²) ≈ 6: 1e-10 relative.
   EXPECT_NEAR(r.unconstrained.b_cm / b_cm_closed_form(mbc500()), 1.0, 1e-10);
@@ -53,7 +53,7 @@ TEST(Limits, Table3AndTheDimensionlessForm) {
 }
 
 TEST(Limits, DeratingOf0_6Raises_BCM_By21Percent) {
-  const LimitsResult r = analyze_limits("MBC500", mbc500(), quick_options());
+  const LimitsResult r = analyze_limits("MBC500", mbc500(), quick_limits_options());
   // Section 6.1.2: "a derating factor of 0.6 causes a 21 % increase". ambra: 21.17 %; the paper
   // rounds to whole percent, so ±0.5 %.
   EXPECT_NEAR(r.derating_0_6_increase, 0.21, 0.005);
@@ -64,7 +64,7 @@ TEST(Limits, DeratingOf0_6Raises_BCM_By21Percent) {
 }
 
 TEST(Limits, BoxExtremesAreTheVerticesThatMonotonicityPredicts) {
-  const LimitsResult r = analyze_limits("MBC500", mbc500(), quick_options());
+  const LimitsResult r = analyze_limits("MBC500", mbc500(), quick_limits_options());
   EXPECT_EQ(r.box.vertices_checked, 64);
   EXPECT_EQ(r.box.interior_samples, 512);
   EXPECT_TRUE(r.box.vertices_are_extreme);
@@ -91,7 +91,7 @@ TEST(Limits, BoxExtremesAreTheVerticesThatMonotonicityPredicts) {
 }
 
 TEST(Limits, SweepsMoveTheWayTheDimensionlessFormSays) {
-  const LimitsResult r = analyze_limits("MBC500", mbc500(), quick_options());
+  const LimitsResult r = analyze_limits("MBC500", mbc500(), quick_limits_options());
   ASSERT_EQ(r.sweeps.size(), 5u);
   for (const auto& s : r.sweeps) {
     ASSERT_EQ(s.values.size(), 41u);
@@ -113,7 +113,7 @@ TEST(Limits, SweepsMoveTheWayTheDimensionlessFormSays) {
 }
 
 TEST(Limits, TheoremsAtTheRequestedConstraint) {
-  LimitsOptions o = quick_options();
+  LimitsOptions o = quick_limits_options();
   o.constraint = HighFrequencyConstraint{800.0, 0.5, 2};
   const LimitsResult r = analyze_limits("MBC500", mbc500(), o);
   ASSERT_TRUE(r.theorems.has_value());
@@ -127,16 +127,16 @@ TEST(Limits, TheoremsAtTheRequestedConstraint) {
 }
 
 TEST(Limits, RejectsBadOptions) {
-  LimitsOptions o = quick_options();
+  LimitsOptions o = quick_limits_options();
   o.box = {{BearingParameter::kResistance, 3.0, 1.0}};
   EXPECT_THROW(analyze_limits("x", mbc500(), o), std::invalid_argument);
-  o = quick_options();
+  o = quick_limits_options();
   o.box = {{BearingParameter::kDerating, 0.5, 1.5}};
   EXPECT_THROW(analyze_limits("x", mbc500(), o), std::invalid_argument);
-  o = quick_options();
+  o = quick_limits_options();
   o.constraint = HighFrequencyConstraint{-1.0, 0.5, 2};
   EXPECT_THROW(analyze_limits("x", mbc500(), o), std::invalid_argument);
-  o = quick_options();
+  o = quick_limits_options();
   o.constraint = HighFrequencyConstraint{100.0, 0.5, 1};  // Theorem 3 is skipped, not an error
   EXPECT_FALSE(analyze_limits("x", mbc500(), o).theorems->sensitivity_pm.has_value());
 }

@@ -8,11 +8,13 @@
 #include <functional>
 #include <numbers>
 
+#include "ambra/numerics/constants.hpp"
+
 namespace ambra::analysis {
 namespace {
 
 using Complex = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
+using numerics::kPi;
 
 models::LtiModel model_of(lti::StateSpace ss) { return {"test", "", "memory", {}, std::move(ss)}; }
 models::LtiModel model_of(lti::TransferFunction tf) {

@@ -79,16 +79,17 @@ TEST(MachineFrequency, PhaseMarginsAgreeWithABruteForceSearch) {
     int crossings = 0;
     Eigen::VectorXcd previous;
     for (int k = 0; k < points; ++k) {
-      const double hz = range.min_frequency_hz *
-                        std::pow(range.max_frequency_hz / range.min_frequency_hz,
-                                 static_cast<double>(k) / (points - 1));
+      const double hz =
+          range.min_frequency_hz * std::pow(range.max_frequency_hz / range.min_frequency_hz,
+                                            static_cast<double>(k) / (points - 1));
       const Eigen::VectorXcd l = eigenvalues(2.0 * std::numbers::pi * hz);
       if (k > 0 && (l.array().abs() > 1.0).count() != (previous.array().abs() > 1.0).count()) {
         ++crossings;
         for (const Eigen::VectorXcd* side : {static_cast<const Eigen::VectorXcd*>(&previous), &l}) {
           Eigen::Index at = 0;
           (side->array().abs() - 1.0).abs().minCoeff(&at);
-          brute = std::min(brute, 180.0 - std::abs(std::arg((*side)(at))) * 180.0 / std::numbers::pi);
+          brute =
+              std::min(brute, 180.0 - std::abs(std::arg((*side)(at))) * 180.0 / std::numbers::pi);
         }
       }
       previous = l;
@@ -161,9 +162,9 @@ TEST(MachineFrequency, GridResolvesTheBendingResonanceAtEverySpeed) {
 // Reported peaks are peaks, not grid maxima: each of σ̄(S), σ̄(T) and |S_ii| at both break points
 // against an independent dense evaluation (S = (I + L0)⁻¹ by Eigen's LU) on 4001 log-spaced
 // points within ±2 % of the reported frequency. The reported value is attained (golden section to
-// 1e-12 in log ω), so the dense maximum may not exceed it beyond rounding (1e-12), and the dense
-// grid (1e-5 relative steps, a resonance of ζ ≥ 1e-3 changes by < 1e-4 relative within a step)
-// must come within 1e-4 of it. At 50 000 1/min σ̄(S_out) is 2.80659, not the grid's 2.80611.
+// 1e-12 in log ω between its distinct grid neighbours), so the dense maximum may not exceed it
+// beyond rounding, and the dense grid must come as close to it as its spacing allows (bounds
+// below). At 50 000 1/min σ̄(S_out) is 2.80659, not the grid's 2.80611.
 TEST(MachineFrequency, ReportedPeaksAgreeWithADenseEvaluation) {
   const models::AmbMachine machine = testing::lantto_compressor();
   for (double rpm : {0.0, 50000.0}) {
@@ -179,19 +180,20 @@ TEST(MachineFrequency, ReportedPeaksAgreeWithADenseEvaluation) {
         const Eigen::Index n = l.rows();
         const Eigen::MatrixXcd s = (Eigen::MatrixXcd::Identity(n, n) + l).partialPivLu().inverse();
         const double v =
-            channel == -1   ? Eigen::JacobiSVD<Eigen::MatrixXcd>(s).singularValues()(0)
-            : channel == -2 ? Eigen::JacobiSVD<Eigen::MatrixXcd>(
-                                  Eigen::MatrixXcd::Identity(n, n) - s)
-                                  .singularValues()(0)
-                            : std::abs(s(channel, channel));
+            channel == -1 ? Eigen::JacobiSVD<Eigen::MatrixXcd>(s).singularValues()(0)
+            : channel == -2
+                ? Eigen::JacobiSVD<Eigen::MatrixXcd>(Eigen::MatrixXcd::Identity(n, n) - s)
+                      .singularValues()(0)
+                : std::abs(s(channel, channel));
         dense = std::max(dense, v);
       }
-      // Known gap, not yet found: at 0 1/min |S_ii| of channels 1 and 3 refines to 2.31049 where
-      // this dense evaluation reaches 2.31053 (1.7e-5 relative), so the golden section between
-      // the grid neighbours misses part of that peak. Until it is found the bound is the gap
-      // measured, 1e-4, not rounding (issue 18's closing note).
-      EXPECT_LE(dense, peak.value * (1.0 + 1e-4)) << rpm << " channel " << channel;
-      EXPECT_GE(dense, peak.value * (1.0 - 1e-4)) << rpm << " channel " << channel;
+      // No point of ±2 % around the reported peak is higher than it: the golden section has
+      // closed its bracket to rounding (1e-12 relative; the evaluations are the same arithmetic).
+      // And the dense points come as close as their spacing allows: 1e-5 relative in ω puts the
+      // nearest within 5e-6 of the peak, where a hump of relative half-width ≥ 1 % falls by at
+      // most ½(5e-6/1e-2)² ≈ 1.3e-7 (bound 2e-7).
+      EXPECT_LE(dense, peak.value * (1.0 + 1e-12)) << rpm << " channel " << channel;
+      EXPECT_GE(dense, peak.value * (1.0 - 2e-7)) << rpm << " channel " << channel;
     };
     for (const auto& [a, at] : {std::pair{&r.input, models::LoopBreakPoint::kBearingInput},
                                 std::pair{&r.output, models::LoopBreakPoint::kSensorOutput}}) {

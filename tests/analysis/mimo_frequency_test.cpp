@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "ambra/numerics/constants.hpp"
 #include "support/random_matrix.hpp"
 
 namespace ambra::analysis {
@@ -21,7 +22,7 @@ namespace {
 using Complex = std::complex<double>;
 using Matrices = std::vector<Eigen::MatrixXcd>;
 
-constexpr double kPi = std::numbers::pi;
+using numerics::kPi;
 constexpr Complex kJ(0.0, 1.0);
 
 // Eigenvalues, singular values and Perron roots of the well-conditioned matrices below (entries

@@ -16,6 +16,7 @@
 #include "ambra/lti/interconnect.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/lti/transfer_function.hpp"
+#include "ambra/numerics/constants.hpp"
 #include "support/coefficients.hpp"
 #include "support/direct_response.hpp"
 #include "support/random_matrix.hpp"
@@ -26,7 +27,7 @@ namespace {
 using Complex = std::complex<double>;
 using testing::Coefficients;
 
-constexpr double kPi = std::numbers::pi;
+using numerics::kPi;
 
 // The winding sums principal values of the phase steps around a closed contour, which telescope
 // to an exact multiple of 2π: what is left is the rounding of a sum of ~1e4 angles, ~1e-12.

@@ -9,6 +9,7 @@
 
 #include "ambra/lti/frequency_grid.hpp"
 #include "ambra/models/amb_loop.hpp"
+#include "ambra/numerics/constants.hpp"
 #include "support/lantto_compressor.hpp"
 #include "support/random_matrix.hpp"
 
@@ -16,7 +17,7 @@ namespace ambra::analysis {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
+using numerics::kPi;
 
 // Both routes solve systems with Z(s) (norm ~4e7, condition up to ~1e6 near the rigid-body
 // poles) and a Hermitian eigenproblem: 1e-10 relative to the largest support value is far above

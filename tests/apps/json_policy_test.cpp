@@ -15,16 +15,17 @@
 #include <string>
 #include <vector>
 
+#include "support/example_files.hpp"
 #include "support/run_cli.hpp"
 
 namespace {
 
+using ambra::testing::kCompressorFile;
+using ambra::testing::kExamplesDir;
+using ambra::testing::kMbc500File;
+
 using ambra::testing::run_cli;
 namespace fs = std::filesystem;
-
-const std::string kExamples = std::string(AMBRA_SOURCE_DIR) + "/examples/";
-const std::string kMachine = kExamples + "lantto-compressor.toml";
-const std::string kBearing = kExamples + "mbc500.toml";
 
 struct Frame {
   bool object = false;
@@ -145,7 +146,7 @@ void PrintTo(const Command& c, std::ostream* os) { *os << command_line(c); }
 std::vector<Command> commands() {
   std::vector<Command> list;
   std::vector<fs::path> systems;
-  for (const auto& entry : fs::directory_iterator(kExamples + "lti")) {
+  for (const auto& entry : fs::directory_iterator(kExamplesDir + "lti")) {
     if (entry.path().extension() == ".toml") systems.push_back(entry.path());
   }
   std::sort(systems.begin(), systems.end());
@@ -155,24 +156,24 @@ std::vector<Command> commands() {
         name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
     list.push_back({name, {"lti", p.string(), "--json"}});
   }
-  list.push_back({"limits", {"limits", kBearing, "--json"}});
+  list.push_back({"limits", {"limits", kMbc500File, "--json"}});
   list.push_back({"limits_theorems",
-                  {"limits", kBearing, "--wc", "1000", "--rho", "0.5", "--k", "2", "--json"}});
-  list.push_back({"poles", {"poles", kMachine, "--speed", "50000", "--json"}});
-  list.push_back({"campbell", {"campbell", kMachine, "--speeds", "3", "--json"}});
-  list.push_back({"loci", {"loci", kMachine, "--points", "40", "--json"}});
-  list.push_back({"sensitivity", {"sensitivity", kMachine, "--points", "40", "--json"}});
-  list.push_back({"nyquist", {"nyquist", kMachine, "--speed", "0", "--json"}});
+                  {"limits", kMbc500File, "--wc", "1000", "--rho", "0.5", "--k", "2", "--json"}});
+  list.push_back({"poles", {"poles", kCompressorFile, "--speed", "50000", "--json"}});
+  list.push_back({"campbell", {"campbell", kCompressorFile, "--speeds", "3", "--json"}});
+  list.push_back({"loci", {"loci", kCompressorFile, "--points", "40", "--json"}});
+  list.push_back({"sensitivity", {"sensitivity", kCompressorFile, "--points", "40", "--json"}});
+  list.push_back({"nyquist", {"nyquist", kCompressorFile, "--speed", "0", "--json"}});
   list.push_back(
-      {"robustness", {"robustness", kMachine, "--speed", "0", "--points", "20", "--json"}});
-  list.push_back({"magnetics", {"magnetics", kMachine, "--json"}});
+      {"robustness", {"robustness", kCompressorFile, "--speed", "0", "--points", "20", "--json"}});
+  list.push_back({"magnetics", {"magnetics", kCompressorFile, "--json"}});
   list.push_back(
-      {"simulate", {"simulate", kMachine, "--gain", "1", "--duration", "0.01", "--json"}});
+      {"simulate", {"simulate", kCompressorFile, "--gain", "1", "--duration", "0.01", "--json"}});
   list.push_back(
-      {"synthesize", {"synthesize", kBearing, "--config", "PM", "--minimize", "S", "--json"}});
+      {"synthesize", {"synthesize", kMbc500File, "--config", "PM", "--minimize", "S", "--json"}});
   // The report always writes its folder; the bearing's is the cheap one (the machine's runs every
   // analysis above again).
-  list.push_back({"report", {"report", kBearing, "--json"}, true});
+  list.push_back({"report", {"report", kMbc500File, "--json"}, true});
   return list;
 }
 

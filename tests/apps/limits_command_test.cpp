@@ -5,18 +5,19 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/example_files.hpp"
 #include "support/run_cli.hpp"
 
 namespace {
 
+using ambra::testing::kMbc500File;
+
 using ambra::testing::run_cli;
 namespace fs = std::filesystem;
 
-const std::string kExample = std::string(AMBRA_SOURCE_DIR) + "/examples/mbc500.toml";
-
 TEST(CliLimits, JsonCarriesTheNamedNumbers) {
   const auto run =
-      run_cli({"limits", kExample, "--json", "--wc", "1000", "--rho", "0.5", "--k", "2"});
+      run_cli({"limits", kMbc500File, "--json", "--wc", "1000", "--rho", "0.5", "--k", "2"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   // Section 6: p0 = 248.55, z0 = 295.73 rad/s; the model gives 248.53, 295.71 (docs/limits.md):
@@ -38,8 +39,8 @@ TEST(CliLimits, JsonCarriesTheNamedNumbers) {
 
 TEST(CliLimits, SetChangesTheAnswerAsTheModelPredicts) {
   // R enters only through R/L: doubling R must raise B_CM (ε = z0/(R/L) halves).
-  const auto base = run_cli({"limits", kExample, "--json"});
-  const auto more_r = run_cli({"limits", kExample, "--json", "--set", "bearing.R=4.4"});
+  const auto base = run_cli({"limits", kMbc500File, "--json"});
+  const auto more_r = run_cli({"limits", kMbc500File, "--json", "--set", "bearing.R=4.4"});
   ASSERT_EQ(base.exit_code, 0);
   ASSERT_EQ(more_r.exit_code, 0);
   EXPECT_GT(nlohmann::json::parse(more_r.out)["B_CM"].get<double>(),
@@ -49,7 +50,7 @@ TEST(CliLimits, SetChangesTheAnswerAsTheModelPredicts) {
 
 TEST(CliLimits, OutWritesTheFigures) {
   const fs::path dir = ambra::testing::scratch_dir() / "limits_out";
-  const auto run = run_cli({"limits", kExample, "--out", dir.string()});
+  const auto run = run_cli({"limits", kMbc500File, "--out", dir.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   for (const char* f : {"summary.txt", "limits.json", "figure3_S_PM.svg", "figure6_T_CM.svg",
                         "figure7_parameters.svg", "figure8_gamma.svg", "sweeps.csv"}) {
@@ -62,13 +63,13 @@ TEST(CliLimits, OutWritesTheFigures) {
 TEST(CliLimits, BadInputExitsTwoWithOneLine) {
   const std::string bad_box =
       std::string(AMBRA_SOURCE_DIR) + "/tests/data/bearing_inverted_box.toml";
-  for (const auto& args :
-       std::vector<std::vector<std::string>>{{"limits", kExample, "--set", "bearing.m=-1"},
-                                             {"limits", kExample, "--set", "bearing.G0=0"},
-                                             {"limits", kExample, "--wc", "0"},
-                                             {"limits", kExample, "--wc", "1000", "--rho", "1.5"},
-                                             {"limits", kExample, "--wc", "1000", "--k", "1"},
-                                             {"limits", bad_box}}) {
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"limits", kMbc500File, "--set", "bearing.m=-1"},
+           {"limits", kMbc500File, "--set", "bearing.G0=0"},
+           {"limits", kMbc500File, "--wc", "0"},
+           {"limits", kMbc500File, "--wc", "1000", "--rho", "1.5"},
+           {"limits", kMbc500File, "--wc", "1000", "--k", "1"},
+           {"limits", bad_box}}) {
     const auto run = run_cli(args);
     EXPECT_EQ(run.exit_code, 2) << args.back();
     EXPECT_EQ(run.err.rfind("ambra: error: ", 0), 0u) << run.err;

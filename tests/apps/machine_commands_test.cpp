@@ -8,17 +8,18 @@
 #include <string>
 #include <vector>
 
+#include "support/example_files.hpp"
 #include "support/run_cli.hpp"
 
 namespace {
 
+using ambra::testing::kCompressorFile;
+
 using ambra::testing::run_cli;
 namespace fs = std::filesystem;
 
-const std::string kExample = std::string(AMBRA_SOURCE_DIR) + "/examples/lantto-compressor.toml";
-
 TEST(CliMachine, PolesJsonCarriesStabilityAndPoles) {
-  const auto run = run_cli({"poles", kExample, "--speed", "50000", "--json"});
+  const auto run = run_cli({"poles", kCompressorFile, "--speed", "50000", "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["open_loop_rhp_poles"].get<int>(), 4);
@@ -33,8 +34,8 @@ TEST(CliMachine, PolesJsonCarriesStabilityAndPoles) {
 TEST(CliMachine, SetChangesTheMachine) {
   // Half the current stiffness in both bearings is past the tilt's static limit (gain factor
   // 0.450 at standstill, docs/machine-model.md): the closed loop becomes unstable.
-  const auto run = run_cli(
-      {"poles", kExample, "--json", "--set", "bearings[0].kc=88", "--set", "bearings[1].kc=88"});
+  const auto run = run_cli({"poles", kCompressorFile, "--json", "--set", "bearings[0].kc=88",
+                            "--set", "bearings[1].kc=88"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_FALSE(j["closed_loop_stable"].get<bool>());
@@ -54,7 +55,7 @@ TEST(CliMachine, EveryCommandWritesItsFiles) {
         "sensitivity.csv"}}};
   for (const auto& [command, files] : commands) {
     const fs::path dir = ambra::testing::scratch_dir() / ("machine_" + command);
-    std::vector<std::string> args{command, kExample, "--out", dir.string()};
+    std::vector<std::string> args{command, kCompressorFile, "--out", dir.string()};
     if (command == "campbell") {
       args.insert(args.end(), {"--speeds", "5"});
     }
@@ -69,7 +70,7 @@ TEST(CliMachine, EveryCommandWritesItsFiles) {
 }
 
 TEST(CliMachine, SensitivityReportsIsoZonePerChannel) {
-  const auto run = run_cli({"sensitivity", kExample, "--json"});
+  const auto run = run_cli({"sensitivity", kCompressorFile, "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   ASSERT_EQ(j["plant_input"]["channels"].size(), 4u);
@@ -83,8 +84,8 @@ TEST(CliMachine, SensitivityReportsIsoZonePerChannel) {
 
 TEST(CliMachine, NyquistJsonCarriesTheCertifiedAndExactIntervals) {
   const fs::path dir = ambra::testing::scratch_dir() / "machine_nyquist";
-  const auto run = run_cli({"nyquist", kExample, "--speed", "0", "--speed", "50000", "--points",
-                            "100", "--json", "--out", dir.string()});
+  const auto run = run_cli({"nyquist", kCompressorFile, "--speed", "0", "--speed", "50000",
+                            "--points", "100", "--json", "--out", dir.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   ASSERT_EQ(j["speeds"].size(), 2u);
@@ -107,14 +108,14 @@ TEST(CliMachine, NyquistJsonCarriesTheCertifiedAndExactIntervals) {
 
 TEST(CliMachine, BadInputExitsTwoWithOneLine) {
   for (const auto& args : std::vector<std::vector<std::string>>{
-           {"poles", kExample, "--set", "rotor.M=[[1.0, 2.0], [2.0, 1.0]]"},
-           {"poles", kExample, "--speed", "-5"},
-           {"poles", kExample, "--set", "bearings[0].L_dyn=0"},
-           {"loci", kExample, "--fmin", "100", "--fmax", "10"},
-           {"campbell", kExample, "--speeds", "1"},
-           {"sensitivity", kExample, "--break", "middle"},
-           {"nyquist", kExample, "--set", "uncertainty.bearing_gain=[1.5, 0.5]"},
-           {"nyquist", kExample, "--speed", "-1"},
+           {"poles", kCompressorFile, "--set", "rotor.M=[[1.0, 2.0], [2.0, 1.0]]"},
+           {"poles", kCompressorFile, "--speed", "-5"},
+           {"poles", kCompressorFile, "--set", "bearings[0].L_dyn=0"},
+           {"loci", kCompressorFile, "--fmin", "100", "--fmax", "10"},
+           {"campbell", kCompressorFile, "--speeds", "1"},
+           {"sensitivity", kCompressorFile, "--break", "middle"},
+           {"nyquist", kCompressorFile, "--set", "uncertainty.bearing_gain=[1.5, 0.5]"},
+           {"nyquist", kCompressorFile, "--speed", "-1"},
            {"poles", std::string(AMBRA_SOURCE_DIR) + "/examples/nonexistent.toml"}}) {
     const auto run = run_cli(args);
     EXPECT_EQ(run.exit_code, 2) << args.back();

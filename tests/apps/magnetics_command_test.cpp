@@ -13,15 +13,16 @@
 
 #include "ambra/io/amb_machine_file.hpp"
 #include "ambra/models/magnetic_bearing.hpp"
+#include "support/example_files.hpp"
 #include "support/run_cli.hpp"
 
 namespace {
 
+using ambra::testing::kCompressorFile;
+
 using ambra::models::RadialBearingAxisParameters;
 using ambra::testing::run_cli;
 namespace fs = std::filesystem;
-
-const std::string kExample = std::string(AMBRA_SOURCE_DIR) + "/examples/lantto-compressor.toml";
 
 // One horseshoe's circuit at coil current i and gap g (docs/large-signal.md),
 //   2 N_p i = Φ R_gap + Σ_k l_k H(Φ/A_k),   R_gap = 2g/(μ0 A_g),
@@ -75,10 +76,11 @@ IronShare iron_share(const RadialBearingAxisParameters& p, double current_a, dou
 constexpr double kRel = 1e-10;
 
 TEST(CliMagnetics, CentredValuesAndCapacityFollowTheCircuit) {
-  const auto run = run_cli({"magnetics", kExample, "--json"});
+  const auto run = run_cli({"magnetics", kCompressorFile, "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
-  const ambra::models::AmbMachine machine = ambra::io::read_amb_machine_file(kExample).machine;
+  const ambra::models::AmbMachine machine =
+      ambra::io::read_amb_machine_file(kCompressorFile).machine;
   ASSERT_EQ(machine.bearings.size(), 2u);
   ASSERT_EQ(j["bearings"].size(), 2u);
   for (std::size_t k = 0; k < 2; ++k) {
@@ -149,17 +151,19 @@ TEST(CliMagnetics, CentredValuesAndCapacityFollowTheCircuit) {
     EXPECT_NEAR(s["current_stiffness_factors"][0].get<double>(), kc_min / nominal, 1e-15);
     EXPECT_NEAR(s["current_stiffness_factors"][1].get<double>(), kc_max / nominal, 1e-15);
     EXPECT_EQ(s["covered_by_uncertainty"].get<bool>(),
-              machine.uncertainty.gain_lower <= kc_min / nominal &&
-                  machine.uncertainty.gain_upper >= kc_max / nominal);
+              machine.uncertainty.gains.bearing_lower <= kc_min / nominal &&
+                  machine.uncertainty.gains.bearing_upper >= kc_max / nominal);
   }
-  EXPECT_EQ(j["uncertainty_bearing_gain"][0].get<double>(), machine.uncertainty.gain_lower);
-  EXPECT_EQ(j["uncertainty_bearing_gain"][1].get<double>(), machine.uncertainty.gain_upper);
+  EXPECT_EQ(j["uncertainty_bearing_gain"][0].get<double>(),
+            machine.uncertainty.gains.bearing_lower);
+  EXPECT_EQ(j["uncertainty_bearing_gain"][1].get<double>(),
+            machine.uncertainty.gains.bearing_upper);
 }
 
 TEST(CliMagnetics, SummaryNamesTheNumbers) {
-  const auto run = run_cli({"magnetics", kExample});
+  const auto run = run_cli({"magnetics", kCompressorFile});
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const auto json_run = run_cli({"magnetics", kExample, "--json"});
+  const auto json_run = run_cli({"magnetics", kCompressorFile, "--json"});
   ASSERT_EQ(json_run.exit_code, 0) << json_run.err;
   const nlohmann::json j = nlohmann::json::parse(json_run.out);
   EXPECT_NE(run.out.find("bearing A"), std::string::npos) << run.out;
@@ -186,7 +190,7 @@ TEST(CliMagnetics, SummaryNamesTheNumbers) {
 TEST(CliMagnetics, OutWritesSummaryJsonAndFigure) {
   const fs::path dir = ambra::testing::scratch_dir() / "magnetics_out";
   fs::remove_all(dir);
-  const auto run = run_cli({"magnetics", kExample, "--out", dir.string()});
+  const auto run = run_cli({"magnetics", kCompressorFile, "--out", dir.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   for (const char* f : {"summary.txt", "magnetics.json", "magnetics.svg"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
@@ -206,7 +210,7 @@ TEST(CliMagnetics, OutWritesSummaryJsonAndFigure) {
 }
 TEST(CliMagnetics, MachineWithoutMagneticsExitsTwo) {
   // The compressor file with both [bearings.magnetics] tables (and [touchdown]) cut out.
-  std::string text = ambra::testing::read_text(kExample);
+  std::string text = ambra::testing::read_text(kCompressorFile);
   const std::size_t a = text.find("[bearings.magnetics]");
   ASSERT_NE(a, std::string::npos);
   text.erase(a, text.find("[[bearings]]", a) - a);
@@ -232,7 +236,7 @@ TEST(CliMagnetics, MachineWithoutMagneticsExitsTwo) {
 
 TEST(CliMagnetics, BadMagneticsExitTwoNamingTheField) {
   const auto run =
-      run_cli({"magnetics", kExample, "--set", "bearings[1].magnetics.max_current_a=1"});
+      run_cli({"magnetics", kCompressorFile, "--set", "bearings[1].magnetics.max_current_a=1"});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("bearings[1].magnetics.max_current_a"), std::string::npos) << run.err;
 }

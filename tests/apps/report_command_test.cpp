@@ -7,21 +7,22 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/example_files.hpp"
 #include "support/run_cli.hpp"
 
 namespace ambra::testing {
 namespace {
 
-const std::string kCompressor = std::string(AMBRA_SOURCE_DIR) + "/examples/lantto-compressor.toml";
-const std::string kMbc500 = std::string(AMBRA_SOURCE_DIR) + "/examples/mbc500.toml";
+using ambra::testing::kCompressorFile;
+using ambra::testing::kMbc500File;
 
 // The compressor's report without the robustness comparison (minutes under the sanitizers;
 // its page is tested in tests/io/review_report_test.cpp and by `ambra robustness`).
 fs::path compressor_report() {
   static const fs::path dir = [] {
     const fs::path d = scratch_dir() / "compressor-report";
-    const CliRun run = run_cli(
-        {"report", kCompressor, "--no-robustness", "--campbell-speeds", "6", "--out", d.string()});
+    const CliRun run = run_cli({"report", kCompressorFile, "--no-robustness", "--campbell-speeds",
+                                "6", "--out", d.string()});
     EXPECT_EQ(run.exit_code, 0) << run.err;
     return d;
   }();
@@ -31,7 +32,7 @@ fs::path compressor_report() {
 fs::path mbc500_report() {
   static const fs::path dir = [] {
     const fs::path d = scratch_dir() / "mbc500-report";
-    const CliRun run = run_cli({"report", kMbc500, "--format", "both", "--out", d.string()});
+    const CliRun run = run_cli({"report", kMbc500File, "--format", "both", "--out", d.string()});
     EXPECT_EQ(run.exit_code, 0) << run.err;
     return d;
   }();
@@ -40,7 +41,7 @@ fs::path mbc500_report() {
 
 TEST(CliReport, MachineReportWritesPageFiguresDataAndVerdict) {
   const fs::path d = scratch_dir() / "compressor-report-stdout";
-  const CliRun run = run_cli({"report", kCompressor, "--no-robustness", "--speed", "0",
+  const CliRun run = run_cli({"report", kCompressorFile, "--no-robustness", "--speed", "0",
                               "--campbell-speeds", "3", "--out", d.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("[pass]    Nominally stable at the analysed speeds?"), std::string::npos)
@@ -54,7 +55,7 @@ TEST(CliReport, MachineReportWritesPageFiguresDataAndVerdict) {
   }
   EXPECT_FALSE(fs::exists(d / "nyquist_0rpm.png"));  // svg unless asked
   const auto json = nlohmann::json::parse(read_text(d / "report.json"));
-  EXPECT_EQ(json.at("command"), "ambra report " + kCompressor +
+  EXPECT_EQ(json.at("command"), "ambra report " + kCompressorFile +
                                     " --speed 0 --campbell-speeds 3 --no-robustness --out " +
                                     d.string());
   EXPECT_EQ(json.at("stability").size(), 1u);
@@ -81,7 +82,7 @@ TEST(CliReport, BearingReportWithPngFigures) {
 
 TEST(CliReport, PngFormatForAnalysisCommands) {
   const fs::path d = scratch_dir() / "poles-png";
-  const CliRun run = run_cli({"poles", kCompressor, "--format", "png", "--out", d.string()});
+  const CliRun run = run_cli({"poles", kCompressorFile, "--format", "png", "--out", d.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_TRUE(fs::exists(d / "poles.png"));
   EXPECT_FALSE(fs::exists(d / "poles.svg"));  // png instead of svg
@@ -90,14 +91,14 @@ TEST(CliReport, PngFormatForAnalysisCommands) {
 
 TEST(CliReport, WrongOptionsForTheFileKindAreUsageErrors) {
   const fs::path d = scratch_dir() / "never";
-  CliRun run = run_cli({"report", kMbc500, "--speed", "100", "--out", d.string()});
+  CliRun run = run_cli({"report", kMbc500File, "--speed", "100", "--out", d.string()});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("ambra: error: --speed: "), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("bearing file"), std::string::npos);
-  run = run_cli({"report", kCompressor, "--wc", "1000", "--out", d.string()});
+  run = run_cli({"report", kCompressorFile, "--wc", "1000", "--out", d.string()});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("rotor machine file"), std::string::npos) << run.err;
-  run = run_cli({"report", kCompressor, "--format", "gif", "--out", d.string()});
+  run = run_cli({"report", kCompressorFile, "--format", "gif", "--out", d.string()});
   EXPECT_EQ(run.exit_code, 2);
   run = run_cli({"report", "/nonexistent/m.toml", "--out", d.string()});
   EXPECT_EQ(run.exit_code, 2);

@@ -8,20 +8,21 @@
 #include <string>
 #include <vector>
 
+#include "support/example_files.hpp"
 #include "support/run_cli.hpp"
 
 namespace {
 
+using ambra::testing::kCompressorFile;
+
 using ambra::testing::run_cli;
 namespace fs = std::filesystem;
-
-const std::string kExample = std::string(AMBRA_SOURCE_DIR) + "/examples/lantto-compressor.toml";
 
 // A hard blow (1 N·s) at standstill: stable well inside the linear interval, not stable above
 // it; every run within the amplifier limits (the reference is clipped, so the coil current stays
 // within 1 % of 10 A) and no contact with the 0.25 mm touchdown clearance.
 TEST(CliSimulate, HammerVerdictsFollowTheLinearLimit) {
-  const auto run = run_cli({"simulate", kExample, "--gain", "1", "--gain", "2.6", "--json"});
+  const auto run = run_cli({"simulate", kCompressorFile, "--gain", "1", "--gain", "2.6", "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["scenario"], "hammer");
@@ -42,7 +43,7 @@ TEST(CliSimulate, HammerVerdictsFollowTheLinearLimit) {
 }
 
 TEST(CliSimulate, RunupReportsUnbalanceAndPeaks) {
-  const auto run = run_cli({"simulate", kExample, "--scenario", "runup", "--to-rpm", "12000",
+  const auto run = run_cli({"simulate", kCompressorFile, "--scenario", "runup", "--to-rpm", "12000",
                             "--ramp-s", "1", "--gain", "1", "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
@@ -57,7 +58,8 @@ TEST(CliSimulate, RunupReportsUnbalanceAndPeaks) {
 TEST(CliSimulate, OutWritesSummaryJsonFiguresAndTraces) {
   const fs::path dir = fs::path(AMBRA_TEST_OUTPUT_DIR) / "simulate-out";
   fs::remove_all(dir);
-  const auto run = run_cli({"simulate", kExample, "--scenario", "step", "--out", dir.string()});
+  const auto run =
+      run_cli({"simulate", kCompressorFile, "--scenario", "step", "--out", dir.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   for (const char* name : {"summary.txt", "simulate.json", "simulate-displacement.svg",
                            "simulate-orbit.svg", "simulate-current.svg", "trace-gain-1.00.csv"}) {
@@ -72,12 +74,12 @@ TEST(CliSimulate, OutWritesSummaryJsonFiguresAndTraces) {
 
 TEST(CliSimulate, BadArgumentsExitTwo) {
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"simulate", kExample, "--bearing", "3"},
-        {"simulate", kExample, "--delay-us", "100"},
-        {"simulate", kExample, "--scenario", "spin"},
-        {"simulate", kExample, "--gain", "-1"},
-        {"simulate", kExample, "--duration", "1e9"},
-        {"simulate", kExample, "--step-force", "nan", "--scenario", "step"},
+       {std::vector<std::string>{"simulate", kCompressorFile, "--bearing", "3"},
+        {"simulate", kCompressorFile, "--delay-us", "100"},
+        {"simulate", kCompressorFile, "--scenario", "spin"},
+        {"simulate", kCompressorFile, "--gain", "-1"},
+        {"simulate", kCompressorFile, "--duration", "1e9"},
+        {"simulate", kCompressorFile, "--step-force", "nan", "--scenario", "step"},
         {"simulate", std::string(AMBRA_SOURCE_DIR) + "/examples/mbc500.toml"}}) {
     const auto run = run_cli(args);
     EXPECT_EQ(run.exit_code, 2) << args[2] << ": " << run.err;
@@ -88,14 +90,14 @@ TEST(CliSimulate, BadArgumentsExitTwo) {
 // A bad circuit given by --set is reported at its field.
 TEST(CliSimulate, BadMagneticsFromSetExitTwoNamingTheField) {
   const auto run =
-      run_cli({"simulate", kExample, "--set", "bearings[0].magnetics.turns_per_pole=-1"});
+      run_cli({"simulate", kCompressorFile, "--set", "bearings[0].magnetics.turns_per_pole=-1"});
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_NE(run.err.find("turns_per_pole"), std::string::npos) << run.err;
 }
 
 // A machine without magnetics: the nonlinear simulation says what to add; --linear runs eq. A1.
 TEST(CliSimulate, MachineWithoutMagneticsNeedsThemOrLinear) {
-  std::ifstream in(kExample);
+  std::ifstream in(kCompressorFile);
   std::string line, text;
   bool skipping = false;
   while (std::getline(in, line)) {

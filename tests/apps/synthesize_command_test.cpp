@@ -8,20 +8,22 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/example_files.hpp"
 #include "support/run_cli.hpp"
 
 namespace {
+
+using ambra::testing::kCompressorFile;
+using ambra::testing::kMbc500File;
 
 using ambra::testing::read_text;
 using ambra::testing::run_cli;
 using ambra::testing::scratch_dir;
 namespace fs = std::filesystem;
 
-const std::string kBearing = std::string(AMBRA_SOURCE_DIR) + "/examples/mbc500.toml";
-const std::string kMachine = std::string(AMBRA_SOURCE_DIR) + "/examples/lantto-compressor.toml";
-
 TEST(CliSynthesize, OneDesignJsonHasAchievedAndBound) {
-  const auto run = run_cli({"synthesize", kBearing, "--config", "CM", "--minimize", "S", "--json"});
+  const auto run =
+      run_cli({"synthesize", kMbc500File, "--config", "CM", "--minimize", "S", "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["configuration"], "CM");
@@ -43,7 +45,7 @@ TEST(CliSynthesize, OneDesignJsonHasAchievedAndBound) {
 TEST(CliSynthesize, ControllerFileRoundTripsThroughLti) {
   const fs::path out = scratch_dir() / "synthesize_out";
   fs::remove_all(out);
-  const auto run = run_cli({"synthesize", kBearing, "--out", out.string()});
+  const auto run = run_cli({"synthesize", kMbc500File, "--out", out.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   for (const char* f : {"summary.txt", "synthesis.json", "table3.csv", "CM_S_controller.toml",
                         "CM_S_loop.toml", "CM_S_loop.svg", "PM_T_loop.toml"}) {
@@ -75,7 +77,8 @@ TEST(CliSynthesize, ControllerFileRoundTripsThroughLti) {
 TEST(CliSynthesize, MachineRedesignIsConfirmedByNyquist) {
   const fs::path out = scratch_dir() / "redesign_out";
   fs::remove_all(out);
-  const auto run = run_cli({"synthesize", kMachine, "--evaluations", "15", "--out", out.string()});
+  const auto run =
+      run_cli({"synthesize", kCompressorFile, "--evaluations", "15", "--out", out.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.err.find("tuning the modal controller"), std::string::npos);
   const nlohmann::json claims = nlohmann::json::parse(read_text(out / "synthesis.json"));
@@ -106,21 +109,22 @@ TEST(CliSynthesize, MachineRedesignIsConfirmedByNyquist) {
   // The controller peak is in the summary beside the margins.
   EXPECT_NE(read_text(out / "summary.txt").find("controller peak [A/m]"), std::string::npos);
   // Bearing-only options are refused for a machine file.
-  EXPECT_EQ(run_cli({"synthesize", kMachine, "--config", "CM"}).exit_code, 2);
+  EXPECT_EQ(run_cli({"synthesize", kCompressorFile, "--config", "CM"}).exit_code, 2);
 }
 
 TEST(CliSynthesize, BadArgumentsExitTwoWithOneLine) {
-  const auto config = run_cli({"synthesize", kBearing, "--config", "XY"});
+  const auto config = run_cli({"synthesize", kMbc500File, "--config", "XY"});
   EXPECT_EQ(config.exit_code, 2);
-  const auto eps = run_cli({"synthesize", kBearing, "--epsilon", "-1"});
+  const auto eps = run_cli({"synthesize", kMbc500File, "--epsilon", "-1"});
   EXPECT_EQ(eps.exit_code, 2);
   EXPECT_NE(eps.err.find("control_weight"), std::string::npos) << eps.err;
-  const auto ratio = run_cli({"synthesize", kMachine, "--controller-gain-ratio", "0"});
+  const auto ratio = run_cli({"synthesize", kCompressorFile, "--controller-gain-ratio", "0"});
   EXPECT_EQ(ratio.exit_code, 2);
   EXPECT_NE(ratio.err.find("--controller-gain-ratio must be a finite number > 0"),
             std::string::npos)
       << ratio.err;
-  const auto ratio_on_bearing = run_cli({"synthesize", kBearing, "--controller-gain-ratio", "2"});
+  const auto ratio_on_bearing =
+      run_cli({"synthesize", kMbc500File, "--controller-gain-ratio", "2"});
   EXPECT_EQ(ratio_on_bearing.exit_code, 2);
   EXPECT_NE(ratio_on_bearing.err.find("are for machine files"), std::string::npos)
       << ratio_on_bearing.err;

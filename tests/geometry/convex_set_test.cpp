@@ -11,12 +11,15 @@
 #include <stdexcept>
 #include <vector>
 
+#include "ambra/numerics/constants.hpp"
+#include "support/plane_geometry.hpp"
+
 namespace ambra::geometry {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr Complex kI(0.0, 1.0);
+using numerics::kInf;
+using numerics::kPi;
+using testing::kI;
 
 // Coordinates of order one combined by a few products and sums (supports, crossings, shoelace
 // terms of polygons with O(10) vertices): rounding ≈ 10ε ≈ 2e-15; 1e-13 leaves a wide margin.
@@ -25,9 +28,9 @@ constexpr double kRounding = 1e-13;
 // and of bounds that may have been moved by the cleaning use a few times that.
 constexpr double kSlack = 5e-12;
 
-double along(Complex z, double theta) { return std::real(std::polar(1.0, -theta) * z); }
+using testing::along;
 
-double cross(Complex a, Complex b) { return a.real() * b.imag() - a.imag() * b.real(); }
+using testing::cross;
 
 std::vector<Complex> random_points(std::mt19937& gen, int count, double spread = 1.0) {
   std::normal_distribution<double> normal(0.0, spread);
@@ -59,9 +62,7 @@ double brute_force_support(const std::vector<Complex>& p, double theta) {
   return h;
 }
 
-bool has_vertex_near(const std::vector<Complex>& poly, Complex z, double tol) {
-  return std::any_of(poly.begin(), poly.end(), [&](Complex v) { return std::abs(v - z) <= tol; });
-}
+using testing::has_vertex_near;
 
 // Counter-clockwise, convex and free of repeated vertices.
 void expect_clean_convex(const std::vector<Complex>& p) {

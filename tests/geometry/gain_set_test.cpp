@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "ambra/numerics/constants.hpp"
 #include "support/random_matrix.hpp"
 
 namespace ambra::geometry {
@@ -22,8 +23,8 @@ namespace {
 
 using Complex = std::complex<double>;
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using numerics::kInf;
+using numerics::kPi;
 constexpr Complex kJ(0.0, 1.0);
 
 // A brute-force value v = xᴴK⁻¹x/xᴴx of the gain matrices below (entries of order one,
@@ -163,7 +164,7 @@ std::function<double(double)> segment_support(double lo, double hi) {
   return [=](double theta) { return std::max(std::cos(theta) * lo, std::cos(theta) * hi); };
 }
 
-std::function<double(double)> numerical_range_support(const Eigen::MatrixXcd& l) {
+std::function<double(double)> reference_numerical_range_support(const Eigen::MatrixXcd& l) {
   return [l](double theta) {
     const Complex e = std::polar(1.0, -theta);
     const Eigen::MatrixXcd h = 0.5 * (e * l + std::conj(e) * l.adjoint());
@@ -793,7 +794,7 @@ TEST(GainSetSeparation, EigenvaluesOfKL0LieInPhiTimesW) {
     k.topLeftCorner(2, 2) = random_coupled_block(gen, 0.5, 1.5, 0.15);
     k.bottomRightCorner(2, 2) = random_coupled_block(gen, 0.5, 1.5, 0.15);
     const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> solver(k * l0);
-    const auto h_w = numerical_range_support(l0);
+    const auto h_w = reference_numerical_range_support(l0);
     for (int i = 0; i < 4; ++i) {
       const Complex lambda = solver.eigenvalues()(i);
       const Eigen::VectorXcd x = solver.eigenvectors().col(i);
@@ -867,7 +868,7 @@ TEST(GainSetScaleRange, AgreesWithSeparationOfTheScaledSet) {
         Complex(-1.0, 0.3) * Eigen::MatrixXcd::Identity(2, 2) +
         0.4 * (testing::random_gaussian_matrix(gen, 2, 2).cast<Complex>() +
                kJ * testing::random_gaussian_matrix(gen, 2, 2).cast<Complex>());
-    const auto h_w = numerical_range_support(l0);
+    const auto h_w = reference_numerical_range_support(l0);
     const int angles = 180;
     for (double s0 : {0.05, 1.0, 20.0}) {
       const ScaleRange range = separation_scale_range(h_w, set, angles, s0);

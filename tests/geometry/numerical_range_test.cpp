@@ -11,13 +11,15 @@
 #include <stdexcept>
 #include <vector>
 
+#include "ambra/numerics/constants.hpp"
+#include "support/plane_geometry.hpp"
 #include "support/random_matrix.hpp"
 
 namespace ambra::geometry {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr Complex kI(0.0, 1.0);
+using numerics::kPi;
+using testing::kI;
 using Method = NumericalRange::Method;
 using Status = NumericalRange::Status;
 
@@ -31,7 +33,7 @@ constexpr double kVertexTolerance = 5e-12;
 // (numerical_range.cpp); 2e-12 covers it.
 constexpr double kFaceTolerance = 2e-12;
 
-double along(Complex z, double theta) { return std::real(std::polar(1.0, -theta) * z); }
+using testing::along;
 
 // λ_max(H(θ)) computed directly from the definition.
 double lambda_max(const Eigen::MatrixXcd& a, double theta) {
@@ -42,11 +44,9 @@ double lambda_max(const Eigen::MatrixXcd& a, double theta) {
       .maxCoeff();
 }
 
-bool has_vertex_near(const std::vector<Complex>& poly, Complex z, double tol) {
-  return std::any_of(poly.begin(), poly.end(), [&](Complex v) { return std::abs(v - z) <= tol; });
-}
+using testing::has_vertex_near;
 
-double cross(Complex a, Complex b) { return a.real() * b.imag() - a.imag() * b.real(); }
+using testing::cross;
 
 // Distance from z to a convex polygon (counter-clockwise; 1 or 2 vertices allowed), brute force.
 double distance_to_polygon(const std::vector<Complex>& p, Complex z) {
@@ -484,6 +484,27 @@ TEST(NumericalRangeIsotropic, SplitEqualsTheGeneralAlgorithm) {
   std::mt19937 gen2(8);
   EXPECT_THROW(numerical_range_isotropic(testing::random_complex_matrix(gen2, 4)),
                std::invalid_argument);
+}
+
+// The support function by its shortcuts (2×2 closed form; the isotropic split into P ± iQ, with
+// 2×2 blocks in closed form or larger ones by eigenvalues) against λ_max of the whole Hermitian
+// part, for isotropic and general matrices of sizes 2 to 6. Tolerance: both are backward-stable
+// eigenvalue computations of matrices of norm ‖A‖, a few ε·‖A‖ apart (1e-13·‖A‖).
+TEST(NumericalRangeSupport, ShortcutsEqualTheHermitianEigenvalue) {
+  std::mt19937 gen(11);
+  for (int m = 1; m <= 3; ++m) {
+    const Eigen::MatrixXcd iso =
+        isotropic(testing::random_complex_matrix(gen, m), testing::random_complex_matrix(gen, m));
+    const Eigen::MatrixXcd general = testing::random_complex_matrix(gen, 2 * m);
+    for (const Eigen::MatrixXcd* a : {&iso, &general}) {
+      for (int k = 0; k < 72; ++k) {
+        const double theta = 2.0 * kPi * k / 72.0;
+        EXPECT_NEAR(numerical_range_support(*a, theta), lambda_max(*a, theta), 1e-13 * a->norm())
+            << "m = " << m << ", theta = " << theta;
+      }
+    }
+  }
+  EXPECT_THROW(numerical_range_support(Eigen::MatrixXcd(2, 3), 0.0), std::invalid_argument);
 }
 
 // ---- The paper's method and bad input -------------------------------------------------------

@@ -15,16 +15,17 @@
 #include "ambra/models/magnetic_bearing.hpp"
 #include "io/expect_input_error.hpp"
 #include "support/compressor_magnetics.hpp"
+#include "support/example_files.hpp"
 #include "support/lantto_compressor.hpp"
 
 namespace ambra::io {
 namespace {
 
+using ambra::testing::kCompressorFile;
+
 using testing::capture_input_error;
 using testing::expect_contains;
 using testing::expect_located;
-
-const std::string kExample = ambra::testing::lantto_compressor_path();
 
 std::string read_text_file(const std::string& path) {
   std::ifstream in(path);
@@ -36,7 +37,7 @@ std::string read_text_file(const std::string& path) {
 // The 1-based line of the example that starts with `prefix`, the `occurrence`-th such line: the
 // tests locate messages without counting the lines of a file that gains sections.
 int example_line(const std::string& prefix, int occurrence = 1) {
-  std::istringstream in(read_text_file(kExample));
+  std::istringstream in(read_text_file(kCompressorFile));
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     if (line.rfind(prefix, 0) == 0 && --occurrence == 0) return number;
@@ -47,7 +48,7 @@ int example_line(const std::string& prefix, int occurrence = 1) {
 
 // The example with the first occurrence of `from` replaced by `to`.
 std::string example_with(const std::string& from, const std::string& to) {
-  std::string text = read_text_file(kExample);
+  std::string text = read_text_file(kCompressorFile);
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
@@ -60,11 +61,11 @@ InputError error_in_text(const std::string& text) {
 
 InputError error_with(const std::vector<std::string>& assignments) {
   return capture_input_error(
-      [&] { (void)read_amb_machine_file(kExample, parse_overrides(assignments)); });
+      [&] { (void)read_amb_machine_file(kCompressorFile, parse_overrides(assignments)); });
 }
 
 TEST(IoAmbMachineFile, ReadsTheAppendixOfPaper000) {
-  const AmbMachineFile f = read_amb_machine_file(kExample);
+  const AmbMachineFile f = read_amb_machine_file(kCompressorFile);
   const models::AmbMachine& m = f.machine;
   EXPECT_EQ(m.rotor.num_modes(), 3);
   EXPECT_EQ(m.rotor.num_bearings(), 2);
@@ -166,7 +167,7 @@ TEST(IoAmbMachineFile, PhaseAndCrossCouplingTogetherAreRefused) {
   const std::vector<std::string> both = {"uncertainty.bearing_phase_deg=5.0",
                                          "uncertainty.bearing_cross_coupling=0.0"};
   const models::AmbMachine phase_only =
-      read_amb_machine_file(kExample, parse_overrides(both)).machine;
+      read_amb_machine_file(kCompressorFile, parse_overrides(both)).machine;
   EXPECT_NEAR(phase_only.uncertainty.phase_rad, 5.0 * std::numbers::pi / 180.0, 1e-15);
   EXPECT_EQ(phase_only.uncertainty.cross_coupling, 0.0);
 }
@@ -212,7 +213,7 @@ channels = [1]
   const AmbMachineFile f = parse_amb_machine_text(text, "one.toml");
   ASSERT_EQ(f.machine.controller.blocks.size(), 4u);
   EXPECT_EQ(f.machine.controller.blocks[3].channels, std::vector<int>{0});
-  EXPECT_EQ(block_kind_name(f.machine.controller.blocks[2].kind), "tf");
+  EXPECT_STREQ(block_kind_name(f.machine.controller.blocks[2].kind), "tf");
 
   const InputError e = capture_input_error([&] {
     (void)parse_amb_machine_text(
@@ -230,7 +231,7 @@ channels = [1]
 // structure = "modal": the matrices come from the rigid-body modes (zero rows of K), the
 // channels are named after those modes, and the blocks address the modal channels.
 TEST(IoAmbMachineFile, ModalStructureAndPoleZeroPair) {
-  std::string text = read_text_file(kExample);
+  std::string text = read_text_file(kCompressorFile);
   const std::size_t at = text.find("coupling = [[1.0, 0.36],");
   ASSERT_NE(at, std::string::npos);
   text.replace(at, text.find("\n", text.find("[0.36, 1.0]]", at)) - at, "structure = \"modal\"");
@@ -250,7 +251,7 @@ channels = [2]
       models::modal_structure(f.machine.rotor, models::rigid_body_modes(f.machine.rotor));
   EXPECT_EQ(c.sensor_transform, expected.sensor_transform);
   EXPECT_EQ(c.coupling, expected.coupling);
-  EXPECT_EQ(block_kind_name(c.blocks.back().kind), "polezero");
+  EXPECT_STREQ(block_kind_name(c.blocks.back().kind), "polezero");
   EXPECT_EQ(c.blocks.back().channels, std::vector<int>{1});
   // Unit DC gain, and the pair's ratio (ω_p/ω_z)² at high frequency.
   const lti::RationalFunction pz = models::block_transfer_function(c.blocks.back().kind);
@@ -274,7 +275,7 @@ channels = [2]
   expect_contains(channel.what(), "controller-channel numbers 1..2");
   // An explicit sensor transform must be n_c×n_s (here 2 sensor planes): one of 2×3 is refused
   // at its field, for its shape (not as an unknown key).
-  std::string wrong = read_text_file(kExample);
+  std::string wrong = read_text_file(kCompressorFile);
   wrong.replace(wrong.find("[controller]"), 12,
                 "[controller]\nsensor_transform = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]");
   const InputError shape =
@@ -287,7 +288,8 @@ channels = [2]
 // docs/large-signal.md: the geometry bit for bit (the file writes the derived numbers in
 // shortest round-trip form), the iron law fitted through the same two points to 1e-12.
 void expect_compressor_axis(const models::RadialBearingAxisParameters& p) {
-  const models::RadialBearingAxisParameters want = ambra::testing::compressor_bearing_axis_from_dimensions();
+  const models::RadialBearingAxisParameters want =
+      ambra::testing::compressor_bearing_axis_from_dimensions();
   EXPECT_EQ(p.mu0, want.mu0);
   EXPECT_EQ(p.turns_per_pole, want.turns_per_pole);
   EXPECT_EQ(p.poles_per_magnet, want.poles_per_magnet);
@@ -309,7 +311,8 @@ void expect_compressor_axis(const models::RadialBearingAxisParameters& p) {
 
 TEST(IoAmbMachineFile, CompressorMagneticsAreTheDerivedAxis) {
   for (const std::string& path :
-       {kExample, std::string(AMBRA_SOURCE_DIR) + "/examples/lantto-compressor-redesign.toml"}) {
+       {kCompressorFile,
+        std::string(AMBRA_SOURCE_DIR) + "/examples/lantto-compressor-redesign.toml"}) {
     SCOPED_TRACE(path);
     const models::AmbMachine m = read_amb_machine_file(path).machine;
     ASSERT_EQ(m.bearings.size(), 2u);
@@ -331,7 +334,7 @@ TEST(IoAmbMachineFile, MagneticsDefaultsAndTheDirectIronLaw) {
     ASSERT_NE(at, std::string::npos) << from;
     text.replace(at, from.size(), to);
   };
-  std::string text = read_text_file(kExample);
+  std::string text = read_text_file(kCompressorFile);
   replace_first(text, "poles_per_magnet = 2 ", "# ");
   replace_first(text, "coil_resistance_ohm = 0.0", "mu0 = 1.2566e-6");
   replace_first(text,
@@ -350,7 +353,7 @@ TEST(IoAmbMachineFile, MagneticsDefaultsAndTheDirectIronLaw) {
   EXPECT_EQ(m.bearings[1].magnetics->mu0, 4e-7 * 3.14159265358979323846);
 
   // Without [bearings.magnetics] and [touchdown] the bearings are linear only.
-  std::string linear = read_text_file(kExample);
+  std::string linear = read_text_file(kCompressorFile);
   const std::size_t a = linear.find("[bearings.magnetics]");
   linear.erase(a, linear.find("[[bearings]]", a) - a);
   const std::size_t b = linear.find("[bearings.magnetics]");
@@ -462,7 +465,7 @@ TEST(IoAmbMachineFile, UnknownMagneticsAndTouchdownKeys) {
 // validate_machine() on a machine built in code: validate()'s field becomes the machine-file
 // field under bearings[j].magnetics (the angle in degrees), and the touchdown rules hold.
 TEST(IoAmbMachineFile, ValidateMachineNamesMagneticsAndTouchdownFields) {
-  const models::AmbMachine good = read_amb_machine_file(kExample).machine;
+  const models::AmbMachine good = read_amb_machine_file(kCompressorFile).machine;
   EXPECT_NO_THROW(models::validate_machine(good));
   const auto field_of = [](const models::AmbMachine& m) {
     try {

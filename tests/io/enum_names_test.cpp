@@ -32,6 +32,18 @@ TEST(EnumNames, AreTheDocumentedStrings) {
   EXPECT_STREQ(timing_name(simulation::ControllerTiming::kSampled), "sampled");
   EXPECT_STREQ(block_kind_name(models::ControllerBlockKind{models::NotchBlock{}}), "notch");
   EXPECT_STREQ(verdict_level_name(VerdictItem::Level::kInformation), "information");
+  EXPECT_STREQ(gain_interval_status_name(analysis::GainInterval::Status::kNotReached),
+               "not_reached");
+  EXPECT_STREQ(gain_interval_status_name(analysis::GainInterval::Status::kNominalNotStable),
+               "nominal_not_stable");
+}
+
+TEST(EnumNames, OperatingPointStatus) {
+  EXPECT_STREQ(operating_point_status_name(models::OperatingPointStatus::kFound), "found");
+  EXPECT_STREQ(operating_point_status_name(models::OperatingPointStatus::kExceedsCurrentLimit),
+               "exceeds_current_limit");
+  EXPECT_STREQ(operating_point_status_name(models::OperatingPointStatus::kIterationLimit),
+               "iteration_limit");
 }
 
 }  // namespace

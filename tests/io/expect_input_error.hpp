@@ -7,7 +7,7 @@
 
 #include "ambra/io/input_error.hpp"
 
-namespace ambra::io::testing {
+namespace ambra::testing {
 
 inline std::string data_path(const std::string& name) {
   return std::string(AMBRA_SOURCE_DIR) + "/tests/data/" + name;
@@ -15,18 +15,18 @@ inline std::string data_path(const std::string& name) {
 
 /// The InputError that `action` throws; a test failure (and an empty error) when it throws none.
 template <typename Action>
-InputError capture_input_error(Action&& action) {
+io::InputError capture_input_error(Action&& action) {
   try {
     std::forward<Action>(action)();
-  } catch (const InputError& error) {
+  } catch (const io::InputError& error) {
     return error;
   }
   ADD_FAILURE() << "expected an InputError";
-  return InputError("", 0, "", "", "");
+  return io::InputError("", 0, "", "", "");
 }
 
 /// The message locates the problem as `file:line: field`, in the error's fields and in what().
-inline void expect_located(const InputError& error, const std::string& file_suffix, int line,
+inline void expect_located(const io::InputError& error, const std::string& file_suffix, int line,
                            const std::string& field) {
   const std::string what = error.what();
   EXPECT_TRUE(error.file().ends_with(file_suffix)) << error.file();
@@ -47,4 +47,4 @@ inline void expect_contains(const std::string& text, const std::string& part) {
   EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in: " << text;
 }
 
-}  // namespace ambra::io::testing
+}  // namespace ambra::testing

@@ -7,12 +7,13 @@
 #include <numbers>
 #include <string>
 
+#include "ambra/numerics/constants.hpp"
 #include "io/text_format.hpp"
 
 namespace ambra::io {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using numerics::kInf;
 const double kNaN = std::nan("");
 
 // docs/output-formats.md, "Numbers that are not finite": a finite number is a number, ±∞ the

@@ -6,11 +6,12 @@
 #include <string>
 
 #include "ambra/io/input_error.hpp"
+#include "support/example_files.hpp"
 
 namespace ambra::io {
 namespace {
 
-const std::string kExample = std::string(AMBRA_SOURCE_DIR) + "/examples/mbc500.toml";
+using ambra::testing::kMbc500File;
 
 std::string bearing_text(const std::string& bearing_lines, const std::string& extra = "") {
   return "[machine]\nname = \"t\"\n\n[bearing]\n" + bearing_lines + extra;
@@ -34,7 +35,7 @@ void expect_error(const std::string& text, const std::string& field, int line,
 }
 
 TEST(IoLevitationBearingFile, ReadsTheBundledMbc500) {
-  const LevitationBearingFile f = read_levitation_bearing_file(kExample);
+  const LevitationBearingFile f = read_levitation_bearing_file(kMbc500File);
   EXPECT_EQ(f.name, "MBC500");
   EXPECT_DOUBLE_EQ(f.bearing.turns, 220.0);
   EXPECT_DOUBLE_EQ(f.bearing.nominal_gap_m, 4.0e-4);
@@ -45,7 +46,7 @@ TEST(IoLevitationBearingFile, ReadsTheBundledMbc500) {
 
 TEST(IoLevitationBearingFile, OverridesReplaceValues) {
   const std::vector<Override> set{{"bearing.R", "3.3"}, {"bearing.gamma", "0.6"}};
-  const LevitationBearingFile f = read_levitation_bearing_file(kExample, set);
+  const LevitationBearingFile f = read_levitation_bearing_file(kMbc500File, set);
   EXPECT_DOUBLE_EQ(f.bearing.resistance_ohm, 3.3);
   EXPECT_DOUBLE_EQ(f.bearing.derating, 0.6);
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "ambra/analysis/generalized_nyquist.hpp"
 #include "ambra/analysis/machine_frequency.hpp"
 #include "ambra/analysis/machine_poles.hpp"
 #include "ambra/analysis/machine_stability.hpp"
@@ -138,6 +139,30 @@ TEST(IoMachineReport, RegionSweepJsonHasOneCutPerFrequencyAndNullWhereThereIsNon
       EXPECT_DOUBLE_EQ(j["real_axis"][f]["lower"].get<double>(), s.real_axis[f].lower);
     }
   }
+}
+
+// The statuses of the certified intervals (made by hand): an end that is the search limit says
+// so, and the phase search that stopped at its limit says so, beside the numbers.
+TEST(IoMachineReport, NyquistJsonCarriesTheSearchStatuses) {
+  analysis::GeneralizedNyquistResult r;
+  r.machine = "test rotor";
+  r.nominal_stable = true;
+  r.nominal_certified = true;
+  r.robust_gain = {analysis::GainInterval::Status::kNotReached, 0.4, 50.0, true, false, 120.0, 0.0};
+  r.exact_gain = {analysis::GainInterval::Status::kFound, 0.3, 7.5, true, true, 0.0, 0.0};
+  r.robust_phase_deg = 89.0;
+  r.robust_phase_reached = false;
+  const nlohmann::json j = to_json(r);
+  EXPECT_EQ(j["robust_gain"]["status"], "not_reached");
+  EXPECT_EQ(j["robust_gain"]["lower"].get<double>(), 0.4);
+  EXPECT_EQ(j["robust_gain"]["upper"].get<double>(), 50.0);
+  EXPECT_TRUE(j["robust_gain"]["lower_reached"].get<bool>());
+  EXPECT_FALSE(j["robust_gain"]["upper_reached"].get<bool>());
+  EXPECT_EQ(j["robust_gain"]["lower_frequency_hz"].get<double>(), 120.0);
+  EXPECT_EQ(j["exact_gain"]["status"], "found");
+  EXPECT_TRUE(j["exact_gain"]["upper_reached"].get<bool>());
+  EXPECT_FALSE(j["exact_gain"].contains("lower_frequency_hz"));
+  EXPECT_FALSE(j["robust_phase_reached"].get<bool>());
 }
 
 void expect_no_non_finite_numbers(const nlohmann::json& j, const std::string& where) {

@@ -8,14 +8,13 @@
 #include <vector>
 
 #include "ambra/io/amb_machine_file.hpp"
+#include "support/lantto_compressor.hpp"
 #include "support/svg_reading.hpp"
 
 namespace ambra::io {
 namespace {
 
-models::AmbMachine compressor() {
-  return read_amb_machine_file(AMBRA_SOURCE_DIR "/examples/lantto-compressor.toml").machine;
-}
+using testing::lantto_compressor;
 
 std::set<std::string> keys_of(const nlohmann::json& j) {
   std::set<std::string> keys;
@@ -29,18 +28,11 @@ std::string printed(const char* pattern, double v) {
   return buffer;
 }
 
-TEST(MagneticsReport, StatusNames) {
-  EXPECT_STREQ(operating_point_status_name(models::OperatingPointStatus::kFound), "found");
-  EXPECT_STREQ(operating_point_status_name(models::OperatingPointStatus::kExceedsCurrentLimit),
-               "exceeds_current_limit");
-  EXPECT_STREQ(operating_point_status_name(models::OperatingPointStatus::kIterationLimit),
-               "iteration_limit");
-}
-
 // The layout of docs/output-formats.md ("magnetics"), and values that are the result's fields
 // (JSON keeps a double exactly, so they compare equal).
 TEST(MagneticsReport, JsonCarriesTheResult) {
-  const analysis::BearingMagneticsResult r = analysis::analyze_bearing_magnetics(compressor());
+  const analysis::BearingMagneticsResult r =
+      analysis::analyze_bearing_magnetics(lantto_compressor());
   const nlohmann::json j = to_json(r);
   EXPECT_EQ(keys_of(j),
             (std::set<std::string>{"name", "gap_factors", "max_load_fraction_of_capacity",
@@ -124,7 +116,7 @@ TEST(MagneticsReport, JsonCarriesTheResult) {
 }
 
 TEST(MagneticsReport, SummaryHasTheKeyLines) {
-  models::AmbMachine m = compressor();
+  models::AmbMachine m = lantto_compressor();
   const analysis::BearingMagneticsResult r = analysis::analyze_bearing_magnetics(m);
   const std::string s = format_magnetics_summary(r);
   const auto has = [&](const std::string& part) {
@@ -149,13 +141,14 @@ TEST(MagneticsReport, SummaryHasTheKeyLines) {
   ASSERT_TRUE(r.bearings.front().covered_by_uncertainty);
   has("covers it\n");
   // An interval that misses the lower factor by 0.01 is reported as such.
-  m.uncertainty.gain_lower = r.bearings.front().current_stiffness_factor_lower + 0.01;
+  m.uncertainty.gains.bearing_lower = r.bearings.front().current_stiffness_factor_lower + 0.01;
   const std::string narrow = format_magnetics_summary(analysis::analyze_bearing_magnetics(m));
   EXPECT_NE(narrow.find("does NOT cover it\n"), std::string::npos) << narrow;
 }
 
 TEST(MagneticsReport, FigureHasTheTwoPanels) {
-  const analysis::BearingMagneticsResult r = analysis::analyze_bearing_magnetics(compressor());
+  const analysis::BearingMagneticsResult r =
+      analysis::analyze_bearing_magnetics(lantto_compressor());
   const std::vector<ReportFile> files = render_magnetics_figures(r);
   ASSERT_EQ(files.size(), 1u);
   EXPECT_EQ(files[0].name, "magnetics.svg");
@@ -186,7 +179,7 @@ TEST(MagneticsReport, FigureHasTheTwoPanels) {
             std::string::npos);
 
   // Two designs: each bearing's curves, prefixed by its name.
-  models::AmbMachine m = compressor();
+  models::AmbMachine m = lantto_compressor();
   m.bearings[1].magnetics->nominal_gap_m *= 1.2;
   const analysis::BearingMagneticsResult two = analysis::analyze_bearing_magnetics(m);
   const std::string svg2 = render_magnetics_figures(two).front().content;

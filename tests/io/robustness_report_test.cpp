@@ -72,6 +72,7 @@ TEST(RobustnessReport, JsonCarriesEveryMethodAndWritesAnInfiniteMarginAsInf) {
   r.mu_mixed_full.points = {{1.0, 0.0, 0.5}};
   r.mu_mixed_full.peak_upper = 1.1;
   r.mu_mixed_full.margin = 1.0 / 1.1;
+  r.mu_mixed_full.solve_limited_bounds = 3;
   r.mu_lower_margin = std::numeric_limits<double>::infinity();
   const nlohmann::json j = to_json(r);
   for (const char* name : {"gershgorin", "regions", "structured_regions", "mu_complex", "mu_mixed",
@@ -82,6 +83,7 @@ TEST(RobustnessReport, JsonCarriesEveryMethodAndWritesAnInfiniteMarginAsInf) {
   }
   EXPECT_EQ(j["mu_lower_bound_margin"], "inf");
   EXPECT_FALSE(j["mu_mixed_full_set"].contains("points"));
+  EXPECT_EQ(j["mu_mixed_full_set"]["solve_limited_bounds"].get<int>(), 3);
   EXPECT_FALSE(j["mu_mixed_full_set"].contains("destabilizing_pole"));
   EXPECT_EQ(to_json(r.mu_mixed_full)["points"].size(), 1u);
 }

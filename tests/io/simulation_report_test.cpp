@@ -6,23 +6,23 @@
 #include <string>
 
 #include "ambra/io/amb_machine_file.hpp"
+#include "support/lantto_compressor.hpp"
 
 namespace ambra::io {
 namespace {
 
-models::AmbMachine compressor() {
-  return read_amb_machine_file(AMBRA_SOURCE_DIR "/examples/lantto-compressor.toml").machine;
-}
+using testing::lantto_compressor;
 
 // Three short hammer runs (their limits: tests/simulation/gain_study_test.cpp): JSON, summary
 // and files carry them.
 TEST(SimulationReport, StudySerializesAndRenders) {
-  const models::AmbMachine m = compressor();
+  const models::AmbMachine m = lantto_compressor();
   simulation::SimulationOptions options;
   options.duration_s = 0.05;
   options.output_rate_hz = 200000.0;  // 10 001 rows: the CSV must thin them to ≤ 5000
   options.pulses.push_back({0, 0, 0.05, 5e-4, 0.0});
-  const simulation::GainStudy study = simulation::run_gain_study(m, "hammer", options, {0.5, 1.0, 3.0});
+  const simulation::GainStudy study =
+      simulation::run_gain_study(m, "hammer", options, {0.5, 1.0, 3.0});
   const analysis::GainInterval file = analysis::exact_common_gain_interval(m, 0.0);
 
   const nlohmann::json j = to_json(study);

@@ -35,8 +35,9 @@ void badly_scaled(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c,
 
 // Each scaling is a power of two, so every entry of A, B and C changes by an exact power of two;
 // the transfer function is that of the well-scaled system the bad one was made from (1e-9
-// relative: the balanced realization keeps a spread the powers of two cannot remove); the balanced off-diagonal norms are within a
-// factor 4 of each other per state (the dgebal rule: a power of two is kept only if it helps).
+// relative: the balanced realization keeps a spread the powers of two cannot remove); the balanced
+// off-diagonal norms are within a factor 4 of each other per state (the dgebal rule: a power of two
+// is kept only if it helps).
 TEST(Balancing, DiagonalPowersOfTwoKeepTheTransferFunction) {
   for (const bool with_io : {false, true}) {
     Eigen::MatrixXd a0, b0, c0, ar, br, cr;
@@ -56,10 +57,10 @@ TEST(Balancing, DiagonalPowersOfTwoKeepTheTransferFunction) {
     for (const double w : {0.1, 1.0, 10.0}) {
       const auto h = [&](const Eigen::MatrixXd& aa, const Eigen::MatrixXd& bb,
                          const Eigen::MatrixXd& cc) {
-        return Eigen::MatrixXcd(
-            cc.cast<cd>() *
-            (cd(0.0, w) * Eigen::MatrixXcd::Identity(5, 5) - aa.cast<cd>()).fullPivLu().solve(
-                bb.cast<cd>()));
+        return Eigen::MatrixXcd(cc.cast<cd>() *
+                                (cd(0.0, w) * Eigen::MatrixXcd::Identity(5, 5) - aa.cast<cd>())
+                                    .fullPivLu()
+                                    .solve(bb.cast<cd>()));
       };
       const Eigen::MatrixXcd h0 = h(ar, br, cr), h1 = h(a, b, c);
       EXPECT_LT((h1 - h0).norm(), 1e-9 * h0.norm()) << with_io << " " << w;
@@ -84,6 +85,16 @@ TEST(Balancing, StateSpaceFormKeepsNames) {
   EXPECT_EQ(balanced.output_names(), g.output_names());
   EXPECT_EQ(balanced.d(), g.d());
   EXPECT_LT(balanced.a().cwiseAbs().maxCoeff(), g.a().cwiseAbs().maxCoeff());
+}
+
+// The factor is a power of two (so scaling by it is exact) and the nearest one to to/from on a
+// log scale; the exponent is clamped so that no factor overflows.
+TEST(Balancing, PowerOfTwoRatioIsTheNearestPowerOfTwo) {
+  EXPECT_EQ(power_of_two_ratio(1.0, 1.0), 1.0);
+  EXPECT_EQ(power_of_two_ratio(3.0, 100.0), 32.0);  // 100/3 = 33.3, log2 = 5.06
+  EXPECT_EQ(power_of_two_ratio(100.0, 3.0), 1.0 / 32.0);
+  EXPECT_EQ(power_of_two_ratio(1.0, 0.75), 1.0);  // log2 0.75 = -0.415 rounds to 0
+  EXPECT_EQ(power_of_two_ratio(1e-300, 1e300), std::ldexp(1.0, 1000));
 }
 
 }  // namespace

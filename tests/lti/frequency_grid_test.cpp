@@ -10,12 +10,14 @@
 #include <stdexcept>
 #include <vector>
 
+#include "ambra/numerics/constants.hpp"
+
 namespace ambra::lti {
 namespace {
 
 using Complex = std::complex<double>;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using numerics::kNaN;
 
 // Poles -ζω_n ± jω_n·sqrt(1-ζ²) of ω_n²/(s² + 2ζω_n s + ω_n²).
 std::vector<Complex> resonance_poles(double wn, double zeta) {
@@ -103,6 +105,21 @@ TEST(FrequencyGrid, ResonanceWithZeta1e4HasPointsInItsHalfPowerBand) {
   EXPECT_EQ(std::count_if(plain.begin(), plain.end(),
                           [&](double x) { return std::abs(x - wd) <= half_width; }),
             0);
+}
+
+// The same pole twice, the second copy a few ulps off (as x and y of an isotropic machine come
+// out of an eigenvalue solver), gives the grid of the pole alone: no near-duplicate points.
+TEST(FrequencyGrid, RepeatedPolesThatDifferByRoundingGiveOneCluster) {
+  const double wn = 2.0 * std::numbers::pi * 557.0;
+  std::vector<std::complex<double>> once = resonance_poles(wn, 0.02);
+  std::vector<std::complex<double>> twice = once;
+  for (const auto& p : once)
+    twice.push_back(p * (1.0 + 4.0 * std::numeric_limits<double>::epsilon()));
+  const std::vector<double> a = pole_aware_grid(once, 10.0, 1e5);
+  const std::vector<double> b = pole_aware_grid(twice, 10.0, 1e5);
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_TRUE(strictly_increasing(b));
+  for (std::size_t k = 1; k < b.size(); ++k) EXPECT_GT(b[k] - b[k - 1], 1e-12 * b[k]) << k;
 }
 
 TEST(FrequencyGrid, PoleAwareGridCatchesClosedFormResonancePeak) {

@@ -27,7 +27,7 @@ const Complex kPoints[] = {{0.0, 0.3}, {0.0, 2.0}, {1.5, -0.7}, {-0.2, 10.0}};
 
 // Each comparison below is between two formulas of a few flops on O(1) numbers: 1e-13
 // relative is ~500 ulps, generous for that and tight enough to catch any wrong sign or term.
-constexpr double kTol = 1e-13;
+constexpr double kResponseTol = 1e-13;
 
 TEST(Interconnect, SeriesIsTheProductOfResponses) {
   const StateSpace g1 = lag(2.0, 1.0, "i_ref", "force");
@@ -37,7 +37,8 @@ TEST(Interconnect, SeriesIsTheProductOfResponses) {
   EXPECT_EQ(g.output_names().front(), "y1");
   for (Complex s : kPoints) {
     const Complex expected = 2.0 / (s + 1.0) * (s + 3.0) / (s + 7.0);
-    EXPECT_NEAR(std::abs(direct_response(g, s)(0, 0) - expected) / std::abs(expected), 0.0, kTol);
+    EXPECT_NEAR(std::abs(direct_response(g, s)(0, 0) - expected) / std::abs(expected), 0.0,
+                kResponseTol);
   }
 }
 
@@ -45,7 +46,8 @@ TEST(Interconnect, ParallelIsTheSumOfResponses) {
   const StateSpace g = parallel(lag(2.0, 1.0), lead(3.0, 7.0));
   for (Complex s : kPoints) {
     const Complex expected = 2.0 / (s + 1.0) + (s + 3.0) / (s + 7.0);
-    EXPECT_NEAR(std::abs(direct_response(g, s)(0, 0) - expected) / std::abs(expected), 0.0, kTol);
+    EXPECT_NEAR(std::abs(direct_response(g, s)(0, 0) - expected) / std::abs(expected), 0.0,
+                kResponseTol);
   }
   EXPECT_THROW(parallel(lag(1, 1), append(lag(1, 1), lag(1, 1))), std::invalid_argument);
 }
@@ -60,9 +62,9 @@ TEST(Interconnect, NegativeAndPositiveFeedbackWithFeedthrough) {
     const Complex expected_neg = l1 / (1.0 + l1 * (s + 0.5) / (s + 2.0));
     const Complex expected_pos = l1 / (1.0 - l1 * 0.25 / (s + 2.0));
     EXPECT_NEAR(std::abs(direct_response(neg, s)(0, 0) - expected_neg) / std::abs(expected_neg),
-                0.0, kTol);
+                0.0, kResponseTol);
     EXPECT_NEAR(std::abs(direct_response(pos, s)(0, 0) - expected_pos) / std::abs(expected_pos),
-                0.0, kTol);
+                0.0, kResponseTol);
   }
 }
 
@@ -77,7 +79,7 @@ TEST(Interconnect, MimoFeedbackMatchesTheMatrixFormula) {
     const Eigen::MatrixXcd l1 = direct_response(g1, s);
     const Eigen::MatrixXcd expected =
         (Eigen::MatrixXcd::Identity(2, 2) + l1 * k.cast<Complex>()).inverse() * l1;
-    EXPECT_LT(testing::relative_difference(direct_response(cl, s), expected), kTol);
+    EXPECT_LT(testing::relative_difference(direct_response(cl, s), expected), kResponseTol);
   }
 }
 
@@ -98,8 +100,8 @@ TEST(Interconnect, AppendSelectAndRenameCarryNames) {
   EXPECT_EQ(sub.input_names(), (std::vector<std::string>{"iz", "ix"}));
   for (Complex s : kPoints) {
     const Eigen::MatrixXcd v = direct_response(sub, s);
-    EXPECT_NEAR(std::abs(v(0, 0) - 3.0 / (s + 3.0)), 0.0, kTol);
-    EXPECT_NEAR(std::abs(v(0, 1)), 0.0, kTol);  // no coupling from ix to fz
+    EXPECT_NEAR(std::abs(v(0, 0) - 3.0 / (s + 3.0)), 0.0, kResponseTol);
+    EXPECT_NEAR(std::abs(v(0, 1)), 0.0, kResponseTol);  // no coupling from ix to fz
   }
   EXPECT_THROW(select(g, std::vector<std::string>{"nope"}, std::vector<std::string>{"fx"}),
                std::invalid_argument);

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "ambra/numerics/constants.hpp"
 #include "support/coefficients.hpp"
 
 namespace ambra::lti {
@@ -19,9 +20,9 @@ namespace {
 using Complex = std::complex<double>;
 using testing::Coefficients;
 
-constexpr double kPi = std::numbers::pi;
+using numerics::kPi;
 constexpr double kDeg = 180.0 / kPi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using numerics::kInf;
 
 // Crossover frequencies are Newton-polished to rounding level; what is left is the rounding of
 // evaluating L, a few ε times the crossover's condition (|ω·d log L/dω|⁻¹, of order one for these

@@ -12,6 +12,7 @@
 #include "ambra/lti/margins.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/lti/transfer_function.hpp"
+#include "support/direct_response.hpp"
 
 namespace ambra::lti {
 namespace {
@@ -21,7 +22,8 @@ using Eigen::MatrixXd;
 
 // Points where responses are compared: on the imaginary axis, off it on both sides, near and far
 // from the poles of the examples (all of which lie in [-4, -1] unless stated).
-const std::vector<Complex> kPoints{{0.0, 0.5}, {1.0, 2.0}, {-0.3, 0.1}, {0.0, 10.0}, {-2.5, -3.0}};
+const std::vector<Complex> kComparisonPoints{
+    {0.0, 0.5}, {1.0, 2.0}, {-0.3, 0.1}, {0.0, 10.0}, {-2.5, -3.0}};
 
 // Responses of the small examples: a realization from orthogonal transformations of
 // well-scaled data reproduces G(s) to a few hundred eps relative to |G| plus the size of the
@@ -29,15 +31,7 @@ const std::vector<Complex> kPoints{{0.0, 0.5}, {1.0, 2.0}, {-0.3, 0.1}, {0.0, 10
 // and fails for any wrong coefficient or missing mode.
 constexpr double kResponseTolerance = 1e-11;
 
-// G(s) = C (sI - A)^-1 B + D by a dense LU solve, independent of the library's evaluators.
-Eigen::MatrixXcd direct_response(const StateSpace& sys, Complex s) {
-  Eigen::MatrixXcd g = sys.d().cast<Complex>();
-  const Eigen::Index n = sys.num_states();
-  if (n == 0) return g;
-  const Eigen::MatrixXcd pencil = s * Eigen::MatrixXcd::Identity(n, n) - sys.a().cast<Complex>();
-  g += sys.c().cast<Complex>() * pencil.fullPivLu().solve(sys.b().cast<Complex>());
-  return g;
-}
+using testing::direct_response;
 
 Complex evaluate(const std::vector<double>& descending, Complex s) {
   Complex acc = 0.0;
@@ -48,7 +42,7 @@ Complex evaluate(const std::vector<double>& descending, Complex s) {
 void expect_response(const StateSpace& sys,
                      const std::function<Eigen::MatrixXcd(Complex)>& expected,
                      double tolerance = kResponseTolerance) {
-  for (const Complex& s : kPoints) {
+  for (const Complex& s : kComparisonPoints) {
     const Eigen::MatrixXcd want = expected(s);
     const Eigen::MatrixXcd got = direct_response(sys, s);
     ASSERT_EQ(got.rows(), want.rows());
@@ -381,7 +375,7 @@ TEST(Realization, CancellationToleranceDecidesNearCommonRoots) {
   const RationalFunction kept = to_transfer_function(sys, 0.0).channel(0, 0);
   EXPECT_EQ(kept.denominator.degree(), 2);
   EXPECT_EQ(kept.numerator.degree(), 1);
-  for (const Complex& s : kPoints) {
+  for (const Complex& s : kComparisonPoints) {
     const Complex want = 1.0 / (s + 1.0) + 1e-11 / (s + 2.0);
     // Dropping the 1e-11 residue changes G by at most 1e-11/|s + 2| relative to |G| ~ 1.
     EXPECT_LE(std::abs(cancelled.evaluate(s) - want), 1e-10 * std::abs(want)) << s;

@@ -9,13 +9,14 @@
 
 #include "ambra/lti/frequency_grid.hpp"
 #include "ambra/lti/poles_zeros.hpp"
+#include "ambra/numerics/constants.hpp"
 #include "support/lantto_compressor.hpp"
 
 namespace ambra::models {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
+using numerics::kPi;
 
 // Distance from z to the nearest element of set.
 double distance_to_set(cd z, const std::vector<cd>& set) {

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "ambra/numerics/constants.hpp"
+
 namespace ambra::numerics {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using numerics::kPi;
 
 TEST(NumericsClausen, KnownValues) {
   // Catalan's constant and Cl₂(π/3) to 16 digits (OEIS A006752, A143298). The series is summed

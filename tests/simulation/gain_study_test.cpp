@@ -5,13 +5,12 @@
 #include <stdexcept>
 
 #include "ambra/io/amb_machine_file.hpp"
+#include "support/lantto_compressor.hpp"
 
 namespace ambra::simulation {
 namespace {
 
-models::AmbMachine compressor() {
-  return io::read_amb_machine_file(AMBRA_SOURCE_DIR "/examples/lantto-compressor.toml").machine;
-}
+using testing::lantto_compressor;
 
 SimulationOptions short_hammer() {
   SimulationOptions o;
@@ -25,7 +24,7 @@ SimulationOptions short_hammer() {
 // the last factor before the first run that is not stable; the linear limits are the exact k·I
 // intervals of the same loop, the circuit's from the linearization at the centre.
 TEST(GainStudy, LimitsComeFromTheRunsAndTheExactIntervals) {
-  const models::AmbMachine m = compressor();
+  const models::AmbMachine m = lantto_compressor();
   const GainStudy study = run_gain_study(m, "hammer", short_hammer(), {0.5, 1.0, 3.0});
   ASSERT_EQ(study.runs.size(), 3u);
   EXPECT_EQ(study.runs[0].verdict, Verdict::kStable);
@@ -46,13 +45,13 @@ TEST(GainStudy, LimitsComeFromTheRunsAndTheExactIntervals) {
 
 // A first run that is not stable leaves the large-signal limit at 0.
 TEST(GainStudy, AnUnstableFirstRunGivesLimitZero) {
-  const GainStudy study = run_gain_study(compressor(), "hammer", short_hammer(), {3.0});
+  const GainStudy study = run_gain_study(lantto_compressor(), "hammer", short_hammer(), {3.0});
   EXPECT_NE(study.runs[0].verdict, Verdict::kStable);
   EXPECT_EQ(study.large_signal_limit, 0.0);
 }
 
 TEST(GainStudy, RefusesAnEmptyOrNonPositiveGainList) {
-  const models::AmbMachine m = compressor();
+  const models::AmbMachine m = lantto_compressor();
   EXPECT_THROW((void)run_gain_study(m, "hammer", short_hammer(), {}), std::invalid_argument);
   EXPECT_THROW((void)run_gain_study(m, "hammer", short_hammer(), {1.0, 0.0}),
                std::invalid_argument);

@@ -20,7 +20,7 @@ namespace {
 
 // The compressor of paper 000 as bundled, with the magnetic circuit the file derives from the
 // appendix on both bearings, and no touchdown bearings unless a test adds them.
-models::AmbMachine compressor() {
+models::AmbMachine compressor_without_touchdown() {
   models::AmbMachine m =
       io::read_amb_machine_file(AMBRA_SOURCE_DIR "/examples/lantto-compressor.toml").machine;
   AMBRA_DEMAND(m.bearings.size() == 2 && m.bearings[0].magnetics && m.bearings[1].magnetics);
@@ -100,7 +100,7 @@ std::vector<double> linear_hammer_response(const models::AmbMachine& m, double i
 // file's own k_C = 220 N/A (vs the circuit's 226.5) make, checked below so that the comparison is
 // known to discriminate.
 TEST(TimeSimulation, SmallHammerMatchesTheLinearizedLoop) {
-  const models::AmbMachine m = compressor();
+  const models::AmbMachine m = compressor_without_touchdown();
   SimulationOptions o = hammer(1e-4, 0.05);
   o.relative_tolerance = 1e-8;
   o.absolute_tolerance = 1e-8;
@@ -133,7 +133,7 @@ TEST(TimeSimulation, SmallHammerMatchesTheLinearizedLoop) {
 
 // The linear actuator (eq. A1) follows the same linear loop: only the integrator's error remains.
 TEST(TimeSimulation, LinearActuatorMatchesTheLinearLoop) {
-  const models::AmbMachine m = compressor();
+  const models::AmbMachine m = compressor_without_touchdown();
   SimulationOptions o = hammer(0.05, 0.03);
   o.actuator = ActuatorModel::kLinear;
   o.relative_tolerance = 1e-9;
@@ -157,7 +157,7 @@ TEST(TimeSimulation, LinearActuatorMatchesTheLinearLoop) {
 // at rtol 1e-10 over the run's ~10⁴ steps accumulates to 1.7e-8 of the energy (measured); 1e-7
 // bounds that, while a missing or wrong-signed gyroscopic or circulatory term changes it by O(1).
 TEST(TimeSimulation, FreeRotorConservesEnergyAndMomentum) {
-  models::AmbMachine m = compressor();
+  models::AmbMachine m = compressor_without_touchdown();
   m.rotor.damping.setZero();
   SimulationOptions o;
   o.duration_s = 0.2;
@@ -195,7 +195,7 @@ TEST(TimeSimulation, FreeRotorConservesEnergyAndMomentum) {
 // A blow far beyond the bearing's capacity: coil references clip at max_current_a, the
 // amplifiers at ±max_voltage_v, and no coil current reverses (unipolar amplifiers).
 TEST(TimeSimulation, SaturationLimitsCurrentsAndVoltages) {
-  const models::AmbMachine m = compressor();
+  const models::AmbMachine m = compressor_without_touchdown();
   const models::RadialBearingAxisParameters p = *m.bearings[0].magnetics;
   const SimulationResult r = simulate(m, hammer(2.0, 0.1));
   EXPECT_GT(r.peaks.current_limited_fraction, 0.0);
@@ -211,7 +211,7 @@ TEST(TimeSimulation, SaturationLimitsCurrentsAndVoltages) {
 // Touchdown: with a 20 µm clearance the same blow ends in contact; the contact is detected, its
 // time lies inside the run after the blow, and the penetration is what the contact force says.
 TEST(TimeSimulation, ContactIsDetectedAtTheTouchdownBearing) {
-  models::AmbMachine m = compressor();
+  models::AmbMachine m = compressor_without_touchdown();
   m.touchdown = models::TouchdownBearing{20e-6, 2e7, 2000.0};
   const SimulationResult r = simulate(m, hammer(0.5, 0.05));
   EXPECT_EQ(r.verdict, Verdict::kContact);
@@ -232,7 +232,7 @@ TEST(TimeSimulation, ContactIsDetectedAtTheTouchdownBearing) {
 // half-sample lag (ωT/2 ≈ 0.02 rad at the 300 Hz of the rigid modes: a few % of the response);
 // a 2-sample delay at 5 kHz (0.4 ms, 43° at 300 Hz) must change it far more.
 TEST(TimeSimulation, SampledControllerApproachesTheContinuousOne) {
-  const models::AmbMachine m = compressor();
+  const models::AmbMachine m = compressor_without_touchdown();
   SimulationOptions o = hammer(0.05, 0.03);
   const SimulationResult cont = simulate(m, o);
   o.timing = ControllerTiming::kSampled;
@@ -252,7 +252,7 @@ TEST(TimeSimulation, SampledControllerApproachesTheContinuousOne) {
 // bearing planes sit 0.22 µm below the sensors' zero: the bending mode's static sag, the sensors
 // held at zero by the integral action); the bearing-plane masses add up to the translational mass.
 TEST(TimeSimulation, GravityStartsInEquilibrium) {
-  const models::AmbMachine m = compressor();
+  const models::AmbMachine m = compressor_without_touchdown();
   const std::vector<double> masses = bearing_plane_masses(m);
   ASSERT_EQ(masses.size(), 2u);
   EXPECT_NEAR(masses[0] + masses[1], 40.7, 1e-9);
@@ -273,7 +273,7 @@ TEST(TimeSimulation, GravityStartsInEquilibrium) {
 // Above the linear limit (2.13 at 50 000 1/min for the circuit's linearization) the blow's
 // motion does not decay; well below it, it does.
 TEST(TimeSimulation, VerdictSeparatesDecayFromSustainedMotion) {
-  const models::AmbMachine m = compressor();
+  const models::AmbMachine m = compressor_without_touchdown();
   SimulationOptions o = hammer(0.05, 0.5);
   o.speed.start_rad_s = models::rpm_to_rad_s(50000.0);
   o.gain_factor = 1.0;
@@ -289,7 +289,7 @@ TEST(TimeSimulation, VerdictSeparatesDecayFromSustainedMotion) {
 // (nm) the loop is linear, so doubling σ doubles the motion it causes (to 1e-3: the circuit's
 // second-order terms are ~1e-5 of it), in the continuous and in the sampled controller.
 TEST(TimeSimulation, SensorNoiseIsReproducibleAndScales) {
-  const models::AmbMachine m = compressor();
+  const models::AmbMachine m = compressor_without_touchdown();
   for (const ControllerTiming timing :
        {ControllerTiming::kContinuous, ControllerTiming::kSampled}) {
     SimulationOptions o;
@@ -312,7 +312,7 @@ TEST(TimeSimulation, SensorNoiseIsReproducibleAndScales) {
 }
 
 TEST(TimeSimulation, GainSweepRunsInParallelInOrder) {
-  const models::AmbMachine m = compressor();
+  const models::AmbMachine m = compressor_without_touchdown();
   const SimulationOptions o = hammer(0.05, 0.02);
   const std::vector<double> gains = {0.5, 1.0, 2.0};
   const std::vector<SimulationResult> sweep = simulate_gain_sweep(m, o, gains, 2);
@@ -325,7 +325,7 @@ TEST(TimeSimulation, GainSweepRunsInParallelInOrder) {
 }
 
 TEST(TimeSimulation, RejectsOptionsThatMakeNoSense) {
-  models::AmbMachine m = compressor();
+  models::AmbMachine m = compressor_without_touchdown();
   SimulationOptions o;
   o.duration_s = 0.0;
   EXPECT_THROW(simulate(m, o), std::invalid_argument);

@@ -12,6 +12,7 @@ namespace ambra::testing {
 
 inline Eigen::MatrixXcd direct_response(const lti::StateSpace& sys, std::complex<double> s) {
   const Eigen::Index n = sys.num_states();
+  if (n == 0) return sys.d().cast<std::complex<double>>();
   const Eigen::MatrixXcd m =
       s * Eigen::MatrixXcd::Identity(n, n) - sys.a().cast<std::complex<double>>();
   const Eigen::MatrixXcd x = m.fullPivLu().solve(sys.b().cast<std::complex<double>>());

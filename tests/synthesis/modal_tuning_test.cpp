@@ -139,8 +139,8 @@ TEST(ModalTuning, CommittedRedesignMeetsTheTargets) {
   ASSERT_EQ(a.size(), 2u);
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_TRUE(b[i].nominal_stable);
-    EXPECT_LE(b[i].gain_lower, targets.uncertainty.gain_lower) << i;
-    EXPECT_GE(b[i].gain_upper, targets.uncertainty.gain_upper) << i;
+    EXPECT_LE(b[i].gain_lower, targets.uncertainty.gains.bearing_lower) << i;
+    EXPECT_GE(b[i].gain_upper, targets.uncertainty.gains.bearing_upper) << i;
     EXPECT_LT(b[i].penetration, 0.0) << i;
     EXPECT_GT(b[i].bending_phase_deg, a[i].bending_phase_deg) << i;
     // The original misses the lower end at top speed and enters the circle at both.
@@ -151,7 +151,7 @@ TEST(ModalTuning, CommittedRedesignMeetsTheTargets) {
   const double dense_ratio =
       dense_controller_peak(redesign, targets) / dense_controller_peak(original, targets);
   EXPECT_NEAR(b[0].controller_peak_a_per_m / a[0].controller_peak_a_per_m / dense_ratio, 1.0, 2e-4);
-  EXPECT_GT(a[1].gain_lower, targets.uncertainty.gain_lower);
+  EXPECT_GT(a[1].gain_lower, targets.uncertainty.gains.bearing_lower);
 }
 
 // The controller peak by the block path (MachineLoop::controller, 200 points per decade and

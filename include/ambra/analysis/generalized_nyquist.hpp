@@ -69,8 +69,8 @@ struct GainInterval {
   Status status = Status::kNominalNotStable;
   double lower = 1.0;
   double upper = 1.0;
-  bool lower_reached = false;  ///< lower is a boundary, not the search limit
-  bool upper_reached = false;  ///< upper is a boundary, not the search limit
+  bool lower_reached = false;       ///< lower is a boundary, not the search limit
+  bool upper_reached = false;       ///< upper is a boundary, not the search limit
   double lower_frequency_hz = 0.0;  ///< where the region first touches the critical set
   double upper_frequency_hz = 0.0;
 };
@@ -108,11 +108,6 @@ struct GeneralizedNyquistResult {
 /// eigenvalues of closed_loop_state_space from k = 1 up to 50 and down to 0.01. Both ends 1 (and
 /// no search) when k = 1 is unstable. The frequency fields are left 0.
 GainInterval exact_common_gain_interval(const models::AmbMachine& machine, double speed_rad_s);
-
-/// h_W(θ) = λ_max((e^{−iθ}A + e^{iθ}Aᴴ)/2), the support function of the numerical range of a
-/// square complex A (Johnson 1978). For A = [[P, Q], [−Q, P]] (an isotropic rotor loop) it is
-/// max(h_{W(P+iQ)}, h_{W(P−iQ)}), with 2×2 closed forms.
-double numerical_range_support(const Eigen::MatrixXcd& a, double theta);
 
 /// The generalized Nyquist diagram's margins for one machine at one speed.
 GeneralizedNyquistResult analyze_generalized_nyquist(const models::AmbMachine& machine,

@@ -13,21 +13,15 @@
 
 namespace ambra::analysis {
 
-/// The real-parametric uncertainty of an AMB machine that every method of the comparison treats
-/// alike (paper 000, section "UNCERTAINTY MODEL"):
-///   K_B = diag(k_1, …, k_{2n_b}),  k_i ∈ [bearing_lower, bearing_upper]  independent,
-///   K_S = diag(s_1, …, s_{n_s}, s_1, …, s_{n_s}),  s_j ∈ [sensor_lower, sensor_upper],
-/// K_B between controller and bearings, K_S multiplying the nominal sensor gains, the x and y
-/// channels of one sensor plane equal (k₁₁ = k₃₃, k₂₂ = k₄₄). Factors are dimensionless.
-struct GainBox {
-  double bearing_lower = 1.0;
-  double bearing_upper = 1.0;
-  double sensor_lower = 1.0;
-  double sensor_upper = 1.0;
-};
+using models::GainBox;
 
 /// The parameters of one member of a GainBox: 2n_b bearing factors, then n_s sensor factors.
 using GainParameters = Eigen::VectorXd;
+
+/// The corners of the box's sensor factors, each a vector of `planes` factors (one per sensor
+/// plane, x and y alike): all 2^planes combinations of sensor_lower and sensor_upper, or the one
+/// vector when the two are equal.
+std::vector<Eigen::VectorXd> sensor_factor_corners(const GainBox& box, int planes);
 
 /// The machine with K_S applied to its sensor gains (plane j's factor on both directions).
 models::AmbMachine machine_with_sensor_factors(const models::AmbMachine& machine,

@@ -121,4 +121,13 @@ bool is_isotropic(const Eigen::MatrixXcd& a, double relative_tolerance = 1e-12);
 NumericalRange numerical_range_isotropic(const Eigen::MatrixXcd& a,
                                          const NumericalRangeOptions& options = {});
 
+/// h_W(θ) = λ_max((e^{−iθ}A + e^{iθ}Aᴴ)/2), the support function of the numerical range of a
+/// square complex A at angle θ [rad] (C. R. Johnson, "Numerical determination of the field of
+/// values of a general complex matrix", SIAM J. Numer. Anal. 15(3), 1978). For isotropic A =
+/// [[P, Q], [−Q, P]] (is_isotropic(), an isotropic rotor loop) it is max(h_{W(P+iQ)},
+/// h_{W(P−iQ)}) (see numerical_range_isotropic()), for 2×2 blocks in closed form:
+/// λ_max of [[a, b], [b̄, d]] is (a + d)/2 + √(((a − d)/2)² + |b|²). Throws
+/// std::invalid_argument when A is empty, not square or not finite.
+double numerical_range_support(const Eigen::MatrixXcd& a, double theta);
+
 }  // namespace ambra::geometry

@@ -4,6 +4,7 @@
 // one function per enumeration, so that every output spells a value the same way. The strings
 // are part of the documented formats (docs/output-formats.md).
 
+#include "ambra/analysis/generalized_nyquist.hpp"
 #include "ambra/analysis/lti_analysis.hpp"
 #include "ambra/analysis/machine_poles.hpp"
 #include "ambra/analysis/mimo_frequency.hpp"
@@ -11,6 +12,7 @@
 #include "ambra/io/html_report.hpp"
 #include "ambra/lti/hinf_norm.hpp"
 #include "ambra/models/controller_block.hpp"
+#include "ambra/models/magnetic_bearing.hpp"
 #include "ambra/simulation/time_simulation.hpp"
 #include "ambra/synthesis/bearing_synthesis.hpp"
 #include "ambra/synthesis/hinf_synthesis.hpp"
@@ -50,6 +52,10 @@ const char* timing_name(simulation::ControllerTiming timing);
 /// The block's type as machine files write it: "pid", "lowpass2", "leadlag", "notch",
 /// "polezero", "tf", "ss".
 const char* block_kind_name(const models::ControllerBlockKind& block);
+/// "found", "not_reached" (an end is the search limit), "nominal_not_stable".
+const char* gain_interval_status_name(analysis::GainInterval::Status status);
+/// "found", "exceeds_current_limit", "iteration_limit".
+const char* operating_point_status_name(models::OperatingPointStatus status);
 /// "pass", "warning", "fail", "information".
 const char* verdict_level_name(VerdictItem::Level level);
 

@@ -10,10 +10,6 @@
 
 namespace ambra::io {
 
-/// The name of a static operating point's status in JSON: "found", "exceeds_current_limit",
-/// "iteration_limit".
-const char* operating_point_status_name(models::OperatingPointStatus status);
-
 /// The document of `ambra magnetics --json` (docs/output-formats.md, "magnetics"): per bearing
 /// the circuit as read, the centred values, the machine file's linear values, the load capacity,
 /// the sweep and the spread; the options and the bearing_gain interval at the top level.

@@ -17,9 +17,9 @@ namespace ambra::io {
 /// [rad/s] as [re, im] pairs.
 nlohmann::json state_space_json(const lti::StateSpace& system);
 
-/// status, gamma, gamma_infeasible, closed_loop_norm, closed_loop_spectral_abscissa_1_s, rcond
-/// (control, measurement, x_riccati, y_riccati), rank_conditions (each check, its value and the
-/// failures), the controller and every γ tried.
+/// status, gamma, gamma_infeasible, gamma_not_reached, closed_loop_norm,
+/// closed_loop_spectral_abscissa_1_s, rcond (control, measurement, x_riccati, y_riccati),
+/// rank_conditions (each check, its value and the failures), the controller and every γ tried.
 nlohmann::json to_json(const synthesis::HinfSynthesisResult& result);
 
 /// One design of synthesis.json (docs/output-formats.md, "synthesize"): configuration, minimize,

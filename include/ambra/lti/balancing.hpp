@@ -25,4 +25,8 @@ void balance_states_with_io(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::Matri
 /// same input, output and state names (the states' units change by the powers of two of T).
 StateSpace balance_states_with_io(const StateSpace& system);
 
+/// The power of two nearest to to/from on a log scale, 2^round(log₂ to − log₂ from), its exponent
+/// clamped to ±1000: a scaling factor that is exact in floating point. from, to > 0.
+double power_of_two_ratio(double from, double to);
+
 }  // namespace ambra::lti

@@ -17,8 +17,8 @@ struct PoleAwareGridOptions {
   int points_per_resonance = 41;   ///< extra points clustered around each lightly damped pole
   double damping_threshold = 0.3;  ///< poles with |ζ| below this get a cluster
 
-  /// Throws std::invalid_argument naming the field: base_points in [2, 10⁷], points_per_resonance in
-  /// [0, 10⁵], damping_threshold finite and ≥ 0.
+  /// Throws std::invalid_argument naming the field: base_points in [2, 10⁷], points_per_resonance
+  /// in [0, 10⁵], damping_threshold finite and ≥ 0.
   void validate() const;
 };
 
@@ -27,9 +27,10 @@ struct PoleAwareGridOptions {
 /// ω = ω_d + |ζ|ω_n·tan(θ_k) for θ_k evenly spaced in (-π/2, π/2), i.e. evenly spaced in the
 /// phase of the resonance, so the half-power band of width 2|ζ|ω_n gets about half the cluster
 /// however small ζ is (tested down to ζ = 1e-4), and ω_d itself is a grid point. Cluster points
-/// outside [omega_min, omega_max] are dropped. Sorted, duplicates removed. Throws
-/// std::invalid_argument for a bad range, base_points < 2, points_per_resonance < 0, a negative
-/// damping_threshold or a pole that is not finite.
+/// outside [omega_min, omega_max] are dropped. Sorted and strictly increasing: points within
+/// 1e-12 relative of the previous one (repeated poles give clusters equal to rounding) are dropped.
+/// Throws std::invalid_argument for a bad range, base_points < 2, points_per_resonance < 0, a
+/// negative damping_threshold or a pole that is not finite.
 std::vector<double> pole_aware_grid(const std::vector<std::complex<double>>& poles,
                                     double omega_min, double omega_max,
                                     const PoleAwareGridOptions& options = {});

@@ -101,18 +101,27 @@ ModalStructure modal_structure(const ModalRotor& rotor, const std::vector<int>& 
 /// free-free modal rotor.
 std::vector<int> rigid_body_modes(const ModalRotor& rotor);
 
-/// The uncertainty of paper 000 section 3, for the generalized Nyquist diagram:
-/// K_B (bearing input) almost diagonal and real — diagonal factors in [gain_lower, gain_upper],
-/// a phase error up to ±phase, and x–y cross-coupling within each bearing up to
-/// cross_coupling × the smaller diagonal entry; K_S (sensor output) diagonal with the x and y
-/// channels of one sensor plane sharing a value in [sensor_lower, sensor_upper].
+/// The real-parametric uncertainty of an AMB machine (paper 000, section "UNCERTAINTY MODEL"):
+///   K_B = diag(k_1, …, k_{2n_b}),  k_i ∈ [bearing_lower, bearing_upper]  independent,
+///   K_S = diag(s_1, …, s_{n_s}, s_1, …, s_{n_s}),  s_j ∈ [sensor_lower, sensor_upper],
+/// K_B between controller and bearings (current-stiffness factors), K_S multiplying the nominal
+/// sensor gains, the x and y channels of one sensor plane equal (k₁₁ = k₃₃, k₂₂ = k₄₄). Factors
+/// are dimensionless. The box every robustness method of ambra treats alike.
+struct GainBox {
+  double bearing_lower = 1.0;
+  double bearing_upper = 1.0;
+  double sensor_lower = 1.0;
+  double sensor_upper = 1.0;
+};
+
+/// The uncertainty of paper 000 section 3, for the generalized Nyquist diagram: the box of
+/// diagonal real factors (paper: K_B factors in [0.5, 1.5], sensors ±10 %), and beyond it a phase
+/// error of K_B's diagonal up to ±phase and x–y cross-coupling within each bearing up to
+/// cross_coupling × the smaller diagonal entry.
 struct GainUncertainty {
-  double gain_lower = 0.5;      ///< smallest current-stiffness factor [-] (paper: 0.5)
-  double gain_upper = 1.5;      ///< largest [-] (paper: 1.5)
-  double phase_rad = 0.0;       ///< |phase| of the diagonal factors [rad] (paper: ≈ 5° lag)
-  double cross_coupling = 0.0;  ///< ratio of the x–y terms (paper: 0.15, NSNS bearing)
-  double sensor_lower = 0.9;    ///< sensor sensitivity factors [-] (paper: ±10 %)
-  double sensor_upper = 1.1;
+  GainBox gains{0.5, 1.5, 0.9, 1.1};
+  double phase_rad = 0.0;            ///< |phase| of the diagonal factors [rad] (paper: ≈ 5° lag)
+  double cross_coupling = 0.0;       ///< ratio of the x–y terms (paper: 0.15, NSNS bearing)
   double structured_min_hz = 800.0;  ///< band where D-scaled regions are used (Figure 4)
   double structured_max_hz = 1100.0;
   double performance_radius = 0.5;  ///< radius of the circle around −1 (Figure 4)

@@ -18,7 +18,7 @@ struct ModalTuningTargets {
   /// [0.5, 1.5] with a ±5° phase error and sensors ±10 % (no x–y coupling: ambra's gain sets
   /// carry a phase error only on diagonal K_B).
   models::GainUncertainty uncertainty{
-      0.5, 1.5, 5.0 * 3.14159265358979323846 / 180.0, 0.0, 0.9, 1.1, 800.0, 1100.0, 0.5};
+      {0.5, 1.5, 0.9, 1.1}, 5.0 * 3.14159265358979323846 / 180.0, 0.0, 800.0, 1100.0, 0.5};
   /// The regions at loop scale 1 must stay this far outside the performance circle (r from
   /// the uncertainty): penetration ≤ -clearance.
   double performance_clearance = 0.0;
