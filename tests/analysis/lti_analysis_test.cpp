@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "ambra/numerics/constants.hpp"
+#include "support/lti_models.hpp"
 
 namespace ambra::analysis {
 namespace {
@@ -16,19 +17,8 @@ namespace {
 using Complex = std::complex<double>;
 using numerics::kPi;
 
-models::LtiModel model_of(lti::StateSpace ss) { return {"test", "", "memory", {}, std::move(ss)}; }
-models::LtiModel model_of(lti::TransferFunction tf) {
-  return {"test", "", "memory", {}, std::move(tf)};
-}
-
-lti::StateSpace oscillator() {
-  // G(s) = 4/(s² + 0.4 s + 4): ω_n = 2 rad/s, ζ = 0.1.
-  Eigen::MatrixXd a(2, 2), b(2, 1), c(1, 2), d = Eigen::MatrixXd::Zero(1, 1);
-  a << 0.0, 1.0, -4.0, -0.4;
-  b << 0.0, 4.0;
-  c << 1.0, 0.0;
-  return lti::StateSpace(a, b, c, d);
-}
+using testing::model_of;
+using testing::oscillator;
 
 lti::TransferFunction third_order_loop() {
   // L(s) = 2/(s + 1)³

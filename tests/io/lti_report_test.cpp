@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "support/lti_models.hpp"
 #include "support/svg_reading.hpp"
 
 namespace ambra::io {
@@ -20,7 +21,8 @@ using testing::svg_path_points;
 using testing::svg_series;
 
 std::map<std::string, std::string> figures(const std::string& data_file) {
-  const models::LtiModel model = read_lti_file(std::string(AMBRA_SOURCE_DIR) + "/tests/data/" + data_file);
+  const models::LtiModel model =
+      read_lti_file(std::string(AMBRA_SOURCE_DIR) + "/tests/data/" + data_file);
   std::map<std::string, std::string> files;
   for (auto& f : render_lti_figures(model, analysis::analyze_lti(model))) {
     files.emplace(f.name, f.content);
@@ -90,19 +92,8 @@ TEST(IoLtiReport, PoleOnTheAxisLeavesAGapNotANan) {
 
 // ---- JSON and summary (moved from tests/analysis/lti_analysis_test.cpp) ------------------------
 
-models::LtiModel model_of(lti::StateSpace ss) { return {"test", "", "memory", {}, std::move(ss)}; }
-models::LtiModel model_of(lti::TransferFunction tf) {
-  return {"test", "", "memory", {}, std::move(tf)};
-}
-
-lti::StateSpace oscillator() {
-  // G(s) = 4/(s² + 0.4 s + 4): ω_n = 2 rad/s, ζ = 0.1.
-  Eigen::MatrixXd a(2, 2), b(2, 1), c(1, 2), d = Eigen::MatrixXd::Zero(1, 1);
-  a << 0.0, 1.0, -4.0, -0.4;
-  b << 0.0, 4.0;
-  c << 1.0, 0.0;
-  return lti::StateSpace(a, b, c, d);
-}
+using testing::model_of;
+using testing::oscillator;
 
 /// Every number in the document is finite: NaN and ±∞ must have become null or strings.
 void expect_all_numbers_finite(const nlohmann::json& j, const std::string& where = "") {
