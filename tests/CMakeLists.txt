@@ -24,7 +24,7 @@ else()
   # per test; a failing shard's output names the tests that failed. Left out there, and run only
   # in the optimized pass: the end-to-end runs of whole commands on the compressor, which take
   # 10-120 s under the sanitizers while the analyses they call are each tested under the
-  # sanitizers at unit level (robustness_test, machine_report_test, hinf_synthesis_test, ...).
+  # sanitizers at unit level (mu_sweep_test, worst_case_search_test, machine_report_test, ...).
   set(AMBRA_SANITIZER_SKIPS
       "RobustnessComparison.NoMethodClaimsMoreThanTheExactSearch"
       "CliReportBrowser.*"
