@@ -4,8 +4,10 @@
 // real and complex matrices. Their definitions are compiled once, in
 // src/numerics/eigen_instantiations_*.cpp; every other translation unit of ambra sees these
 // declarations (through the precompiled header, see src/CMakeLists.txt) and so does not compile
-// the same Schur, QZ, SVD and LU code again. This halves the build; correctness never depends
-// on it, since a translation unit without this header simply instantiates what it uses itself.
+// the same Schur, QZ, SVD and LU code again: about a fifth of an Eigen-heavy file's compile time
+// (geometry/numerical_range.cpp alone: 38 s → 31 s at -O3, 80 s → 59 s under the sanitizers).
+// Correctness never depends on it: a translation unit without this header simply instantiates
+// what it uses itself.
 
 #include <Eigen/Dense>
 
