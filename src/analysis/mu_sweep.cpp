@@ -25,9 +25,6 @@ using cd = std::complex<double>;
 namespace {
 
 using internal::bearing_channels;
-using internal::centre_of;
-using internal::check_box;
-using internal::relative_weight;
 using internal::sensor_planes;
 using numerics::kInf;
 
