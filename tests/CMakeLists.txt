@@ -44,6 +44,23 @@ else()
   endforeach()
 endif()
 
+# The mutation fuzzer of the program (tests/fuzz/cli_mutation_fuzzer.cpp, issue 19): mutants of
+# the bundled examples through every fast command, each run judged (exit 0 with consistent JSON,
+# exit 2 with one message, exit 3 inconclusive with the failed check named; no signal, no
+# internal error, no time-out). In the optimized pass only, for a bounded time: the same seed
+# gives the same mutants, the number run depends on the machine's speed. Long runs:
+# `build/release/tests/ambra_fuzz --mutants 100000 --seconds 1e9 ...` (README, developers).
+if(NOT AMBRA_SANITIZE)
+  add_executable(ambra_fuzz fuzz/cli_mutation_fuzzer.cpp)
+  target_link_libraries(ambra_fuzz PRIVATE nlohmann_json::nlohmann_json ambra_warnings)
+  set(AMBRA_FUZZ_SECONDS 120 CACHE STRING "Seconds the suite's mutation fuzzer runs")
+  add_test(NAME cli_mutation_fuzz
+           COMMAND ambra_fuzz --ambra $<TARGET_FILE:ambra_cli> --examples ${PROJECT_SOURCE_DIR}/examples
+                   --work ${PROJECT_BINARY_DIR}/fuzz-work --seconds ${AMBRA_FUZZ_SECONDS} --jobs 2
+                   --timeout 30)
+  set_tests_properties(cli_mutation_fuzz PROPERTIES TIMEOUT 400 PROCESSORS 2)
+endif()
+
 # The layers (cmake/ambra_layers.cmake): every include of every layer is allowed (the build runs
 # the same check per layer), and the check does find an upward, a sideways and an internal
 # include in a planted tree (tests/data/layers/), each reported with its file and line.
