@@ -18,6 +18,12 @@ namespace ambra::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInternalError = 1;  ///< a bug: an exception nobody expected
 inline constexpr int kExitBadInput = 2;       ///< bad arguments, machine file or output folder
+/// The analysis ran and its results are written, but two routes to one verdict disagree (the
+/// eigenvalues and the Nyquist criterion): the verdict is inconclusive, not a success.
+inline constexpr int kExitInconclusive = 3;
+
+/// Prints `ambra: inconclusive: <why>` to stderr and returns kExitInconclusive.
+int report_inconclusive(const std::string& why);
 
 /// A problem the user can fix that is not in a machine file (e.g. an unwritable --out folder).
 class UsageError : public std::runtime_error {
@@ -25,16 +31,21 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// `text` as one printable line: line breaks and tabs become spaces, other control characters
+/// (an ANSI escape from a file, say) are written as \xHH.
+std::string printable_line(const std::string& text);
+
 /// Prints `ambra: error: <message>` to stderr as one line (line breaks in the message become
 /// spaces), so that scripts can rely on the format.
 void report_error(const std::string& message);
 
-/// Creates the --out folder (and its parents) if missing and returns it. Throws UsageError.
-std::filesystem::path prepare_output_folder(const std::string& dir);
-
-/// Writes `text` to `path` through a temporary file in the same folder and a rename, so that a
-/// reader never sees a half-written file. Throws UsageError.
-void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+/// Writes `files` (name in the folder, content) into the folder `dir` as one transaction: a
+/// target that exists as a folder (or other non-file) is refused before anything is written;
+/// the files are written into a staging folder inside `dir` and renamed into place, and when
+/// any step fails the previous files are put back and a folder this call created is removed, so
+/// that a failed run leaves the folder as it was. Throws UsageError.
+void write_output_folder(const std::string& dir,
+                         const std::vector<std::pair<std::string, std::string>>& files);
 
 /// Runs a subcommand's body: an io::InputError or UsageError becomes one `ambra: error: ...`
 /// line on stderr and exit status kExitBadInput; anything else propagates (exit 1 in main).
@@ -91,6 +102,27 @@ std::function<int()> add_magnetics_command(CLI::App& app);
 
 /// `simulate`: time-domain large-signal experiments (issue 9): hammer, run-up, step.
 std::function<int()> add_simulate_command(CLI::App& app);
+
+/// A CLI11 check of a number option: finite (nan, inf refused) and in [lower, upper], where the
+/// limits are what the analyses handle in seconds and what machines have (docs/cli.md); the
+/// message names the limits in %g form and `unit`.
+CLI::Validator number_in(double lower, double upper, const std::string& unit);
+/// As number_in() but the lower end excluded: (lower, upper].
+CLI::Validator number_above(double lower, double upper, const std::string& unit);
+
+/// A CLI11 check of --out: an empty folder name is refused (it would silently mean "no files").
+CLI::Validator non_empty_folder_name();
+
+/// Spin speeds in 1/min: up to 10 million (the fastest rotors, dental turbines and micro gas
+/// turbines, spin below 1.5 million 1/min).
+inline constexpr double kMaxSpeedRpm = 1e7;
+/// Frequencies in Hz of the frequency-domain commands.
+inline constexpr double kMinFrequencyHz = 1e-6;
+inline constexpr double kMaxFrequencyHz = 1e9;
+/// Background points of a frequency grid and speeds of a Campbell sweep: the largest counts a
+/// 32-state machine analyses in under ten seconds here (docs/benchmarks.md).
+inline constexpr int kMaxFrequencyPoints = 20000;
+inline constexpr int kMaxCampbellSpeeds = 10000;
 
 /// Adds `--format svg|png|both` (how figures are written with --out) bound to `format`.
 void add_figure_format_option(CLI::App& command, std::string& format);

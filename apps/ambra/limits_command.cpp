@@ -89,14 +89,18 @@ std::function<int()> add_limits_command(CLI::App& app) {
   command
       ->add_option("--wc", args->bandwidth_rad_s,
                    "Closed-loop bandwidth wc of Constraint 1 [rad/s]: adds Theorems 3-6")
-      ->type_name("RAD_S");
-  command->add_option("--rho", args->level, "Roll-off level rho in (0, 1] (default 1)");
-  command->add_option("--k", args->relative_degree, "Relative degree k of L (default 2)");
+      ->type_name("RAD_S")
+      ->check(number_above(0.0, 1e9, "rad/s"));
+  command->add_option("--rho", args->level, "Roll-off level rho in (0, 1] (default 1)")
+      ->check(number_above(0.0, 1.0, ""));
+  command->add_option("--k", args->relative_degree, "Relative degree k of L (default 2)")
+      ->check(CLI::Range(2, 8));
   command->add_flag("--json", args->json, "Print one JSON document instead of the summary");
   command
       ->add_option("--out", args->out_dir,
                    "Also write summary.txt, limits.json, the figures (SVG) and CSV data into DIR")
-      ->type_name("DIR");
+      ->type_name("DIR")
+      ->check(non_empty_folder_name());
   add_figure_format_option(*command, args->format);
   return [args] { return run_limits(*args); };
 }

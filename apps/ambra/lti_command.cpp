@@ -35,7 +35,12 @@ int run_lti(const LtiArguments& args) {
         output.files.emplace_back(std::move(f.name), std::move(f.content));
       }
     }
-    return deliver(output, args.out_dir, "lti.json", args.json, args.format);
+    const int status = deliver(output, args.out_dir, "lti.json", args.json, args.format);
+    if (result.loop && !result.loop->consistent) {
+      return report_inconclusive(
+          "the closed loop's eigenvalues and the roots of d + n disagree on its stability");
+    }
+    return status;
   });
 }
 
@@ -62,7 +67,8 @@ std::function<int()> add_lti_command(CLI::App& app) {
       ->add_option("--out", args->out_dir,
                    "Also write summary.txt, lti.json, the Bode, pole-zero and (SISO) Nyquist "
                    "diagrams and bode.csv into DIR (created if missing)")
-      ->type_name("DIR");
+      ->type_name("DIR")
+      ->check(non_empty_folder_name());
   add_figure_format_option(*command, args->format);
   return [args] { return run_lti(*args); };
 }

@@ -31,7 +31,8 @@ void add_machine_arguments(CLI::App& command, MachineArguments& args, bool with_
   if (with_speed) {
     command
         .add_option("--speed", args.speed_rpm, "Spin speed [1/min] (default: machine.speed_rpm)")
-        ->type_name("RPM");
+        ->type_name("RPM")
+        ->check(number_in(0.0, kMaxSpeedRpm, "1/min"));
   }
   command
       .add_option("--break", args.break_point,
@@ -41,7 +42,8 @@ void add_machine_arguments(CLI::App& command, MachineArguments& args, bool with_
   command
       .add_option("--out", args.out_dir,
                   "Also write summary.txt, the JSON and the command's figures and data into DIR")
-      ->type_name("DIR");
+      ->type_name("DIR")
+      ->check(non_empty_folder_name());
   add_figure_format_option(command, args.format);
 }
 
@@ -87,9 +89,16 @@ std::function<int()> add_poles_command(CLI::App& app) {
       options.break_point = m.break_point;
       const analysis::MachineStability r =
           analysis::analyze_machine_stability(m.file.machine, m.speed_rad_s, options);
-      return deliver(make_output(io::format_stability_summary(r), io::to_json(r), m.file.source,
-                                 io::render_stability_figures(r)),
-                     args->out_dir, "poles.json", args->json, args->format);
+      const int status =
+          deliver(make_output(io::format_stability_summary(r), io::to_json(r), m.file.source,
+                              io::render_stability_figures(r)),
+                  args->out_dir, "poles.json", args->json, args->format);
+      if (!r.nyquist_consistent) {
+        return report_inconclusive(
+            "the closed-loop eigenvalues and the Nyquist criterion disagree (nyquist.status, "
+            "closed_loop_rhp_poles in the JSON)");
+      }
+      return status;
     });
   };
 }
@@ -105,10 +114,10 @@ std::function<int()> add_campbell_command(CLI::App& app) {
   add_machine_arguments(*command, *args, false);
   command->add_option("--speeds", *speeds, "Number of speeds from 0 to the top speed")
       ->capture_default_str()
-      ->check(CLI::Range(2, 100000));
+      ->check(CLI::Range(2, kMaxCampbellSpeeds));
   command->add_option("--max-speed", *max_rpm, "Top speed [1/min] (default: machine.max_speed_rpm)")
       ->type_name("RPM")
-      ->check(CLI::PositiveNumber);
+      ->check(number_above(0.0, kMaxSpeedRpm, "1/min"));
   return [args, speeds, max_rpm] {
     return run_reporting_input_errors([&] {
       const LoadedMachine m = load_machine(*args);
@@ -134,15 +143,15 @@ struct FrequencyArguments {
 void add_frequency_arguments(CLI::App& command, FrequencyArguments& f) {
   command.add_option("--fmin", f.min_hz, "Lowest frequency [Hz]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(number_in(kMinFrequencyHz, kMaxFrequencyHz, "Hz"));
   command.add_option("--fmax", f.max_hz, "Highest frequency [Hz]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(number_in(kMinFrequencyHz, kMaxFrequencyHz, "Hz"));
   command
       .add_option("--points", f.points,
                   "Log-spaced background points; lightly damped poles add clusters")
       ->capture_default_str()
-      ->check(CLI::Range(2, 1000000));
+      ->check(CLI::Range(2, kMaxFrequencyPoints));
 }
 
 analysis::MachineFrequencyOptions frequency_options(const FrequencyArguments& f,
@@ -217,7 +226,8 @@ std::function<int()> add_nyquist_command(CLI::App& app) {
   command
       ->add_option("--speed", *speeds,
                    "Spin speed [1/min], repeatable (default: machine.speed_rpm)")
-      ->type_name("RPM");
+      ->type_name("RPM")
+      ->check(number_in(0.0, kMaxSpeedRpm, "1/min"));
   command->add_flag("--structured", *structured,
                     "Use D-scaled (structured) regions in [uncertainty] structured_band_hz");
   add_frequency_arguments(*command, *f);

@@ -48,7 +48,8 @@ std::function<int()> add_magnetics_command(CLI::App& app) {
   command
       ->add_option("--out", args->out_dir,
                    "Also write summary.txt, magnetics.json and magnetics.svg into DIR")
-      ->type_name("DIR");
+      ->type_name("DIR")
+      ->check(non_empty_folder_name());
   add_figure_format_option(*command, args->format);
   return [args] {
     return run_reporting_input_errors([&] {

@@ -10,14 +10,6 @@
 
 namespace {
 
-/// One line, whatever the message holds, so that scripts can rely on `ambra: error: ...`.
-std::string one_line(std::string text) {
-  for (char& c : text) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  return text;
-}
-
 int run(int argc, char** argv) {
   CLI::App app{"ambra: robustness analysis of active magnetic bearings.", "ambra"};
   app.set_version_flag("--version", std::string("ambra ") + AMBRA_VERSION,
@@ -25,7 +17,8 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(
       "Exit status: 0 on success, 2 for bad arguments or a bad input file (one line\n"
-      "`ambra: error: ...` on stderr), 1 for an internal error.\n"
+      "`ambra: error: ...` on stderr), 3 when the results are written but two routes to one\n"
+      "verdict disagree (`ambra: inconclusive: ...`), 1 for an internal error.\n"
       "Machine-file format: docs/machine-files.md.");
   const auto run_lti = ambra::cli::add_lti_command(app);
   const auto run_limits = ambra::cli::add_limits_command(app);
@@ -86,7 +79,7 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const std::exception& error) {
-    std::cerr << "ambra: internal error: " << one_line(error.what()) << '\n';
+    std::cerr << "ambra: internal error: " << ambra::cli::printable_line(error.what()) << '\n';
   } catch (...) {
     std::cerr << "ambra: internal error: unknown exception\n";
   }

@@ -189,12 +189,13 @@ std::function<int()> add_report_command(CLI::App& app) {
       ->add_option("--speed", a->speeds_rpm,
                    "Machines: speed [1/min] to analyse, repeatable (default: 0 and "
                    "machine.max_speed_rpm)")
-      ->type_name("RPM");
+      ->type_name("RPM")
+      ->check(number_in(0.0, kMaxSpeedRpm, "1/min"));
   command
       ->add_option("--campbell-speeds", a->campbell_speeds,
                    "Machines: speeds of the Campbell sweep")
       ->capture_default_str()
-      ->check(CLI::Range(2, 100000));
+      ->check(CLI::Range(2, kMaxCampbellSpeeds));
   command->add_flag("!--no-robustness", a->robustness,
                     "Machines: leave out the comparison of robustness methods (mu and the exact "
                     "search, the slow part)");
@@ -202,13 +203,17 @@ std::function<int()> add_report_command(CLI::App& app) {
                     "Machines: leave out the hammer test in the time domain (run when every "
                     "bearing has [bearings.magnetics])");
   command->add_option("--wc", a->bandwidth_rad_s,
-                      "Bearings: bandwidth wc of Constraint 1 [rad/s] (default: the file's)");
-  command->add_option("--rho", a->level, "Bearings: roll-off level rho in (0, 1]");
-  command->add_option("--k", a->relative_degree, "Bearings: relative degree k");
+                      "Bearings: bandwidth wc of Constraint 1 [rad/s] (default: the file's)")
+      ->check(number_above(0.0, 1e9, "rad/s"));
+  command->add_option("--rho", a->level, "Bearings: roll-off level rho in (0, 1]")
+      ->check(number_above(0.0, 1.0, ""));
+  command->add_option("--k", a->relative_degree, "Bearings: relative degree k in [2, 8]")
+      ->check(CLI::Range(2, 8));
   command
       ->add_option("--out", a->out_dir,
                    "Folder of report.html and its files (default: <file stem>-report)")
-      ->type_name("DIR");
+      ->type_name("DIR")
+      ->check(non_empty_folder_name());
   add_figure_format_option(*command, a->format);
   command->add_flag("--json", a->json, "Print report.json instead of the verdict");
   return [a] {

@@ -24,18 +24,19 @@ std::function<int()> add_robustness_command(CLI::App& app) {
   command
       ->add_option("--speed", *speeds,
                    "Spin speed [1/min], repeatable (default: 0 and machine.max_speed_rpm)")
-      ->type_name("RPM");
+      ->type_name("RPM")
+      ->check(number_in(0.0, kMaxSpeedRpm, "1/min"));
   command
       ->add_option("--real-scaling-ratio", options->mu.real_scaling_ratio,
                    "Mixed mu: bound on the real-block scaling G relative to D; smaller is "
                    "smoother in frequency and more conservative")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(number_in(1.0, 1e6, ""));
   command
       ->add_option("--points", options->frequency.base_points,
                    "Log-spaced frequency points before the pole clusters")
       ->capture_default_str()
-      ->check(CLI::Range(20, 20000));
+      ->check(CLI::Range(20, 2000));
   return [args, speeds, options] {
     return run_reporting_input_errors([&] {
       const LoadedMachine m = load_machine(*args);

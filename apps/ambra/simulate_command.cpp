@@ -54,55 +54,56 @@ std::function<int()> add_simulate_command(CLI::App& app) {
       ->add_option("--gain", sim->gains,
                    "Controller gain factor, repeatable (default: 0.5, 0.6, ..., 2.4 as in the "
                    "paper's tests; step: 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_above(0.0, 100.0, ""));
   command
       ->add_option("--duration", sim->duration_s,
                    "Simulated time [s] (default: hammer 0.5, step 0.3, runup ramp + 0.5)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_above(0.0, 60.0, "s"));
   command
       ->add_option("--impulse", sim->impulse_n_s,
                    "Hammer impulse [N*s] (1 is a hard blow, ~3 kN peak over 0.5 ms)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(number_above(0.0, 1e4, "N*s"));
   command->add_option("--pulse-ms", sim->pulse_ms, "Hammer pulse duration [ms]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(number_above(0.0, 1e3, "ms"));
   command->add_option("--bearing", sim->bearing, "Bearing hit or stepped, 1-based")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--direction", sim->direction, "x (default) or y")
       ->check(CLI::IsMember({"x", "y"}));
   command->add_option("--step-force", sim->step_force_n, "Step force [N]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(number_in(-1e7, 1e7, "N"));
   command->add_option("--from-rpm", sim->from_rpm, "Run-up start speed [1/min]")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(number_in(0.0, kMaxSpeedRpm, "1/min"));
   command
       ->add_option("--to-rpm", sim->to_rpm,
                    "Run-up end speed [1/min] (default machine.max_speed_rpm)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(number_in(0.0, kMaxSpeedRpm, "1/min"));
   command->add_option("--ramp-s", sim->ramp_s, "Run-up ramp time [s]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(number_above(0.0, 600.0, "s"));
   command
       ->add_option(
           "--balance-grade", sim->balance_grade_mm_s,
           "Run-up unbalance: ISO 1940-1 grade G [mm/s] at machine.max_speed_rpm")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(number_in(0.0, 4000.0, "mm/s"));
   command
       ->add_option("--sampled", sim->sample_rate_hz,
                    "Sample the controller at this rate [Hz] (bilinear transform; default: "
                    "continuous)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_above(0.0, 1e7, "Hz"));
   command->add_option("--delay-us", sim->delay_us, "Sampled controller's delay [us]")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(number_in(0.0, 1e5, "us"));
   command->add_option("--noise-um", sim->noise_um, "Sensor noise, standard deviation [um]")
-      ->check(CLI::NonNegativeNumber);
+      ->check(number_in(0.0, 1e4, "um"));
   command->add_option("--gravity", sim->gravity_m_s2, "Gravity along -y [m/s^2]")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(number_in(0.0, 1e3, "m/s^2"));
   command->add_flag("--linear", sim->linear,
                     "Linear bearings (eq. A1 with the file's k_C, k_p, L_dyn; no limits)");
   command->add_flag("--no-touchdown", sim->no_touchdown, "Ignore the touchdown bearings");

@@ -110,12 +110,8 @@ int run_machine_redesign(const SynthesizeArguments& args) {
   if (options.targets.speeds_rpm.empty()) {
     options.targets.speeds_rpm = {0.0, models::rad_s_to_rpm(file.machine.max_speed_rad_s)};
   }
-  if (args.controller_gain_ratio) {
-    if (!(*args.controller_gain_ratio > 0.0) || !std::isfinite(*args.controller_gain_ratio)) {
-      throw UsageError("--controller-gain-ratio must be a finite number > 0");
-    }
-    options.targets.controller_gain_ratio = *args.controller_gain_ratio;
-  }
+  // The option's check (number_above) has refused anything but a finite ratio > 0.
+  if (args.controller_gain_ratio) options.targets.controller_gain_ratio = *args.controller_gain_ratio;
   options.progress = [](int evaluation, double best) {
     if (evaluation % 100 == 0) {
       std::cerr << "ambra synthesize: " << evaluation << " evaluations, best score " << best
@@ -186,7 +182,8 @@ std::function<int()> add_synthesize_command(CLI::App& app) {
                    "Weight on the control, W2 = eps on the normalized plant (default " +
                        (std::ostringstream() << synthesis::BearingSynthesisOptions{}.control_weight).str() +
                        "): smaller comes closer to the bound with more bandwidth")
-      ->type_name("EPS");
+      ->type_name("EPS")
+      ->check(number_above(0.0, 1.0, ""));
   command->add_option("--order", args->order,
                       "Reduce the controller to this many states (balanced truncation); every "
                       "number is then the reduced controller's");
@@ -199,19 +196,22 @@ std::function<int()> add_synthesize_command(CLI::App& app) {
       ->add_option("--speed", args->speeds_rpm,
                    "Machine files: speeds [1/min] the redesign must hold at, repeatable "
                    "(default: 0 and machine.max_speed_rpm)")
-      ->type_name("RPM");
+      ->type_name("RPM")
+      ->check(number_in(0.0, kMaxSpeedRpm, "1/min"));
   command
       ->add_option("--controller-gain-ratio", args->controller_gain_ratio,
                    "Machine files: the redesign's largest controller gain above the rigid-body "
                    "crossover (100-5000 Hz) may be at most this many times the original's "
                    "(noise and amplifier headroom; default: no limit, the peak is reported)")
-      ->type_name("R");
+      ->type_name("R")
+      ->check(number_above(0.0, 1e6, ""));
   command->add_flag("--json", args->json, "Print one JSON document instead of the summary");
   command
       ->add_option("--out", args->out_dir,
                    "Also write summary.txt, synthesis.json, table3.csv, the controllers and loops "
                    "as system files and the |S|, |T| figures into DIR")
-      ->type_name("DIR");
+      ->type_name("DIR")
+      ->check(non_empty_folder_name());
   add_figure_format_option(*command, args->format);
   return [args] { return run_synthesize(*args); };
 }

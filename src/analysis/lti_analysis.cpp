@@ -46,9 +46,11 @@ LtiAnalysis analyze_lti(const models::LtiModel& model, const LtiAnalysisOptions&
   result.order = ss.num_states();
   result.inputs = tf != nullptr ? tf->input_names() : ss.input_names();
   result.outputs = tf != nullptr ? tf->output_names() : ss.output_names();
-  result.poles = make_roots(lti::poles(ss));
+  const std::vector<std::complex<double>> poles = lti::poles(ss);
+  result.poles = make_roots(poles);
   result.transmission_zeros = make_roots(lti::transmission_zeros(ss, options.zero_tolerance));
-  result.stable = lti::is_stable(ss);
+  result.stability = lti::classify_poles(poles, lti::imaginary_axis_band(ss.a()));
+  result.stable = result.stability == lti::StabilityVerdict::kStable;
 
   const lti::DcGain dc = lti::dc_gain(ss);
   result.dc_gain_status = dc.status == lti::DcGain::Status::kOk
@@ -56,7 +58,13 @@ LtiAnalysis analyze_lti(const models::LtiModel& model, const LtiAnalysisOptions&
                               : LtiAnalysis::DcGainStatus::kPoleAtOrigin;
   if (dc.status == lti::DcGain::Status::kOk) result.dc_gain = dc.value;
 
-  const lti::HinfNorm hinf = lti::hinf_norm(ss, options.hinf);
+  // ‖G‖∞ is infinite for a pole on the axis, whatever side rounding puts it on.
+  lti::HinfNorm hinf;
+  if (result.stable) {
+    hinf = lti::hinf_norm(ss, options.hinf);
+  } else {
+    hinf.status = lti::HinfNorm::Status::kUnstable;
+  }
   result.hinf_status = hinf.status;
   result.hinf_iterations = hinf.iterations;
   if (hinf.status == lti::HinfNorm::Status::kUnstable) {
@@ -79,7 +87,19 @@ LtiAnalysis analyze_lti(const models::LtiModel& model, const LtiAnalysisOptions&
     LoopMargins loop;
     loop.margins = tf != nullptr ? lti::stability_margins(*tf) : lti::stability_margins(ss);
     const lti::StateSpace unity = lti::StateSpace::Gain(Eigen::MatrixXd::Identity(1, 1));
-    loop.closed_loop_poles = make_roots(lti::poles(lti::feedback(ss, unity)));
+    const lti::StateSpace closed = lti::feedback(ss, unity);
+    const std::vector<std::complex<double>> closed_poles = lti::poles(closed);
+    loop.closed_loop_poles = make_roots(closed_poles);
+    loop.closed_loop_stability =
+        lti::classify_poles(closed_poles, lti::imaginary_axis_band(closed.a()));
+    loop.consistent = loop.closed_loop_stability == lti::StabilityVerdict::kMarginal ||
+                      loop.margins.closed_loop_stable ==
+                          (loop.closed_loop_stability == lti::StabilityVerdict::kStable);
+    // The margins describe a stable closed loop only: say "not stable" where the eigenvalues
+    // find a pole on the axis, whatever the rounding of d + n's roots.
+    if (loop.closed_loop_stability != lti::StabilityVerdict::kStable) {
+      loop.margins.closed_loop_stable = false;
+    }
     loop.sensitivity_peak =
         loop.margins.modulus_margin > 0.0 ? 1.0 / loop.margins.modulus_margin : kInf;
     result.loop = std::move(loop);

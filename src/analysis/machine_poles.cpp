@@ -8,6 +8,7 @@
 
 #include "ambra/models/amb_loop.hpp"
 #include "ambra/lti/balancing.hpp"
+#include "ambra/lti/poles_zeros.hpp"
 #include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::analysis {
@@ -125,10 +126,17 @@ CampbellResult sweep_campbell(const models::AmbMachine& machine, const CampbellO
     point.speed_rad_s = top * i / (options.speeds - 1);
     point.speed_rpm = models::rad_s_to_rpm(point.speed_rad_s);
     point.stable = true;
+    const double band = lti::imaginary_axis_band(
+        models::closed_loop_state_space(machine, point.speed_rad_s).a());
     for (const ModalPole& p : closed_loop_modal_poles(machine, point.speed_rad_s)) {
-      if (p.root.value_rad_s.real() >= 0.0) point.stable = false;
-      if (p.root.value_rad_s.imag() <= 0.0 ||
-          p.root.natural_frequency_hz > options.max_frequency_hz) {
+      // A pole on or right of the axis is always listed: the verdict must show its cause.
+      const bool not_stable = p.root.value_rad_s.real() >= -band;
+      if (not_stable) point.stable = false;
+      const bool shown = p.root.value_rad_s.imag() > 0.0 &&
+                         p.root.natural_frequency_hz <= options.max_frequency_hz;
+      if (!shown && !not_stable) continue;
+      if (!shown) {
+        point.poles.push_back(p);
         continue;
       }
       if (p.root.damping && *p.root.damping < result.min_damping) {

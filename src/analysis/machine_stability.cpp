@@ -46,10 +46,14 @@ MachineStability analyze_machine_stability(const models::AmbMachine& machine, do
   r.open_loop_rhp_poles = static_cast<int>(std::count_if(open.begin(), open.end(), [axis](cd p) {
     return p.real() > axis * std::max(1.0, std::abs(p));
   }));
-  const std::vector<cd> closed = lti::poles(models::closed_loop_state_space(machine, speed_rad_s));
+  const lti::StateSpace closed_loop = models::closed_loop_state_space(machine, speed_rad_s);
+  const std::vector<cd> closed = lti::poles(closed_loop);
+  // Poles within the band of the axis count as right-half-plane poles: the axis is not stable.
+  const double band = lti::imaginary_axis_band(closed_loop.a());
   r.closed_loop_rhp_poles = static_cast<int>(
-      std::count_if(closed.begin(), closed.end(), [](cd p) { return p.real() >= 0; }));
-  r.closed_loop_stable = r.closed_loop_rhp_poles == 0;
+      std::count_if(closed.begin(), closed.end(), [band](cd p) { return p.real() >= -band; }));
+  r.closed_loop_stability = lti::classify_poles(closed, band);
+  r.closed_loop_stable = r.closed_loop_stability == lti::StabilityVerdict::kStable;
   r.closed_loop_poles = closed_loop_modal_poles(machine, speed_rad_s);
   double least = std::numeric_limits<double>::infinity();
   for (const ModalPole& p : r.closed_loop_poles) {

@@ -15,6 +15,18 @@ Overloaded(F...) -> Overloaded<F...>;
 
 }  // namespace
 
+const char* stability_verdict_name(lti::StabilityVerdict verdict) {
+  switch (verdict) {
+    case lti::StabilityVerdict::kStable:
+      return "stable";
+    case lti::StabilityVerdict::kMarginal:
+      return "marginal";
+    case lti::StabilityVerdict::kUnstable:
+      return "unstable";
+  }
+  return "unstable";
+}
+
 const char* hinf_status_name(lti::HinfNorm::Status status) {
   switch (status) {
     case lti::HinfNorm::Status::kOk:

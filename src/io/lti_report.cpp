@@ -220,6 +220,7 @@ nlohmann::json to_json(const LtiAnalysis& a) {
   out["inputs"] = a.inputs;
   out["outputs"] = a.outputs;
   out["stable"] = a.stable;
+  out["stability"] = stability_verdict_name(a.stability);
   out["poles"] = roots_json(a.poles);
   out["transmission_zeros"] = roots_json(a.transmission_zeros);
   out["dc_gain"] = {
@@ -235,6 +236,8 @@ nlohmann::json to_json(const LtiAnalysis& a) {
   if (a.loop) {
     const lti::StabilityMargins& m = a.loop->margins;
     loop["closed_loop_stable"] = m.closed_loop_stable;
+    loop["closed_loop_stability"] = stability_verdict_name(a.loop->closed_loop_stability);
+    loop["consistent_with_poles"] = a.loop->consistent;
     loop["closed_loop_poles"] = roots_json(a.loop->closed_loop_poles);
     nlohmann::json gains = nlohmann::json::array();
     for (const auto& g : m.gain_margins) {
@@ -280,7 +283,10 @@ std::string format_lti_summary(const LtiAnalysis& a) {
       "inputs", std::to_string(a.inputs.size()) + " (" + internal::comma_separated(a.inputs) + ")");
   fields.emplace_back("outputs", std::to_string(a.outputs.size()) + " (" +
                                      internal::comma_separated(a.outputs) + ")");
-  fields.emplace_back("stable", a.stable ? "yes" : "no");
+  fields.emplace_back("stable", a.stable ? "yes"
+                                : a.stability == lti::StabilityVerdict::kMarginal
+                                    ? "no (marginal: a pole on the imaginary axis)"
+                                    : "no");
   std::size_t width = 0;
   for (const auto& field : fields) width = std::max(width, field.first.size());
   for (const auto& [key, value] : fields) {
@@ -310,7 +316,9 @@ std::string format_lti_summary(const LtiAnalysis& a) {
 
   out << "Hinf norm\n";
   if (a.hinf_status == lti::HinfNorm::Status::kUnstable) {
-    out << "  not defined: the system is unstable\n";
+    out << (a.stability == lti::StabilityVerdict::kMarginal
+                ? "  not defined: a pole on the imaginary axis\n"
+                : "  not defined: the system is unstable\n");
   } else {
     Table table({"", "value [-]", "peak at [rad/s]", "peak at [Hz]", "iterations"});
     table.add({"||G||inf", fmt(a.hinf_norm), fmt(a.hinf_peak.rad_s), fmt(a.hinf_peak.hz),
@@ -337,7 +345,16 @@ std::string format_lti_summary(const LtiAnalysis& a) {
       break;
   }
   const lti::StabilityMargins& m = a.loop->margins;
-  out << "  closed loop stable  " << (m.closed_loop_stable ? "yes" : "no") << "\n\n";
+  out << "  closed loop stable  "
+      << (m.closed_loop_stable ? "yes"
+          : a.loop->closed_loop_stability == lti::StabilityVerdict::kMarginal
+              ? "no (marginal: a closed-loop pole on the imaginary axis)"
+              : "no")
+      << "\n";
+  if (!a.loop->consistent) {
+    out << "  INCONCLUSIVE: the roots of d + n and the closed-loop eigenvalues disagree\n";
+  }
+  out << "\n";
   out << "  Gain margins (" << m.gain_margins.size() << ")\n";
   if (m.gain_margins.empty()) {
     out << "    none: no phase crossover\n";

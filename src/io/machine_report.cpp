@@ -636,6 +636,7 @@ nlohmann::json to_json(const analysis::MachineStability& r) {
           {"open_loop_rhp_poles", r.open_loop_rhp_poles},
           {"closed_loop_rhp_poles", r.closed_loop_rhp_poles},
           {"closed_loop_stable", r.closed_loop_stable},
+          {"closed_loop_stability", stability_verdict_name(r.closed_loop_stability)},
           {"least_damped_rotor_pole",
            r.least_damped.mode >= 0 ? to_json(r.least_damped) : nlohmann::json(nullptr)},
           {"closed_loop_poles", closed},

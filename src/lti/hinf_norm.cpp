@@ -11,6 +11,7 @@
 
 #include "ambra/lti/balancing.hpp"
 #include "ambra/lti/frequency_response.hpp"
+#include "ambra/lti/poles_zeros.hpp"
 #include "ambra/numerics/argument_checks.hpp"
 #include "ambra/numerics/constants.hpp"
 
@@ -22,12 +23,6 @@ using Complex = std::complex<double>;
 using Eigen::MatrixXd;
 
 using numerics::kEps;
-
-// Backward-stable eigenvalues are exact for a matrix within ~n·ε·‖A‖ of A, so a real part
-// within 1e3·ε·‖A‖₁ of zero (room for n up to ~1e3) cannot be told apart from the axis: such a
-// pole is treated as unstable rather than letting the level-set iteration chase a peak that is
-// infinite to working precision.
-constexpr double kAxisFactor = 1e3 * kEps;
 
 // An eigenvalue of H(γ) counts as imaginary when |Re λ| ≤ kImagRelative·|λ| + kImagAbsolute·‖H‖;
 // the midpoints between those are the Bruinsma–Steinbuch steps. Near a peak two crossings
@@ -192,7 +187,9 @@ HinfNorm hinf_norm(const StateSpace& sys, const HinfNormOptions& options) {
     result.status = HinfNorm::Status::kNotConverged;
     return result;
   }
-  const double axis_tolerance = kAxisFactor * one_norm(a);
+  // A pole within the band of the axis makes the peak infinite to working precision: treated as
+  // unstable rather than letting the level-set iteration chase it.
+  const double axis_tolerance = imaginary_axis_band(sys.a());
   for (Eigen::Index i = 0; i < eig_a.eigenvalues().size(); ++i) {
     if (eig_a.eigenvalues()(i).real() >= -axis_tolerance) {
       result.status = HinfNorm::Status::kUnstable;

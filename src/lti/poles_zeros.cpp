@@ -230,6 +230,25 @@ bool is_stable(const StateSpace& sys, double margin) {
   return true;
 }
 
+double imaginary_axis_band(const Eigen::MatrixXd& a) {
+  if (a.size() == 0) return 0.0;
+  Eigen::MatrixXd balanced = a;
+  Eigen::MatrixXd no_inputs(a.rows(), 0);
+  Eigen::MatrixXd no_outputs(0, a.cols());
+  balance_states(balanced, no_inputs, no_outputs);
+  // The 1-norm: the largest column sum of absolute values.
+  return 1e3 * kEps * balanced.cwiseAbs().colwise().sum().maxCoeff();
+}
+
+StabilityVerdict classify_poles(const std::vector<Complex>& poles, double band) {
+  StabilityVerdict verdict = StabilityVerdict::kStable;
+  for (const Complex& p : poles) {
+    if (p.real() > band) return StabilityVerdict::kUnstable;
+    if (p.real() >= -band) verdict = StabilityVerdict::kMarginal;
+  }
+  return verdict;
+}
+
 DcGain dc_gain(const StateSpace& sys) {
   // Modes that are uncontrollable or unobservable do not appear in G(0), not even at s = 0.
   const StateSpace minimal = minimal_realization(sys);

@@ -277,4 +277,82 @@ TEST(Cli, UnwritableOutIsABadInput) {
   expect_one_error_line(run);
 }
 
+
+// A run that fails part way leaves the folder as it was (issue 19): bode.svg exists as a folder,
+// so the whole set is refused before anything is written, and the files of an earlier run stay.
+TEST(Cli, FailedOutputLeavesTheFolderAsItWas) {
+  const fs::path dir = scratch_dir() / "blocked";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "bode.svg");
+  std::ofstream(dir / "summary.txt") << "an earlier run";
+  const CliRun run = run_cli({"lti", data("ss_oscillator.toml"), "--out", dir.string()});
+  expect_one_error_line(run);
+  EXPECT_NE(run.err.find("bode.svg"), std::string::npos) << run.err;
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"bode.svg", "summary.txt"}));
+  EXPECT_EQ(read_text(dir / "summary.txt"), "an earlier run");
+  // A run refused for its input creates no folder.
+  const fs::path fresh = scratch_dir() / "never_created";
+  fs::remove_all(fresh);
+  const CliRun bad = run_cli({"lti", data("ss_oscillator.toml"), "--format", "png", "--set",
+                              "system.nothing=1", "--out", fresh.string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_FALSE(fs::exists(fresh));
+}
+
+// An escape sequence in an argument or a file never reaches the terminal raw.
+TEST(Cli, ControlCharactersInMessagesAreEscaped) {
+  const CliRun run =
+      run_cli({"lti", data("ss_oscillator.toml"), "--set", "sys\x1b[31mtem.name=\"x\a\""});
+  expect_one_error_line(run);
+  EXPECT_EQ(std::count_if(run.err.begin(), run.err.end(),
+                          [](char c) { return static_cast<unsigned char>(c) < 0x20 && c != '\n'; }),
+            0)
+      << run.err;
+  EXPECT_NE(run.err.find("\\x1b[31m"), std::string::npos) << run.err;
+}
+
+// Option values outside what machines have or what ambra computes in seconds are refused with
+// the option named and its range in short form.
+TEST(Cli, OptionValuesOutsideTheirRangeAreRefused) {
+  const std::string machine = std::string(AMBRA_SOURCE_DIR) + "/examples/lantto-compressor.toml";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"campbell", machine, "--max-speed", "0"}, "--max-speed: '0' is outside (0, 1e+07] 1/min"},
+      {{"campbell", machine, "--speeds", "100000"}, "--speeds"},
+      {{"poles", machine, "--speed", "1e308"}, "--speed: '1e308' is outside [0, 1e+07] 1/min"},
+      {{"loci", machine, "--fmax", "1e308"}, "--fmax"},
+      {{"loci", machine, "--points", "1000000"}, "--points"},
+      {{"simulate", machine, "--gain", "nan"}, "--gain: 'nan' is outside (0, 100]"},
+      {{"simulate", machine, "--speed", "1e300"}, "--speed"},
+      {{"robustness", machine, "--real-scaling-ratio", "nan"}, "--real-scaling-ratio"},
+      {{"poles", machine, "--out", ""}, "--out"},
+      {{"lti", data("ss_oscillator.toml"), "--out", ""}, "an empty folder name"}};
+  for (const auto& [args, expected] : cases) {
+    const CliRun run = run_cli(args);
+    expect_one_error_line(run);
+    EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
+    EXPECT_LT(run.err.size(), 200u) << run.err;
+  }
+}
+
+// A pole that is exactly at 0 (with a[0][1] = 0 the first row of A, and of the closed loop's
+// A - B C since b[0] = 0, is zero) is returned by the eigensolver as ±1e-16: the verdict is
+// "marginal", neither stable nor a finite H-infinity norm, whatever side rounding puts it on.
+TEST(Cli, APoleOnTheAxisIsMarginalNotStable) {
+  const nlohmann::json j =
+      run_json({"lti", example("mbc500_pd_loop.toml"), "--set", "state_space.a[0][1]=0"});
+  EXPECT_EQ(j["stability"], "marginal");
+  EXPECT_FALSE(j["stable"].get<bool>());
+  EXPECT_EQ(j["hinf_norm"]["status"], "unstable");
+  EXPECT_EQ(j["loop"]["closed_loop_stability"], "marginal");
+  EXPECT_FALSE(j["loop"]["closed_loop_stable"].get<bool>());
+  EXPECT_TRUE(j["loop"]["consistent_with_poles"].get<bool>());
+  // Unchanged, the example is stable by a wide margin (slowest pole -255 rad/s).
+  const nlohmann::json nominal = run_json({"lti", example("mbc500_pd_loop.toml")});
+  EXPECT_EQ(nominal["stability"], "unstable");
+  EXPECT_EQ(nominal["loop"]["closed_loop_stability"], "stable");
+}
+
 }  // namespace

@@ -117,10 +117,10 @@ TEST(CliSynthesize, BadArgumentsExitTwoWithOneLine) {
   EXPECT_EQ(config.exit_code, 2);
   const auto eps = run_cli({"synthesize", kMbc500File, "--epsilon", "-1"});
   EXPECT_EQ(eps.exit_code, 2);
-  EXPECT_NE(eps.err.find("control_weight"), std::string::npos) << eps.err;
+  EXPECT_NE(eps.err.find("--epsilon: '-1' is outside (0, 1]"), std::string::npos) << eps.err;
   const auto ratio = run_cli({"synthesize", kCompressorFile, "--controller-gain-ratio", "0"});
   EXPECT_EQ(ratio.exit_code, 2);
-  EXPECT_NE(ratio.err.find("--controller-gain-ratio must be a finite number > 0"),
+  EXPECT_NE(ratio.err.find("--controller-gain-ratio: '0' is outside (0, 1e+06]"),
             std::string::npos)
       << ratio.err;
   const auto ratio_on_bearing =

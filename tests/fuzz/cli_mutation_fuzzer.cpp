@@ -460,7 +460,11 @@ void check_document(const nlohmann::json& node, const std::string& path,
               problems.push_back(path + "." + key + " is true but " + path + "." + sibling +
                                  " lists a pole with Re >= 0");
             }
-            if (!value.get<bool>() && all_left && !parts->empty()) {
+            // A pole within the band of the axis is "marginal": not stable, though its
+            // computed real part may be -1e-17.
+            const std::string verdict = key + "ity";
+            const bool marginal = node.contains(verdict) && node[verdict] == "marginal";
+            if (!value.get<bool>() && all_left && !parts->empty() && !marginal) {
               problems.push_back(path + "." + key + " is false but every pole in " + path + "." +
                                  sibling + " has Re < 0");
             }

@@ -10,6 +10,7 @@
 #include "ambra/models/lti_model.hpp"
 #include "ambra/lti/hinf_norm.hpp"
 #include "ambra/lti/margins.hpp"
+#include "ambra/lti/poles_zeros.hpp"
 
 namespace ambra::analysis {
 
@@ -35,8 +36,14 @@ struct Frequency {
 /// u = r - y, i.e. closed loop 1/(1 + L).
 struct LoopMargins {
   lti::StabilityMargins margins;
-  /// Poles of the closed loop L/(1 + L) [rad/s], as a check of margins.closed_loop_stable.
+  /// Poles of the closed loop L/(1 + L) [rad/s]: the eigenvalues of its state space.
   std::vector<Root> closed_loop_poles;
+  /// The closed loop's verdict from those eigenvalues (lti::imaginary_axis_band() of its A).
+  lti::StabilityVerdict closed_loop_stability = lti::StabilityVerdict::kUnstable;
+  /// The two routes agree: margins.closed_loop_stable (roots of d + n) says stable exactly when
+  /// the eigenvalues do. A marginal closed loop agrees with either; when this is false the
+  /// verdict is inconclusive.
+  bool consistent = true;
   /// Peak of the sensitivity ‖S‖∞ = 1/modulus margin [-]; +∞ when the modulus margin is 0.
   double sensitivity_peak = 0.0;
 };
@@ -55,7 +62,9 @@ struct LtiAnalysis {
   std::vector<std::string> outputs;
   std::vector<Root> poles;               ///< eigenvalues of A, sorted as lti::poles()
   std::vector<Root> transmission_zeros;  ///< finite transmission zeros
-  bool stable = false;                   ///< every pole has Re λ < 0
+  /// The poles' verdict: lti::classify_poles() with lti::imaginary_axis_band() of A.
+  lti::StabilityVerdict stability = lti::StabilityVerdict::kUnstable;
+  bool stable = false;  ///< stability is kStable: every pole has Re λ < -band
 
   enum class DcGainStatus { kOk, kPoleAtOrigin };
   DcGainStatus dc_gain_status = DcGainStatus::kOk;

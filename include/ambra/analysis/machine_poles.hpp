@@ -49,8 +49,10 @@ struct CampbellOptions {
 struct CampbellPoint {
   double speed_rad_s = 0.0;
   double speed_rpm = 0.0;
+  /// Every closed-loop pole has Re λ < -lti::imaginary_axis_band() of the closed-loop A.
   bool stable = false;
-  std::vector<ModalPole> poles;  ///< oscillatory poles (Im λ > 0) up to max_frequency_hz
+  /// Oscillatory poles (Im λ > 0) up to max_frequency_hz, and every pole that is not stable.
+  std::vector<ModalPole> poles;
 };
 
 struct CampbellResult {

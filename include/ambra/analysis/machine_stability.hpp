@@ -6,6 +6,7 @@
 #include "ambra/analysis/machine_poles.hpp"
 #include "ambra/analysis/nyquist.hpp"
 #include "ambra/analysis/root.hpp"
+#include "ambra/lti/poles_zeros.hpp"
 #include "ambra/models/amb_loop.hpp"
 #include "ambra/models/amb_machine.hpp"
 
@@ -32,8 +33,11 @@ struct MachineStability {
   std::vector<ModalPole> closed_loop_poles;  ///< Im λ ≥ 0, sorted by natural frequency
   std::vector<Root> open_loop_poles;         ///< of L0 (plant and controller), Im λ ≥ 0
   int open_loop_rhp_poles = 0;               ///< counting both members of complex pairs
-  int closed_loop_rhp_poles = 0;             ///< from the eigenvalues, both members of pairs
-  bool closed_loop_stable = false;
+  /// From the eigenvalues, both members of pairs; poles within lti::imaginary_axis_band() of
+  /// the axis included.
+  int closed_loop_rhp_poles = 0;
+  lti::StabilityVerdict closed_loop_stability = lti::StabilityVerdict::kUnstable;
+  bool closed_loop_stable = false;  ///< closed_loop_stability is kStable
   NyquistResult nyquist;
   bool nyquist_consistent = false;  ///< Nyquist resolved and its Z equals the eigenvalue count
   ModalPole least_damped;           ///< the oscillatory rotor pole of smallest damping

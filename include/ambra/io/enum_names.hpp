@@ -20,6 +20,9 @@
 namespace ambra::io {
 
 /// "ok", "unstable", "not_converged".
+/// "stable", "marginal" or "unstable".
+const char* stability_verdict_name(lti::StabilityVerdict verdict);
+
 const char* hinf_status_name(lti::HinfNorm::Status status);
 /// "ok", "pole_at_origin".
 const char* dc_gain_status_name(analysis::LtiAnalysis::DcGainStatus status);

@@ -18,8 +18,8 @@ struct HinfNormOptions {
 struct HinfNorm {
   enum class Status {
     kOk,        ///< value within relative_tolerance of ‖G‖∞
-    kUnstable,  ///< A has a pole with Re λ ≥ 0 (to within 1e3·ε·‖A‖₁ of the balanced A,
-                ///< i.e. on the axis to working precision): the norm is infinite /
+    kUnstable,  ///< A has a pole with Re λ ≥ -imaginary_axis_band(A) (poles_zeros.hpp: on
+                ///< the axis to working precision, or right of it): the norm is infinite /
                 ///< undefined, value is +∞
     kNotConverged  ///< max_iterations reached; value is the best lower bound
   };

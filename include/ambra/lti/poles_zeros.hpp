@@ -29,6 +29,28 @@ std::vector<std::complex<double>> transmission_zeros(const StateSpace& sys,
 /// With margin = 0 a pole on the imaginary axis counts as unstable.
 bool is_stable(const StateSpace& sys, double margin = 0.0);
 
+/// Where the poles of a system lie with respect to the imaginary axis, decided with a band around
+/// the axis so that rounding cannot decide a verdict: a pole at exactly 0 (a free integrator) that
+/// the eigensolver returns as -7e-17 is marginal, not stable.
+enum class StabilityVerdict {
+  kStable,    ///< every pole has Re λ < -band
+  kMarginal,  ///< none has Re λ > band, at least one lies within the band of the axis
+  kUnstable,  ///< a pole has Re λ > band
+};
+
+/// Half-width [rad/s] of the band around the imaginary axis within which an eigenvalue of A is
+/// taken as lying on the axis: 1e3·ε·‖A_b‖₁, A_b the balanced A (balance_states). The QR
+/// algorithm returns the exact eigenvalues of A_b + E with ‖E‖ a modest multiple of ε‖A_b‖
+/// (Golub, Van Loan, Matrix Computations, 4th ed., 7.5.6), and a simple eigenvalue moves by at
+/// most ‖E‖ times its condition number (eq. 7.2.4): the factor 1e3 covers condition numbers up
+/// to a thousand, that of balanced physical models. A defective eigenvalue on the axis (a Jordan
+/// block, e.g. a double integrator in rotated coordinates) moves by (ε‖A‖)^(1/k) and may lie
+/// outside the band. A is n×n; 0 for n = 0.
+double imaginary_axis_band(const Eigen::MatrixXd& a);
+
+/// The verdict on `poles` [rad/s] for the band [rad/s] of imaginary_axis_band().
+StabilityVerdict classify_poles(const std::vector<std::complex<double>>& poles, double band);
+
 /// Result of a DC-gain computation.
 struct DcGain {
   enum class Status { kOk, kPoleAtOrigin };
