@@ -4,13 +4,17 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "ambra/lti/balancing.hpp"
+#include "ambra/lti/frequency_response.hpp"
 #include "ambra/lti/hinf_norm.hpp"
+#include "ambra/lti/poles_zeros.hpp"
 #include "ambra/numerics/constants.hpp"
 
 namespace ambra::lti {
@@ -151,11 +155,51 @@ class Loop {
   Polynomial n_, d_, dn_, dd_;
 };
 
+// The loop in state space, for the route that needs no polynomial: one Hessenberg realization
+// of the 2n-state system with input [0; B] and outputs [C 0] and [0 C] over A₂ = [A I; 0 A],
+// whose transfer function is [C R² B; C R B] with R = (sI - A)⁻¹, so that one O(n²)
+// evaluation gives L(jω) = C R B + D and dL/ds = -C R² B.
+class StateSpaceLoop {
+ public:
+  explicit StateSpaceLoop(const StateSpace& l) : both_(derivative_system(l)), d_(l.d()(0, 0)) {}
+
+  bool evaluate(double w, Complex* l, Complex* dlog) const {
+    ResponseStatus status = ResponseStatus::kOk;
+    const Eigen::MatrixXcd g = both_.evaluate(Complex(0.0, w), &status);
+    if (status != ResponseStatus::kOk) return false;
+    *l = g(1, 0) + d_;
+    if (*l == 0.0) return false;
+    // d/dω log L(jω) = j·L'(jω)/L(jω).
+    *dlog = Complex(0.0, 1.0) * (-g(0, 0)) / *l;
+    return std::isfinite(l->real()) && std::isfinite(l->imag()) && std::isfinite(dlog->real()) &&
+           std::isfinite(dlog->imag());
+  }
+
+ private:
+  static StateSpace derivative_system(const StateSpace& l) {
+    const Eigen::Index n = l.num_states();
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+    a.topLeftCorner(n, n) = l.a();
+    a.topRightCorner(n, n) = Eigen::MatrixXd::Identity(n, n);
+    a.bottomRightCorner(n, n) = l.a();
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(2 * n, 1);
+    b.bottomRows(n) = l.b();
+    Eigen::MatrixXd c = Eigen::MatrixXd::Zero(2, 2 * n);
+    c.block(0, 0, 1, n) = l.c();
+    c.block(1, n, 1, n) = l.c();
+    return StateSpace(a, b, c, Eigen::MatrixXd::Zero(2, 1));
+  }
+
+  HessenbergRealization both_;
+  double d_ = 0.0;
+};
+
 enum class Crossover { kGain, kPhase };
 
 // Residual whose zero is the crossover: log|L| for |L| = 1, arg(-L) for L real negative; its
 // ω-derivative is Re or Im of d/dω log L.
-bool residual(const Loop& loop, Crossover kind, double w, double* r, double* dr) {
+template <typename LoopType>
+bool residual(const LoopType& loop, Crossover kind, double w, double* r, double* dr) {
   Complex l, dlog;
   if (!loop.evaluate(w, &l, &dlog)) return false;
   if (kind == Crossover::kGain) {
@@ -170,7 +214,8 @@ bool residual(const Loop& loop, Crossover kind, double w, double* r, double* dr)
 
 // Newton on the residual from the root-finder's estimate; keeps the best point seen so that a
 // step that makes things worse (rounding level reached) ends the iteration.
-bool polish(const Loop& loop, Crossover kind, double* w) {
+template <typename LoopType>
+bool polish(const LoopType& loop, Crossover kind, double* w) {
   double r = 0.0, dr = 0.0;
   if (!residual(loop, kind, *w, &r, &dr)) return false;
   for (int step = 0; step < kNewtonSteps && r != 0.0; ++step) {
@@ -188,7 +233,8 @@ bool polish(const Loop& loop, Crossover kind, double* w) {
   return std::abs(r) <= kResidualTolerance;
 }
 
-std::vector<double> polished_crossovers(const Loop& loop, Crossover kind,
+template <typename LoopType>
+std::vector<double> polished_crossovers(const LoopType& loop, Crossover kind,
                                         const std::vector<double>& estimates) {
   std::vector<double> found;
   for (double w : estimates) {
@@ -240,6 +286,105 @@ StateSpace sensitivity(const StateSpace& l, double d_shift) {
   return StateSpace(l.a() - k * l.b() * l.c(), k * l.b(), -k * l.c(), d);
 }
 
+// Frequencies ω > 0 of the zeros of `sys` on the imaginary axis: candidates within
+// kRealRootRelative·|z| of the axis (a tangency splits a double zero off the axis by ~sqrt(ε)),
+// to be polished on the loop itself. ω ≈ 0 is left to the DC test.
+std::vector<double> axis_zero_frequencies(const StateSpace& sys) {
+  std::vector<double> w;
+  for (const Complex& z : transmission_zeros(sys)) {
+    if (!(z.imag() > 0.0) || std::abs(z.real()) > kRealRootRelative * std::abs(z)) continue;
+    w.push_back(z.imag());
+  }
+  return w;
+}
+
+// Φ(s) = L(s)·L(-s) - 1, whose zeros on the axis are the gain crossovers |L(jω)| = 1 (L(-jω) is
+// the conjugate of L(jω) for a real system). L(-s) = (-A, B, -C, D), in series before L:
+//   A_Φ = [A  -B C; 0  -A],  B_Φ = [B D; B],  C_Φ = [C  -D C],  D_Φ = D² - 1.
+StateSpace gain_crossover_system(const StateSpace& l) {
+  const Eigen::Index n = l.num_states();
+  const double d = l.d()(0, 0);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  a.topLeftCorner(n, n) = l.a();
+  a.topRightCorner(n, n) = -l.b() * l.c();
+  a.bottomRightCorner(n, n) = -l.a();
+  Eigen::MatrixXd b(2 * n, 1);
+  b << d * l.b(), l.b();
+  Eigen::MatrixXd c(1, 2 * n);
+  c << l.c(), -d * l.c();
+  Eigen::MatrixXd dd(1, 1);
+  dd(0, 0) = d * d - 1.0;
+  return StateSpace(a, b, c, dd);
+}
+
+// Ψ(s) = L(s) - L(-s), zero on the axis where Im L(jω) = 0 (the phase crossovers, where also
+// Re L < 0): A_Ψ = diag(A, -A), B_Ψ = [B; B], C_Ψ = [C  C], D_Ψ = 0.
+StateSpace phase_crossover_system(const StateSpace& l) {
+  const Eigen::Index n = l.num_states();
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  a.topLeftCorner(n, n) = l.a();
+  a.bottomRightCorner(n, n) = -l.a();
+  Eigen::MatrixXd b(2 * n, 1);
+  b << l.b(), l.b();
+  Eigen::MatrixXd c(1, 2 * n);
+  c << l.c(), l.c();
+  return StateSpace(a, b, c, Eigen::MatrixXd::Zero(1, 1));
+}
+
+void add_phase_margins(const std::vector<double>& crossovers,
+                       const std::function<Complex(double)>& value, StabilityMargins* result) {
+  for (double w : crossovers) {
+    const Complex lv = value(w);
+    PhaseMargin pm;
+    pm.frequency_rad_s = w;
+    pm.phase_deg = wrap_degrees(180.0 + std::arg(lv) * 180.0 / std::numbers::pi);
+    pm.delay_margin_s = pm.phase_deg > 0.0 ? pm.phase_deg * std::numbers::pi / 180.0 / w : 0.0;
+    result->phase_margins.push_back(pm);
+  }
+  result->delay_margin_s = kInf;
+  for (const PhaseMargin& pm : result->phase_margins) {
+    result->delay_margin_s = std::min(result->delay_margin_s, pm.delay_margin_s);
+  }
+}
+
+void add_gain_margins(const std::vector<double>& crossovers,
+                      const std::function<Complex(double)>& value, StabilityMargins* result) {
+  for (double w : crossovers) {
+    const double gain = 1.0 / std::abs(value(w));
+    result->gain_margins.push_back({gain, 20.0 * std::log10(gain), w});
+  }
+}
+
+void add_dc_gain_margin(double l0, StabilityMargins* result) {
+  if (l0 < 0.0 && std::isfinite(l0)) {
+    const double gain = 1.0 / std::abs(l0);
+    result->gain_margins.push_back({gain, 20.0 * std::log10(gain), 0.0});
+  }
+}
+
+// Modulus and disk margins of a closed loop already known to be stable, from ‖S‖∞ and
+// ‖S - 1/2‖∞ of `loop`; false when either norm finds a pole on the axis.
+bool set_peak_margins(const StateSpace& loop, StabilityMargins* result) {
+  const HinfNorm s_norm = hinf_norm(sensitivity(loop, 0.0));
+  const HinfNorm disk_norm = hinf_norm(sensitivity(loop, 0.5));
+  if (s_norm.status == HinfNorm::Status::kUnstable ||
+      disk_norm.status == HinfNorm::Status::kUnstable) {
+    return false;
+  }
+  result->modulus_margin = 1.0 / s_norm.value;
+  result->sensitivity_peak_frequency_rad_s = s_norm.peak_frequency_rad_s;
+  set_disk_margin(disk_norm.value > 0.0 ? 1.0 / disk_norm.value : kInf, result);
+  return true;
+}
+
+void require_siso(const StateSpace& loop) {
+  if (!loop.is_siso()) {
+    throw std::invalid_argument("stability_margins: the loop must be SISO, got " +
+                                std::to_string(loop.num_outputs()) + " outputs x " +
+                                std::to_string(loop.num_inputs()) + " inputs");
+  }
+}
+
 }  // namespace
 
 StabilityMargins stability_margins(const TransferFunction& loop) {
@@ -278,35 +423,21 @@ StabilityMargins stability_margins(const TransferFunction& loop) {
               combine(multiply(d_re, d_re), 1.0, multiply(d_im, d_im), 1.0), -1.0);
   const Ascending phase_poly = combine(multiply(n_im, d_re), 1.0, multiply(n_re, d_im), -1.0);
 
-  for (double w :
-       polished_crossovers(l, Crossover::kGain, positive_frequencies(in_x(gain_poly, 0), w0))) {
+  const auto value = [&l](double w) {
     Complex lv, dlog;
     l.evaluate(w, &lv, &dlog);
-    PhaseMargin pm;
-    pm.frequency_rad_s = w;
-    pm.phase_deg = wrap_degrees(180.0 + std::arg(lv) * 180.0 / std::numbers::pi);
-    pm.delay_margin_s = pm.phase_deg > 0.0 ? pm.phase_deg * std::numbers::pi / 180.0 / w : 0.0;
-    result.phase_margins.push_back(pm);
-  }
-  result.delay_margin_s = kInf;
-  for (const PhaseMargin& pm : result.phase_margins) {
-    result.delay_margin_s = std::min(result.delay_margin_s, pm.delay_margin_s);
-  }
-
+    return lv;
+  };
+  add_phase_margins(
+      polished_crossovers(l, Crossover::kGain, positive_frequencies(in_x(gain_poly, 0), w0)),
+      value, &result);
   // DC: L(0) = n(0)/d(0) is real; a crossover when finite and negative.
   const double n0 = n.coefficient_of_power(0);
   const double d0 = d.coefficient_of_power(0);
-  if (d0 != 0.0 && n0 != 0.0 && n0 / d0 < 0.0) {
-    const double gain = std::abs(d0 / n0);
-    result.gain_margins.push_back({gain, 20.0 * std::log10(gain), 0.0});
-  }
-  for (double w :
-       polished_crossovers(l, Crossover::kPhase, positive_frequencies(in_x(phase_poly, 1), w0))) {
-    Complex lv, dlog;
-    l.evaluate(w, &lv, &dlog);
-    const double gain = 1.0 / std::abs(lv);
-    result.gain_margins.push_back({gain, 20.0 * std::log10(gain), w});
-  }
+  if (d0 != 0.0 && n0 != 0.0) add_dc_gain_margin(n0 / d0, &result);
+  add_gain_margins(
+      polished_crossovers(l, Crossover::kPhase, positive_frequencies(in_x(phase_poly, 1), w0)),
+      value, &result);
 
   // Closed-loop poles are the roots of d + n, hidden (cancelled) modes included. 1 + L(∞) = 0
   // drops the degree: the closed loop is improper, not stable.
@@ -320,40 +451,50 @@ StabilityMargins stability_margins(const TransferFunction& loop) {
 
   // The minimal realization drops cancelled modes, which the polynomial test above already
   // judged; hinf_norm() adds the check that no pole is on the axis to working precision.
-  const StateSpace l_ss = to_state_space(loop);
-  const HinfNorm s_norm = hinf_norm(sensitivity(l_ss, 0.0));
-  const HinfNorm disk_norm = hinf_norm(sensitivity(l_ss, 0.5));
-  if (s_norm.status == HinfNorm::Status::kUnstable ||
-      disk_norm.status == HinfNorm::Status::kUnstable) {
-    return result;
-  }
-  result.closed_loop_stable = true;
-  result.modulus_margin = 1.0 / s_norm.value;
-  result.sensitivity_peak_frequency_rad_s = s_norm.peak_frequency_rad_s;
-  set_disk_margin(disk_norm.value > 0.0 ? 1.0 / disk_norm.value : kInf, &result);
+  result.closed_loop_stable = set_peak_margins(to_state_space(loop), &result);
   return result;
 }
 
 StabilityMargins stability_margins(const StateSpace& loop) {
-  if (!loop.is_siso()) {
-    throw std::invalid_argument("stability_margins: the loop must be SISO, got " +
-                                std::to_string(loop.num_outputs()) + " outputs x " +
-                                std::to_string(loop.num_inputs()) + " inputs");
+  require_siso(loop);
+  StabilityMargins result;
+  set_disk_margin(0.0, &result);
+  result.delay_margin_s = kInf;
+  // Scaling the states changes neither L nor its crossovers, and makes the zeros of Φ and Ψ and
+  // the Hessenberg evaluations far less sensitive to rounding for badly scaled models.
+  const StateSpace balanced = balance_states_with_io(loop);
+  const StateSpaceLoop l(balanced);
+  const auto value = [&l](double w) {
+    Complex lv, dlog;
+    l.evaluate(w, &lv, &dlog);
+    return lv;
+  };
+  add_phase_margins(polished_crossovers(l, Crossover::kGain,
+                                        axis_zero_frequencies(gain_crossover_system(balanced))),
+                    value, &result);
+  const DcGain dc = dc_gain(balanced);
+  if (dc.status == DcGain::Status::kOk) add_dc_gain_margin(dc.value(0, 0), &result);
+  add_gain_margins(polished_crossovers(l, Crossover::kPhase,
+                                       axis_zero_frequencies(phase_crossover_system(balanced))),
+                   value, &result);
+  std::sort(result.gain_margins.begin(), result.gain_margins.end(),
+            [](const GainMargin& x, const GainMargin& y) {
+              return x.frequency_rad_s < y.frequency_rad_s;
+            });
+
+  // The closed loop's eigenvalues, every mode of the realization included (a mode that L
+  // hides is a closed-loop pole too), judged with the band of the axis.
+  const double d = loop.d()(0, 0);
+  if (d == -1.0) return result;  // 1 + L(∞) = 0: no closed loop
+  const double k = 1.0 / (1.0 + d);
+  const Eigen::MatrixXd closed = loop.a() - k * loop.b() * loop.c();
+  const Eigen::EigenSolver<Eigen::MatrixXd> eig(closed, /*computeEigenvectors=*/false);
+  if (eig.info() != Eigen::Success) return result;
+  std::vector<Complex> poles(eig.eigenvalues().begin(), eig.eigenvalues().end());
+  if (classify_poles(poles, imaginary_axis_band(closed)) != StabilityVerdict::kStable) {
+    return result;
   }
-  StabilityMargins result = stability_margins(to_transfer_function(loop));
-  if (!result.closed_loop_stable || loop.d()(0, 0) == -1.0) return result;
-  // The peaks again from the realization as given: on a loop spanning many decades (an H∞
-  // design with poles from 1e2 to 1e7 rad/s) the rank decisions of to_transfer_function()
-  // remove a near-cancelled mode whose neighbourhood holds the peak (seen: ‖S‖∞ 11.532 instead
-  // of 11.538 for the self-sensing Table 3 design, its peak at z0). The crossovers above are
-  // polished on the loop itself and unaffected.
-  const HinfNorm s_norm = hinf_norm(sensitivity(loop, 0.0));
-  const HinfNorm disk_norm = hinf_norm(sensitivity(loop, 0.5));
-  if (s_norm.status == HinfNorm::Status::kOk && disk_norm.status == HinfNorm::Status::kOk) {
-    result.modulus_margin = 1.0 / s_norm.value;
-    result.sensitivity_peak_frequency_rad_s = s_norm.peak_frequency_rad_s;
-    set_disk_margin(disk_norm.value > 0.0 ? 1.0 / disk_norm.value : kInf, &result);
-  }
+  result.closed_loop_stable = set_peak_margins(loop, &result);
   return result;
 }
 

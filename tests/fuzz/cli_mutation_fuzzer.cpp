@@ -462,7 +462,7 @@ void check_document(const nlohmann::json& node, const std::string& path,
             }
             // A pole within the band of the axis is "marginal": not stable, though its
             // computed real part may be -1e-17.
-            const std::string verdict = key + "ity";
+            const std::string verdict = key.substr(0, at) + "stability";
             const bool marginal = node.contains(verdict) && node[verdict] == "marginal";
             if (!value.get<bool>() && all_left && !parts->empty() && !marginal) {
               problems.push_back(path + "." + key + " is false but every pole in " + path + "." +

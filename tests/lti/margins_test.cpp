@@ -421,6 +421,118 @@ TEST(Margins, StateSpaceLoopGivesTheSameMargins) {
   EXPECT_NEAR(m.phase_margins[0].frequency_rad_s, std::sqrt(x), 1e-10);
 }
 
+
+// Two routes that must agree: the polynomial crossovers of the transfer function and the zeros
+// of Φ = L(s)L(-s) - 1 and Ψ = L(s) - L(-s) of its realization, on every loop of the tests above
+// (the cancelled unstable factor aside: a minimal realization no longer has it, by design).
+// Both polish on L itself to rounding; 1e-9 relative covers the realization's rounding times
+// the crossovers' condition (the resonant loop's mode has ζ = 1e-3).
+TEST(Margins, StateSpaceRouteAgreesWithTheTransferFunctionOnEveryTestLoop) {
+  const std::vector<TestLoop> loops = {
+      {{2.0}, {1.0, 3.0, 2.0, 0.0}},
+      {{7.0}, {1.0, 3.0, 2.0, 0.0}},
+      {{4.0}, {1.0, 3.0, 3.0, 1.0}},
+      {{0.5}, {1.0, 1.0, 0.0, 0.0}},
+      {{1.0}, {1.0, 0.0}},
+      BearingLoop{1.0, 2.0, 1.0, 0.05}.loop(),
+      BearingLoop{300.0, 2.0 * 300.0 * 300.0, 1.0 / 300.0, 0.05 / 300.0}.loop(),
+      {{4.0 * 2500.0 * 2.0 / 50.0, 4.0 * 2500.0}, {1.0, 0.0, -2500.0}},
+      {{0.5 * 100.0}, conv({1.0, 1.0, 0.0}, {1.0, 2.0 * 1e-3 * 10.0, 100.0})},
+      {{0.5, 1.0}, {1.0, 1.0}}};
+  constexpr double kAgreement = 1e-9;
+  for (const TestLoop& l : loops) {
+    const StabilityMargins by_tf = stability_margins(l.tf());
+    const StabilityMargins by_ss = stability_margins(to_state_space(l.tf()));
+    EXPECT_EQ(by_ss.closed_loop_stable, by_tf.closed_loop_stable);
+    ASSERT_EQ(by_ss.gain_margins.size(), by_tf.gain_margins.size());
+    for (std::size_t i = 0; i < by_tf.gain_margins.size(); ++i) {
+      const GainMargin& t = by_tf.gain_margins[i];
+      const GainMargin& x = by_ss.gain_margins[i];
+      EXPECT_NEAR(x.frequency_rad_s, t.frequency_rad_s, kAgreement * t.frequency_rad_s);
+      EXPECT_NEAR(x.gain, t.gain, kAgreement * t.gain);
+    }
+    ASSERT_EQ(by_ss.phase_margins.size(), by_tf.phase_margins.size());
+    for (std::size_t i = 0; i < by_tf.phase_margins.size(); ++i) {
+      const PhaseMargin& t = by_tf.phase_margins[i];
+      const PhaseMargin& x = by_ss.phase_margins[i];
+      EXPECT_NEAR(x.frequency_rad_s, t.frequency_rad_s, kAgreement * t.frequency_rad_s);
+      EXPECT_NEAR(x.phase_deg, t.phase_deg, 1e-7);
+    }
+    if (by_tf.closed_loop_stable) {
+      EXPECT_NEAR(by_ss.modulus_margin, by_tf.modulus_margin, 1e-8 * by_tf.modulus_margin);
+    }
+  }
+}
+
+// A loop whose polynomials overflow: 60 lightly damped modes from 10 to 1e4 rad/s (the
+// coefficients of its degree-120 denominator reach 1e400). The state-space route still finds
+// every crossover: each one is checked against L(jω) summed mode by mode, and every sign change
+// of |L| - 1 and of Im L (with Re L < 0) on a dense grid has a reported crossover inside it.
+TEST(Margins, StateSpaceRouteHandlesAModalLoopOfOneHundredTwentyStates) {
+  const int modes = 60;
+  const int n = 2 * modes;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n), b(n, 1), c(1, n), d(1, 1);
+  for (int k = 0; k < modes; ++k) {
+    const double w = 10.0 * std::pow(1000.0, k / (modes - 1.0));
+    const double zeta = 0.02 + 0.002 * (k % 7);
+    a(2 * k, 2 * k + 1) = 1.0;
+    a(2 * k + 1, 2 * k) = -w * w;
+    a(2 * k + 1, 2 * k + 1) = -2.0 * zeta * w;
+    b(2 * k, 0) = 0.0;
+    b(2 * k + 1, 0) = (k % 2 == 0 ? 1.0 : -0.7) * w * w;
+    c(0, 2 * k) = 0.05 * (1.0 + 0.1 * (k % 3));
+    c(0, 2 * k + 1) = 0.0;
+  }
+  d << 0.0;
+  const StateSpace loop(a, b, c, d);
+  const StabilityMargins m = stability_margins(loop);
+  // Mode by mode, in closed form: L(jω) = Σ c_k b_k / (ω_k² - ω² + 2jζ_k ω_k ω).
+  const auto value = [&](double w) {
+    Complex l = 0.0;
+    for (int k = 0; k < modes; ++k) {
+      const double wk2 = -a(2 * k + 1, 2 * k);
+      l += c(0, 2 * k) * b(2 * k + 1, 0) / Complex(wk2 - w * w, -a(2 * k + 1, 2 * k + 1) * w);
+    }
+    return l;
+  };
+  for (const PhaseMargin& p : m.phase_margins) {
+    EXPECT_NEAR(std::abs(value(p.frequency_rad_s)), 1.0, 1e-9) << p.frequency_rad_s;
+  }
+  for (const GainMargin& g : m.gain_margins) {
+    const Complex l = value(g.frequency_rad_s);
+    EXPECT_LT(l.real(), 0.0);
+    EXPECT_LE(std::abs(l.imag()), 1e-9 * std::abs(l)) << g.frequency_rad_s;
+  }
+  // Grid: 40 000 log points over [1, 1e5] (relative spacing 2.9e-4, below a tenth of the
+  // narrowest half-power width 2ζ = 0.04).
+  const int points = 40000;
+  int gain_brackets = 0, phase_brackets = 0;
+  auto reported = [](const auto& list, double lo, double hi) {
+    return std::any_of(list.begin(), list.end(), [&](const auto& x) {
+      return x.frequency_rad_s >= lo && x.frequency_rad_s <= hi;
+    });
+  };
+  Complex previous = value(1.0);
+  for (int i = 1; i < points; ++i) {
+    const double lo = std::pow(1e5, (i - 1.0) / (points - 1.0));
+    const double hi = std::pow(1e5, i / (points - 1.0));
+    const Complex next = value(hi);
+    if ((std::abs(previous) - 1.0) * (std::abs(next) - 1.0) < 0.0) {
+      ++gain_brackets;
+      EXPECT_TRUE(reported(m.phase_margins, lo, hi)) << "|L| = 1 in [" << lo << ", " << hi << "]";
+    }
+    if (previous.imag() * next.imag() < 0.0 && previous.real() < 0.0 && next.real() < 0.0) {
+      ++phase_brackets;
+      EXPECT_TRUE(reported(m.gain_margins, lo, hi)) << "L < 0 in [" << lo << ", " << hi << "]";
+    }
+    previous = next;
+  }
+  EXPECT_GT(gain_brackets, 0);
+  EXPECT_GT(phase_brackets, 0);
+  EXPECT_EQ(static_cast<int>(m.phase_margins.size()), gain_brackets);
+  EXPECT_EQ(static_cast<int>(m.gain_margins.size()), phase_brackets);
+}
+
 TEST(Margins, RejectsNonSisoAndImproperLoops) {
   const RationalFunction one{Polynomial::Constant(1.0), Polynomial({1.0, 1.0})};
   const TransferFunction mimo({{one, one}});

@@ -53,7 +53,16 @@ struct StabilityMargins {
 /// |L| ≡ 1 or L real on the whole axis (their polynomial vanishes identically). Throws
 /// std::invalid_argument when L is not SISO or not proper.
 StabilityMargins stability_margins(const TransferFunction& loop);
-/// Margins of a SISO loop given in state space (converted with to_transfer_function()).
+/// Margins of a SISO loop given in state space, without polynomials (whose coefficients
+/// overflow for a few hundred states): after balancing, the gain crossovers are the zeros on the
+/// imaginary axis of Φ(s) = L(s)·L(-s) - 1 and the phase crossovers those of Ψ(s) = L(s) - L(-s)
+/// with Re L < 0, both 2n-state systems whose zeros transmission_zeros() gives in O(n³); each is
+/// polished by Newton steps on log|L(jω)| or ∠L(jω), evaluated with dL/ds = -C(sI - A)⁻²B in
+/// O(n²) by one Hessenberg realization. closed_loop_stable: every eigenvalue of
+/// A - B(1 + D)⁻¹C (all modes of the realization, hidden ones included) lies left of the band
+/// of imaginary_axis_band(); modulus and disk margins as for the transfer function. The same
+/// crossovers as the transfer-function route to rounding (tested on every loop of its tests).
+/// Throws std::invalid_argument when the loop is not SISO.
 StabilityMargins stability_margins(const StateSpace& loop);
 
 }  // namespace ambra::lti
