@@ -5,9 +5,11 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <system_error>
 
 #include "ambra/io/input_error.hpp"
 #include "text_format.hpp"
@@ -29,9 +31,36 @@ std::string with_unit(std::string text, std::string_view unit) {
   return text;
 }
 
+// A control character of `text` at byte `i`: C0 (below U+0020), DEL, or C1 (U+0080..U+009F,
+// UTF-8 0xC2 0x80..0x9F). Its code point, or -1.
+int control_character_at(std::string_view text, std::size_t i) {
+  const auto byte = static_cast<unsigned char>(text[i]);
+  if (byte < 0x20 || byte == 0x7f) return byte;
+  if (byte == 0xc2 && i + 1 < text.size()) {
+    const auto next = static_cast<unsigned char>(text[i + 1]);
+    if (next >= 0x80 && next <= 0x9f) return next;
+  }
+  return -1;
+}
+
+std::string code_point_text(int code) {
+  std::array<char, 8> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "U+%04X", static_cast<unsigned>(code));
+  return buffer.data();
+}
+
+// Quoted for a message, control characters written as \uXXXX so that none reaches a terminal.
 std::string quote_text(std::string_view text) {
   std::string out = "\"";
-  for (const char c : text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (const int code = control_character_at(text, i); code >= 0) {
+      std::array<char, 8> buffer{};
+      std::snprintf(buffer.data(), buffer.size(), "\\u%04X", static_cast<unsigned>(code));
+      out += buffer.data();
+      if (code >= 0x80) ++i;
+      continue;
+    }
     if (c == '"' || c == '\\') out += '\\';
     out += c;
   }
@@ -106,12 +135,25 @@ std::string element_path(const std::string& parent, std::size_t index) {
 
 bool NumberRange::contains(double x) const {
   if (!std::isfinite(x)) return false;
+  if (min_nonzero_magnitude > 0.0) {
+    if (x == 0.0) return zero_allowed && (lower_inclusive ? lower <= 0.0 : lower < 0.0);
+    if (std::abs(x) < min_nonzero_magnitude) return false;
+  }
   if (lower_inclusive ? x < lower : x <= lower) return false;
   if (upper_inclusive ? x > upper : x >= upper) return false;
   return true;
 }
 
 std::string NumberRange::describe() const {
+  if (min_nonzero_magnitude > 0.0) {
+    const std::string zero = zero_allowed ? "0 or " : "";
+    if (lower == -upper) {
+      return std::string(zero_allowed ? "must be 0 or " : "must ") + "have a magnitude in [" +
+             shortest(min_nonzero_magnitude) + ", " + shortest(upper) + "]";
+    }
+    return "must be " + zero + "in [" + shortest(std::max(lower, min_nonzero_magnitude)) + ", " +
+           shortest(upper) + "]";
+  }
   const bool has_lower = std::isfinite(lower);
   const bool has_upper = std::isfinite(upper);
   if (has_lower && has_upper) {
@@ -132,12 +174,40 @@ TomlDocument::TomlDocument(toml::table root, std::string source_name)
     : root_(std::move(root)), source_name_(std::move(source_name)) {}
 
 TomlDocument TomlDocument::from_file(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  // Stat before open: opening a FIFO blocks until a writer comes, and a device (/dev/zero) or a
+  // huge file would be read until memory runs out.
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (error || !std::filesystem::exists(status)) {
+    throw InputError(name, 0, "", "", "cannot open the file: it does not exist");
+  }
+  if (std::filesystem::is_directory(status)) {
+    throw InputError(name, 0, "", "", "is a directory, not a file (expected a TOML file)");
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    throw InputError(name, 0, "", "",
+                     "not a regular file (a FIFO, socket or device); expected a TOML file");
+  }
+  const auto too_large = [&] {
+    return InputError(name, 0, "", "",
+                      "larger than " + std::to_string(kMaxFileBytes >> 20) +
+                          " MiB, the most a machine file may hold");
+  };
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxFileBytes) throw too_large();
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, "", "", "cannot open the file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path.string(), 0, "", "", "error while reading the file");
-  return from_text(text.str(), path.string());
+  if (!in) throw InputError(name, 0, "", "", "cannot open the file for reading");
+  // In chunks, stopping past the cap: the file may have grown since the stat.
+  std::string text;
+  std::vector<char> chunk(1 << 16);
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) throw too_large();
+  }
+  if (in.bad()) throw InputError(name, 0, "", "", "error while reading the file");
+  return from_text(text, name);
 }
 
 TomlDocument TomlDocument::from_text(std::string_view text, std::string source_name) {
@@ -383,13 +453,32 @@ bool TableReader::bool_or(std::string_view key, bool fallback) const {
   return require_bool(key);
 }
 
+namespace {
+
+// Names and descriptions are printed to terminals and into summaries: a control character
+// (an escape sequence, a carriage return) would be sent there raw.
+const std::string& checked_text(const detail::ReaderState& state, const toml::node& node,
+                                const std::string& path, const std::string& text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (const int code = control_character_at(text, i); code >= 0) {
+      state.fail_at(node, path,
+                    "must not contain control characters (" + code_point_text(code) + " at byte " +
+                        std::to_string(i) +
+                        "): names and text are printed to terminals and reports");
+    }
+  }
+  return text;
+}
+
+}  // namespace
+
 std::string TableReader::require_string(std::string_view key) const {
   const toml::node& node = require_node(key, "a string");
   const auto* string = node.as_string();
   if (string == nullptr) {
     state_->fail_at(node, path_of(key), "must be a string, not " + type_phrase(node));
   }
-  return string->get();
+  return checked_text(*state_, node, path_of(key), string->get());
 }
 
 std::optional<std::string> TableReader::optional_string(std::string_view key) const {
@@ -474,7 +563,7 @@ std::vector<std::string> TableReader::require_string_array(std::string_view key)
       state_->fail_at(element, element_path(path, i),
                       "must be a string, not " + type_phrase(element));
     }
-    values.push_back(string->get());
+    values.push_back(checked_text(*state_, element, element_path(path, i), string->get()));
   }
   return values;
 }

@@ -1,8 +1,14 @@
 #include "ambra/io/toml_reader.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "io/expect_input_error.hpp"
 
@@ -257,6 +263,83 @@ TEST(IoTomlReaderHelpers, NumberRangeDescriptions) {
   EXPECT_FALSE(NumberRange::Positive().contains(0.0));
   EXPECT_TRUE(NumberRange::NonNegative().contains(0.0));
   EXPECT_FALSE(NumberRange::Any().contains(std::nan("")));
+}
+
+TEST(IoTomlReaderHelpers, CoefficientAndMagnitudeWindows) {
+  const NumberRange coefficient = NumberRange::Coefficient();
+  EXPECT_TRUE(coefficient.contains(0.0));
+  EXPECT_TRUE(coefficient.contains(-1e150));
+  EXPECT_TRUE(coefficient.contains(1e-150));
+  EXPECT_FALSE(coefficient.contains(1e-320));  // subnormal
+  EXPECT_FALSE(coefficient.contains(5e-324));
+  EXPECT_FALSE(coefficient.contains(-1e151));
+  EXPECT_FALSE(coefficient.contains(1e308));
+  EXPECT_EQ(coefficient.describe(), "must be 0 or have a magnitude in [1e-150, 1e+150]");
+  const NumberRange time = NumberRange::ZeroOrBetween(1e-12, 1e6);
+  EXPECT_TRUE(time.contains(0.0));
+  EXPECT_TRUE(time.contains(0.15));
+  EXPECT_FALSE(time.contains(1e-300));
+  EXPECT_FALSE(time.contains(-1.0));
+  EXPECT_EQ(time.describe(), "must be 0 or in [1e-12, 1e+06]");
+  const NumberRange gain = NumberRange::Magnitude(1e-9, 1e9);
+  EXPECT_FALSE(gain.contains(0.0));
+  EXPECT_TRUE(gain.contains(-2.0));
+  EXPECT_EQ(gain.describe(), "must have a magnitude in [1e-09, 1e+09]");
+}
+
+TEST(IoTomlReaderText, RangeRefusalNamesTheRange) {
+  const TomlDocument doc = TomlDocument::from_text("[t]\nden = [1e-320, 1.0]\n", "mem.toml");
+  const TableReader root(doc);
+  const TableReader t = root.require_table("t");
+  const auto error = capture_input_error(
+      [&] { (void)t.require_number_array("den", "-", NumberRange::Coefficient()); });
+  expect_located(error, "mem.toml", 2, "t.den[0]");
+  expect_contains(error.what(), "[1e-150, 1e+150]");
+}
+
+TEST(IoTomlReaderText, ControlCharactersInStringsAreRefused) {
+  const TomlDocument doc = TomlDocument::from_text(
+      "name = \"bad\\u001b[31mred\"\nnames = [\"ok\", \"cr\\r\"]\nc1 = \"x\\u0085\"\n"
+      "fine = \"Lantto et al. compressor (paper 000) \u00e9\"\n",
+      "mem.toml");
+  const TableReader root(doc);
+  const auto escape = capture_input_error([&] { (void)root.require_string("name"); });
+  expect_located(escape, "mem.toml", 1, "name");
+  expect_contains(escape.what(), "control characters (U+001B at byte 3)");
+  // The message itself shows the character escaped: nothing raw reaches the terminal.
+  expect_contains(escape.what(), "\"bad\\u001B[31mred\"");
+  EXPECT_EQ(std::string(escape.what()).find('\x1b'), std::string::npos);
+  const auto element = capture_input_error([&] { (void)root.require_string_array("names"); });
+  expect_located(element, "mem.toml", 2, "names[1]");
+  const auto c1 = capture_input_error([&] { (void)root.require_string("c1"); });
+  expect_contains(c1.what(), "U+0085");
+  EXPECT_EQ(root.require_string("fine"), "Lantto et al. compressor (paper 000) \u00e9");
+}
+
+TEST(IoTomlReaderText, OnlyRegularFilesOfBoundedSizeAreRead) {
+  const auto directory =
+      capture_input_error([] { (void)TomlDocument::from_file(AMBRA_SOURCE_DIR "/examples"); });
+  expect_contains(directory.what(), "is a directory");
+  // A device is refused before it is opened: /dev/zero would otherwise be read without end.
+  const auto device = capture_input_error([] { (void)TomlDocument::from_file("/dev/zero"); });
+  expect_contains(device.what(), "/dev/zero: not a regular file");
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("ambra_reader_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path fifo = dir / "fifo.toml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // Would block forever if it were opened.
+  const auto pipe = capture_input_error([&] { (void)TomlDocument::from_file(fifo); });
+  expect_contains(pipe.what(), "not a regular file");
+  const std::filesystem::path big = dir / "big.toml";
+  {
+    std::ofstream out(big, std::ios::binary);
+    const std::string line(1023, '#');
+    for (std::uintmax_t i = 0; i <= TomlDocument::kMaxFileBytes / 1024; ++i) out << line << '\n';
+  }
+  const auto large = capture_input_error([&] { (void)TomlDocument::from_file(big); });
+  expect_contains(large.what(), "larger than 16 MiB");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -20,12 +20,16 @@ namespace ambra::io {
 
 /// The values a number read from a machine file may take. Every number must be finite (TOML
 /// allows inf and nan; machine files do not); on top of that it must lie within [lower, upper],
-/// each end open or closed.
+/// each end open or closed, and, when min_nonzero_magnitude > 0, be either 0 or at least that
+/// large in magnitude (the window of a coefficient that may be zero: 0 or 1e-150 ≤ |x| ≤ 1e150).
 struct NumberRange {
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
   bool lower_inclusive = true;
   bool upper_inclusive = true;
+  double min_nonzero_magnitude = 0.0;
+  /// With min_nonzero_magnitude > 0: whether 0 itself is accepted.
+  bool zero_allowed = true;
 
   /// Any finite number.
   static NumberRange Any() { return {}; }
@@ -35,6 +39,24 @@ struct NumberRange {
   static NumberRange NonNegative() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
   /// lower ≤ x ≤ upper.
   static NumberRange Closed(double lower, double upper) { return {lower, upper, true, true}; }
+  /// x = 0 or min ≤ |x| ≤ max (either sign).
+  static NumberRange ZeroOrMagnitude(double min, double max) {
+    return {-max, max, true, true, min};
+  }
+  /// x = 0 or min ≤ x ≤ max.
+  static NumberRange ZeroOrBetween(double min, double max) { return {0.0, max, true, true, min}; }
+  /// min ≤ |x| ≤ max (either sign, never 0).
+  static NumberRange Magnitude(double min, double max) {
+    NumberRange r{-max, max, true, true, min};
+    r.zero_allowed = false;
+    return r;
+  }
+  /// The window of a number that has no physical range of its own (a transfer-function
+  /// coefficient, a state-space entry): 0 or kCoefficientMin ≤ |x| ≤ kCoefficientMax, so that
+  /// squares and products of a few of them stay finite.
+  static constexpr double kCoefficientMin = 1e-150;
+  static constexpr double kCoefficientMax = 1e150;
+  static NumberRange Coefficient() { return ZeroOrMagnitude(kCoefficientMin, kCoefficientMax); }
 
   /// True when x is finite and inside the range.
   bool contains(double x) const;
@@ -47,8 +69,12 @@ struct NumberRange {
 /// the line of the value they replaced and say that the value came from the command line.
 class TomlDocument {
  public:
-  /// Reads and parses a file. Throws InputError when it cannot be read or is not valid TOML
-  /// (with the line of the syntax error).
+  /// The largest file from_file reads.
+  static constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{16} << 20;  // 16 MiB
+
+  /// Reads and parses a file. Throws InputError when it is missing, a directory, not a regular
+  /// file (a FIFO, a device: checked before it is opened, so that nothing blocks), larger than
+  /// kMaxFileBytes, cannot be read or is not valid TOML (with the line of the syntax error).
   static TomlDocument from_file(const std::filesystem::path& path);
   /// Parses TOML text; `source_name` is used in messages in place of a file name.
   static TomlDocument from_text(std::string_view text, std::string source_name);
