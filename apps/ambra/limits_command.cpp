@@ -41,12 +41,21 @@ analysis::LimitsResult analyze_bearing_limits(io::LevitationBearingFile file,
     }
     file.limits.constraint = analysis::HighFrequencyConstraint{
         *bandwidth_rad_s, level.value_or(1.0), relative_degree.value_or(2)};
+    try {
+      file.limits.constraint->validate();
+    } catch (const std::invalid_argument& error) {
+      throw UsageError(std::string("--wc/--rho/--k: ") + error.what());
+    }
   }
   try {
     return analysis::analyze_limits(file.name, file.bearing, file.limits);
   } catch (const std::invalid_argument& error) {
-    // Only the command-line constraint can still be invalid here: the file was validated.
-    throw UsageError(std::string("--wc/--rho/--k: ") + error.what());
+    // The constraint was checked above and every field of the file against its range: what is
+    // left is a bearing whose parameters, each in range, make a model that cannot be analysed.
+    // That is about the file, not about the command line.
+    const std::string with = file.limits.constraint ? " with the given --wc/--rho/--k" : "";
+    throw io::InputError(file.source, 0, "", "",
+                         "the bearing cannot be analysed" + with + ": " + error.what());
   }
 }
 

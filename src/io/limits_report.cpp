@@ -1,5 +1,6 @@
 #include "ambra/io/limits_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -123,6 +124,24 @@ std::vector<ReportFile> render_limits_figures(const LimitsResult& r) {
     o.log_x = true;
     o.log_y = true;
     o.bands = internal::iso14839_zone_bands();
+    // A bandwidth far below p0 makes every bound exp(pi p0 / wc ...) overflow to +inf: that is
+    // the answer (no controller reaches it), so the figure says so instead of failing.
+    const bool any_finite = std::any_of(series.begin(), series.end(), [](const PlotSeries& c) {
+      return std::any_of(c.y.begin(), c.y.end(),
+                         [](double v) { return std::isfinite(v) && v > 0.0; });
+    });
+    if (!any_finite && !series.front().x.empty()) {
+      const auto [lo, hi] = std::minmax_element(series.front().x.begin(), series.front().x.end());
+      o.x_min = *lo;
+      o.x_max = *hi > *lo ? *hi : 10.0 * *lo;
+      o.y_min = 1.0;
+      o.y_max = 1e3;
+      o.annotations.push_back({std::sqrt(*o.x_min * *o.x_max), 30.0,
+                               "every bound is +inf for wc in [" + fixed(*lo, 3) + ", " +
+                                   fixed(*hi, 3) +
+                                   "] rad/s: no controller reaches so low a "
+                                   "bandwidth (surfaces.csv holds the values)"});
+    }
     files.push_back({f.file, render_line_plot(series, o)});
   }
   files.push_back({"surfaces.csv", surfaces_csv.str()});

@@ -10,9 +10,8 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "text_format.hpp"
-
 #include "ambra/numerics/argument_checks.hpp"
+#include "text_format.hpp"
 
 namespace ambra::io {
 
@@ -153,8 +152,9 @@ void PlotOptions::validate() const {
       }
     }
     if (lo && hi && !(*lo < *hi)) {
-      numerics::reject_argument(hi_name, *hi, "must be above " + std::string(lo_name) + " = " +
-                                                  numerics::shortest_decimal(*lo));
+      numerics::reject_argument(
+          hi_name, *hi,
+          "must be above " + std::string(lo_name) + " = " + numerics::shortest_decimal(*lo));
     }
   };
   axis(x_min, x_max, log_x, "plot.x_min", "plot.x_max");
@@ -175,7 +175,10 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
       yhi = std::max(yhi, s.y[i]);
     }
   }
-  if (!std::isfinite(xlo))
+  // With every axis end fixed an empty frame is still a figure (its annotations say why it is
+  // empty); otherwise there is no range to draw.
+  const bool fixed_axes = options.x_min && options.x_max && options.y_min && options.y_max;
+  if (!std::isfinite(xlo) && !fixed_axes)
     throw std::invalid_argument("plot '" + options.title + "': no drawable point");
   for (const auto& r : options.reference_lines) {
     if (y.drawable(r.y)) {

@@ -1,10 +1,10 @@
 #include "ambra/models/levitation_bearing.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
-#include "ambra/numerics/check.hpp"
 #include "ambra/lti/interconnect.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/numerics/argument_checks.hpp"
@@ -35,6 +35,18 @@ LevitationBearingConstants derive_constants(const LevitationBearingParameters& p
   c.current_gain = 2.0 * c.inductance_h * p.bias_current_a / (p.mass_kg * p.nominal_gap_m);
   c.position_gain = c.current_gain * p.bias_current_a / p.nominal_gap_m;
   c.back_emf_gain = p.bias_current_a / p.nominal_gap_m;
+  // Each parameter may be finite and positive while their products over- or underflow (mu0 =
+  // 1e300 with N = 1e300): the model would then hold inf or 0 where the physics has neither.
+  const double resistance_rate = p.resistance_ohm / c.inductance_h;
+  for (const double v : {c.inductance_h, c.current_gain, c.position_gain, c.back_emf_gain,
+                         resistance_rate, 1.0 / c.inductance_h}) {
+    if (!(std::isfinite(v) && v >= std::numeric_limits<double>::min())) {
+      throw std::invalid_argument("the bearing's derived constants (L = mu0 N^2 A_g / (2 G0) = " +
+                                  numerics::shortest_decimal(c.inductance_h) +
+                                  " H, k_I, k_x, R/L) are not finite and positive: "
+                                  "the parameters are outside any physical range");
+    }
+  }
   return c;
 }
 
@@ -81,8 +93,19 @@ UnstablePoleAndZero unstable_pole_and_zero(const LevitationBearingParameters& p)
     }
   }
   // The cubic s³ + a s² - a·k (a, k > 0) has exactly one positive root (Descartes' rule of
-  // signs), and s² - γk_x exactly one positive zero: anything else is a broken invariant.
-  AMBRA_DEMAND(unstable == 1 && nmp == 1);
+  // signs), and s² - γk_x exactly one positive zero. Parameters that are each in range can still
+  // make the cubic too stiff to resolve in double precision (R/L of 1e20 next to k_x of 1): that
+  // is a property of the inputs, not a broken invariant.
+  if (unstable != 1 || nmp != 1) {
+    throw std::invalid_argument(
+        "the linearized bearing's unstable pole and zero cannot be resolved numerically (found " +
+        std::to_string(unstable) + " unstable poles and " + std::to_string(nmp) +
+        " non-minimum-phase zeros, expected one each): the parameters are too far apart in "
+        "scale (R/L = " +
+        numerics::shortest_decimal(p.resistance_ohm / derive_constants(p).inductance_h) +
+        " 1/s, gamma k_x = " +
+        numerics::shortest_decimal(p.derating * derive_constants(p).position_gain) + " 1/s^2)");
+  }
   return r;
 }
 

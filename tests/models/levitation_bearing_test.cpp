@@ -97,5 +97,23 @@ TEST(LevitationBearing, RejectsNonPhysicalParameters) {
   EXPECT_THROW(p.validate(), std::invalid_argument);
 }
 
+// Each parameter finite and positive, their products not: an exception about the inputs, never
+// an abort (issue 19: mu0 = 1e10 reached a broken-invariant check).
+TEST(LevitationBearing, DegenerateParametersThrowInsteadOfAborting) {
+  LevitationBearingParameters p = mbc500();
+  p.mu0 = 1e300;
+  p.turns = 1e300;
+  EXPECT_THROW(derive_constants(p), std::invalid_argument);
+  p = mbc500();
+  p.mu0 = 1e10;
+  EXPECT_THROW(unstable_pole_and_zero(p), std::invalid_argument);
+  p = mbc500();
+  p.bias_current_a = 1e-300;
+  EXPECT_THROW(unstable_pole_and_zero(p), std::invalid_argument);
+  p = mbc500();
+  p.mass_kg = 1e308;
+  EXPECT_THROW(unstable_pole_and_zero(p), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ambra::models

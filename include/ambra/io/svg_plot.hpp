@@ -88,7 +88,8 @@ struct PlotAxes {
 /// is a <g class="series" data-label data-kind="line|fill|markers" data-points> with a <title>
 /// (hover), every band a <g class="band">, every reference line a <g class="reference-line">,
 /// every annotation a <text class="annotation" data-x data-y>.
-/// Throws std::invalid_argument when no series has a drawable point.
+/// Throws std::invalid_argument when no series has a drawable point, unless all four axis ends
+/// (x_min, x_max, y_min, y_max) are fixed: then the empty frame is drawn with its annotations.
 std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOptions& options,
                              PlotAxes* axes = nullptr);
 
