@@ -14,6 +14,24 @@ namespace {
 
 using models::ControllerBlock;
 
+// The physical ranges of the fields (docs/machine-files.md says why each): generous for every
+// machine from a lab bearing to a large turbomachine, but refusing values no machine has (1e300,
+// 1e-300, subnormals) and values whose products overflow the analyses.
+const NumberRange kGainRange = NumberRange::ZeroOrMagnitude(1e-6, 1e9);             // A/m
+const NumberRange kDerivativeGainRange = NumberRange::ZeroOrMagnitude(1e-12, 1e6);  // A*s/m
+const NumberRange kTimeRange = NumberRange::ZeroOrBetween(1e-12, 1e6);              // s
+const NumberRange kFrequencyRange = NumberRange::Closed(1e-3, 1e9);                 // rad/s
+const NumberRange kDampingRange = NumberRange::Closed(1e-6, 1e3);                   // -
+const NumberRange kZeroDampingRange = NumberRange::ZeroOrBetween(1e-9, 1e3);        // -
+const NumberRange kGapRange = NumberRange::Closed(1e-6, 1.0);                       // m
+const NumberRange kAreaRange = NumberRange::Closed(1e-10, 10.0);                    // m^2
+const NumberRange kCurrentRange = NumberRange::Closed(1e-6, 1e4);                   // A
+const NumberRange kTurnsRange = NumberRange::Closed(1.0, 1e6);                      // -
+const NumberRange kPermeabilityRange = NumberRange::Closed(1e-7, 1e-5);             // H/m
+const NumberRange kFactorRange = NumberRange::Closed(1e-6, 1e6);                    // -
+const NumberRange kSpeedRange = NumberRange::Closed(0.0, 1e7);                      // 1/min
+const NumberRange kParticipationRange = NumberRange::ZeroOrMagnitude(1e-9, 1e9);    // -
+
 models::ControllerBlockKind read_block_kind(const TableReader& t) {
   enum class Kind { kPid, kLowPass2, kLeadLag, kNotch, kPoleZero, kTf, kSs };
   const Kind kind = t.require_enum<Kind>("type", {{"pid", Kind::kPid},
@@ -26,10 +44,10 @@ models::ControllerBlockKind read_block_kind(const TableReader& t) {
   switch (kind) {
     case Kind::kPid: {
       models::PidBlock b;
-      b.proportional_gain = t.require_number("kp", "A/m");
-      b.integral_time_s = t.number_or("Ti", 0.0, "s", NumberRange::NonNegative());
-      b.derivative_gain = t.number_or("kd", 0.0, "A*s/m");
-      b.derivative_filter_time_s = t.number_or("Tf", 0.0, "s", NumberRange::NonNegative());
+      b.proportional_gain = t.require_number("kp", "A/m", kGainRange);
+      b.integral_time_s = t.number_or("Ti", 0.0, "s", kTimeRange);
+      b.derivative_gain = t.number_or("kd", 0.0, "A*s/m", kDerivativeGainRange);
+      b.derivative_filter_time_s = t.number_or("Tf", 0.0, "s", kTimeRange);
       if (b.derivative_gain != 0.0 && !(b.derivative_filter_time_s > 0.0)) {
         t.fail("Tf",
                "a derivative term needs a filter time constant Tf > 0 [s] (else the "
@@ -38,33 +56,36 @@ models::ControllerBlockKind read_block_kind(const TableReader& t) {
       return b;
     }
     case Kind::kLowPass2:
-      return models::LowPass2Block{t.require_positive("omega_rad_s", "rad/s"),
-                                   t.require_positive("zeta", "-")};
+      return models::LowPass2Block{t.require_number("omega_rad_s", "rad/s", kFrequencyRange),
+                                   t.require_number("zeta", "-", kDampingRange)};
     case Kind::kLeadLag:
-      return models::LeadLagBlock{t.number_or("gain", 1.0, "-"),
-                                  t.require_positive("zero_rad_s", "rad/s"),
-                                  t.require_positive("pole_rad_s", "rad/s")};
+      return models::LeadLagBlock{t.number_or("gain", 1.0, "-", NumberRange::Magnitude(1e-9, 1e9)),
+                                  t.require_number("zero_rad_s", "rad/s", kFrequencyRange),
+                                  t.require_number("pole_rad_s", "rad/s", kFrequencyRange)};
     case Kind::kNotch:
-      return models::NotchBlock{t.require_positive("omega_rad_s", "rad/s"),
-                                t.require_nonnegative("zeta_zero", "-"),
-                                t.require_positive("zeta_pole", "-")};
+      return models::NotchBlock{t.require_number("omega_rad_s", "rad/s", kFrequencyRange),
+                                t.require_number("zeta_zero", "-", kZeroDampingRange),
+                                t.require_number("zeta_pole", "-", kDampingRange)};
     case Kind::kPoleZero:
-      return models::PoleZeroPairBlock{
-          t.require_positive("zero_rad_s", "rad/s"), t.require_nonnegative("zeta_zero", "-"),
-          t.require_positive("pole_rad_s", "rad/s"), t.require_positive("zeta_pole", "-")};
+      return models::PoleZeroPairBlock{t.require_number("zero_rad_s", "rad/s", kFrequencyRange),
+                                       t.require_number("zeta_zero", "-", kZeroDampingRange),
+                                       t.require_number("pole_rad_s", "rad/s", kFrequencyRange),
+                                       t.require_number("zeta_pole", "-", kDampingRange)};
     case Kind::kTf: {
-      const std::vector<double> num = t.require_number_array("num", "-", NumberRange::Any(), 1);
-      const std::vector<double> den = t.require_number_array("den", "-", NumberRange::Any(), 1);
+      const std::vector<double> num =
+          t.require_number_array("num", "-", NumberRange::Coefficient(), 1);
+      const std::vector<double> den =
+          t.require_number_array("den", "-", NumberRange::Coefficient(), 1);
       lti::RationalFunction f{lti::Polynomial(num), lti::Polynomial(den)};
       if (f.denominator.is_zero()) t.fail("den", "the denominator must not be zero");
       if (!f.is_proper()) t.fail("num", "the block must be proper (deg num <= deg den)");
       return models::TransferFunctionBlock{f};
     }
     case Kind::kSs: {
-      const Eigen::MatrixXd a = t.require_matrix("A", "-");
-      const Eigen::MatrixXd b = t.require_matrix("B", "-");
-      const Eigen::MatrixXd c = t.require_matrix("C", "-");
-      const Eigen::MatrixXd d = t.require_matrix("D", "-");
+      const Eigen::MatrixXd a = t.require_matrix("A", "-", NumberRange::Coefficient());
+      const Eigen::MatrixXd b = t.require_matrix("B", "-", NumberRange::Coefficient());
+      const Eigen::MatrixXd c = t.require_matrix("C", "-", NumberRange::Coefficient());
+      const Eigen::MatrixXd d = t.require_matrix("D", "-", NumberRange::Coefficient());
       if (a.rows() != a.cols()) t.fail("A", "must be square");
       if (b.rows() != a.rows() || b.cols() != 1) {
         t.fail("B", "must be a column with one row per state (the block is SISO)");
@@ -80,9 +101,9 @@ models::ControllerBlockKind read_block_kind(const TableReader& t) {
 }
 
 // A [lower, upper] pair of the [uncertainty] table; the model's validation checks the order.
-void read_pair(const TableReader& t, std::string_view key, std::string_view unit, double& lower,
-               double& upper) {
-  if (const auto v = t.optional_number_array(key, unit, NumberRange::Any(), 2)) {
+void read_pair(const TableReader& t, std::string_view key, std::string_view unit,
+               const NumberRange& range, double& lower, double& upper) {
+  if (const auto v = t.optional_number_array(key, unit, range, 2)) {
     if (v->size() != 2) t.fail(key, "must be [lower, upper], two numbers");
     lower = (*v)[0];
     upper = (*v)[1];
@@ -90,15 +111,16 @@ void read_pair(const TableReader& t, std::string_view key, std::string_view unit
 }
 
 void read_uncertainty(const TableReader& t, models::GainUncertainty& u) {
-  read_pair(t, "bearing_gain", "-", u.gains.bearing_lower, u.gains.bearing_upper);
-  u.phase_rad = t.number_or("bearing_phase_deg", 0.0, "deg", NumberRange::NonNegative()) *
+  read_pair(t, "bearing_gain", "-", kFactorRange, u.gains.bearing_lower, u.gains.bearing_upper);
+  u.phase_rad = t.number_or("bearing_phase_deg", 0.0, "deg", {0.0, 90.0, true, false}) *
                 3.14159265358979323846 / 180.0;
   u.cross_coupling =
-      t.number_or("bearing_cross_coupling", u.cross_coupling, "-", NumberRange::NonNegative());
-  read_pair(t, "sensor_gain", "-", u.gains.sensor_lower, u.gains.sensor_upper);
-  read_pair(t, "structured_band_hz", "Hz", u.structured_min_hz, u.structured_max_hz);
+      t.number_or("bearing_cross_coupling", u.cross_coupling, "-", {0.0, 1.0, true, false});
+  read_pair(t, "sensor_gain", "-", kFactorRange, u.gains.sensor_lower, u.gains.sensor_upper);
+  read_pair(t, "structured_band_hz", "Hz", NumberRange::Closed(1e-3, 1e9), u.structured_min_hz,
+            u.structured_max_hz);
   u.performance_radius =
-      t.number_or("performance_radius", u.performance_radius, "-", NumberRange::Positive());
+      t.number_or("performance_radius", u.performance_radius, "-", NumberRange::Closed(1e-6, 1e3));
 }
 
 // The readers of one [bearings.magnetics] table, kept for the line numbers of later messages.
@@ -113,8 +135,8 @@ struct MagneticsReaders {
 // either as the Frohlich-Kennelly parameters or as two points of a magnetization curve to fit them
 // through.
 MagneticsReaders read_magnetics(const TableReader& t, models::RadialBearingAxisParameters& p) {
-  p.mu0 = t.number_or("mu0", p.mu0, "H/m", NumberRange::Positive());
-  p.turns_per_pole = t.require_positive("turns_per_pole", "-");
+  p.mu0 = t.number_or("mu0", p.mu0, "H/m", kPermeabilityRange);
+  p.turns_per_pole = t.require_number("turns_per_pole", "-", kTurnsRange);
   p.poles_per_magnet = static_cast<int>(t.integer_or("poles_per_magnet", 2, 2, 1000000));
   if (p.poles_per_magnet % 2 != 0) {
     t.fail("poles_per_magnet", "must be even (the poles of a magnet pair into horseshoes)");
@@ -123,13 +145,13 @@ MagneticsReaders read_magnetics(const TableReader& t, models::RadialBearingAxisP
   p.pole_angle_rad =
       t.require_number("pole_angle_deg", "deg", NumberRange{0.0, 90.0, true, false}) / 180.0 *
       std::numbers::pi;
-  p.pole_face_area_m2 = t.require_positive("pole_face_area_m2", "m^2");
-  p.nominal_gap_m = t.require_positive("nominal_gap_m", "m");
-  p.bias_current_a = t.require_positive("bias_current_a", "A");
-  p.max_current_a = t.require_positive("max_current_a", "A");
-  p.max_voltage_v = t.require_positive("max_voltage_v", "V");
+  p.pole_face_area_m2 = t.require_number("pole_face_area_m2", "m^2", kAreaRange);
+  p.nominal_gap_m = t.require_number("nominal_gap_m", "m", kGapRange);
+  p.bias_current_a = t.require_number("bias_current_a", "A", kCurrentRange);
+  p.max_current_a = t.require_number("max_current_a", "A", NumberRange::Closed(1e-6, 1e5));
+  p.max_voltage_v = t.require_number("max_voltage_v", "V", NumberRange::Closed(1e-3, 1e6));
   p.coil_resistance_ohm =
-      t.number_or("coil_resistance_ohm", 0.0, "ohm", NumberRange::NonNegative());
+      t.number_or("coil_resistance_ohm", 0.0, "ohm", NumberRange::ZeroOrBetween(1e-6, 1e6));
 
   TableReader iron = t.require_table("iron");
   const bool fitted = iron.has("fit");
@@ -140,7 +162,8 @@ MagneticsReaders read_magnetics(const TableReader& t, models::RadialBearingAxisP
               "knee_field_a_per_m, not both");
   }
   if (fitted) {
-    const Eigen::MatrixXd fit = iron.require_matrix("fit", "A/m, T", NumberRange::Positive());
+    const Eigen::MatrixXd fit =
+        iron.require_matrix("fit", "A/m, T", NumberRange::Closed(1e-6, 1e8));
     if (fit.rows() != 2 || fit.cols() != 2) {
       iron.fail("fit", "must be two points [[H1, B1], [H2, B2]] [A/m, T] of the B-H curve");
     }
@@ -152,8 +175,10 @@ MagneticsReaders read_magnetics(const TableReader& t, models::RadialBearingAxisP
                 "J = B - mu0 H (a saturating curve)");
     }
   } else if (direct) {
-    p.iron.saturation_polarization_t = iron.require_positive("saturation_polarization_t", "T");
-    p.iron.knee_field_a_per_m = iron.require_positive("knee_field_a_per_m", "A/m");
+    p.iron.saturation_polarization_t =
+        iron.require_number("saturation_polarization_t", "T", NumberRange::Closed(1e-3, 10.0));
+    p.iron.knee_field_a_per_m =
+        iron.require_number("knee_field_a_per_m", "A/m", NumberRange::Closed(1e-3, 1e8));
   } else {
     iron.fail_table(
         "expected either fit = [[H1, B1], [H2, B2]] [A/m, T] or saturation_polarization_t [T] "
@@ -167,8 +192,9 @@ MagneticsReaders read_magnetics(const TableReader& t, models::RadialBearingAxisP
            "...] [m, m^2]");
   }
   for (const TableReader& segment : path) {
-    p.iron_path.push_back({segment.require_positive("length_m", "m"),
-                           segment.require_positive("cross_section_m2", "m^2")});
+    p.iron_path.push_back(
+        {segment.require_number("length_m", "m", NumberRange::Closed(1e-6, 100.0)),
+         segment.require_number("cross_section_m2", "m^2", kAreaRange)});
   }
   return {t, std::move(iron), std::move(path)};
 }
@@ -235,25 +261,28 @@ AmbMachineFile build_machine_file(TomlDocument& document, std::span<const Overri
   r.machine = root.require_table("machine");
   m.name = r.machine->require_string("name");
   f.description = r.machine->string_or("description", "");
-  m.nominal_speed_rad_s = models::rpm_to_rad_s(
-      r.machine->number_or("speed_rpm", 0.0, "1/min", NumberRange::NonNegative()));
+  m.nominal_speed_rad_s =
+      models::rpm_to_rad_s(r.machine->number_or("speed_rpm", 0.0, "1/min", kSpeedRange));
   m.max_speed_rad_s =
-      models::rpm_to_rad_s(r.machine->require_nonnegative("max_speed_rpm", "1/min"));
+      models::rpm_to_rad_s(r.machine->require_number("max_speed_rpm", "1/min", kSpeedRange));
   if (m.nominal_speed_rad_s > m.max_speed_rad_s) {
     r.machine->fail("speed_rpm", "must not exceed max_speed_rpm");
   }
 
   r.rotor = root.require_table("rotor");
   const TableReader& rotor = *r.rotor;
-  m.rotor.mass = rotor.require_matrix("M", "modal kg");
+  m.rotor.mass = rotor.require_matrix("M", "modal kg", NumberRange::ZeroOrMagnitude(1e-12, 1e9));
   const Eigen::Index n = m.rotor.mass.rows();
-  m.rotor.damping = rotor.optional_matrix("D", "N*s/m").value_or(Eigen::MatrixXd::Zero(n, n));
-  m.rotor.stiffness = rotor.optional_matrix("K", "N/m").value_or(Eigen::MatrixXd::Zero(n, n));
-  const double g_scale = rotor.number_or("G_scale", 1.0, "-", NumberRange::Positive());
+  m.rotor.damping = rotor.optional_matrix("D", "N*s/m", NumberRange::ZeroOrMagnitude(1e-12, 1e12))
+                        .value_or(Eigen::MatrixXd::Zero(n, n));
+  m.rotor.stiffness = rotor.optional_matrix("K", "N/m", NumberRange::ZeroOrMagnitude(1e-12, 1e15))
+                          .value_or(Eigen::MatrixXd::Zero(n, n));
+  const double g_scale = rotor.number_or("G_scale", 1.0, "-", NumberRange::Closed(1e-12, 1e12));
   m.rotor.gyroscopic =
-      g_scale * rotor.optional_matrix("G", "kg*m^2").value_or(Eigen::MatrixXd::Zero(n, n));
-  m.rotor.bearing_input = rotor.require_matrix("Bb", "-");
-  m.rotor.sensor_output = rotor.require_matrix("Cs", "-");
+      g_scale * rotor.optional_matrix("G", "kg*m^2", NumberRange::ZeroOrMagnitude(1e-15, 1e12))
+                    .value_or(Eigen::MatrixXd::Zero(n, n));
+  m.rotor.bearing_input = rotor.require_matrix("Bb", "-", kParticipationRange);
+  m.rotor.sensor_output = rotor.require_matrix("Cs", "-", kParticipationRange);
   m.rotor.circulatory_damping = rotor.bool_or("circulatory_damping", true);
   m.rotor.mode_names = rotor.optional_string_array("modes").value_or(std::vector<std::string>{});
 
@@ -262,10 +291,11 @@ AmbMachineFile build_machine_file(TomlDocument& document, std::span<const Overri
   for (const TableReader& b : r.bearings) {
     models::RadialBearing bearing;
     bearing.name = b.string_or("name", "");
-    bearing.current_stiffness_n_per_a = b.require_positive("kc", "N/A");
-    bearing.negative_stiffness_n_per_m = b.require_nonnegative("kp", "N/m");
-    bearing.dynamic_inductance_h = b.require_positive("L_dyn", "H");
-    bearing.current_feedback_v_per_a = b.require_positive("kI", "V/A");
+    bearing.current_stiffness_n_per_a = b.require_number("kc", "N/A", {1e-3, 1e7});
+    bearing.negative_stiffness_n_per_m =
+        b.require_number("kp", "N/m", NumberRange::ZeroOrBetween(1e-3, 1e12));
+    bearing.dynamic_inductance_h = b.require_number("L_dyn", "H", {1e-9, 1e3});
+    bearing.current_feedback_v_per_a = b.require_number("kI", "V/A", {1e-6, 1e6});
     r.magnetics.emplace_back();
     if (const auto magnetics = b.optional_table("magnetics")) {
       bearing.magnetics.emplace();
@@ -275,17 +305,17 @@ AmbMachineFile build_machine_file(TomlDocument& document, std::span<const Overri
   }
   if ((r.touchdown = root.optional_table("touchdown"))) {
     models::TouchdownBearing& td = m.touchdown.emplace();
-    td.clearance_m = r.touchdown->require_positive("clearance_m", "m");
+    td.clearance_m = r.touchdown->require_number("clearance_m", "m", {1e-7, 1.0});
     td.contact_stiffness_n_per_m =
-        r.touchdown->require_positive("contact_stiffness_n_per_m", "N/m");
+        r.touchdown->require_number("contact_stiffness_n_per_m", "N/m", {1.0, 1e13});
     td.contact_damping_n_s_per_m = r.touchdown->number_or("contact_damping_n_s_per_m", 0.0, "N*s/m",
-                                                          NumberRange::NonNegative());
+                                                          NumberRange::ZeroOrBetween(1e-6, 1e9));
   }
 
   const int outputs = 2 * static_cast<int>(m.rotor.sensor_output.rows());
   m.sensor_gains.assign(outputs, 1.0);
   if ((r.sensors = root.optional_table("sensors"))) {
-    if (const auto g = r.sensors->optional_number_array("gains", "-", NumberRange::Positive(), 1)) {
+    if (const auto g = r.sensors->optional_number_array("gains", "-", kFactorRange, 1)) {
       if (static_cast<int>(g->size()) != outputs) {
         r.sensors->fail("gains", "expected " + std::to_string(outputs) +
                                      " gains, x then y for each sensor plane (rows of rotor.Cs)");
@@ -316,11 +346,11 @@ AmbMachineFile build_machine_file(TomlDocument& document, std::span<const Overri
       m.controller.sensor_transform = modal.sensor_transform;
       m.controller.channel_names = modal.channel_names;
     } catch (const models::MachineFieldError& e) {
-      r.controller->fail("structure", e.expectation());
+      report_at_field(root, r, e);
     }
   } else {
-    m.controller.coupling = r.controller->require_matrix("coupling", "-");
-    if (auto t = r.controller->optional_matrix("sensor_transform", "-")) {
+    m.controller.coupling = r.controller->require_matrix("coupling", "-", kParticipationRange);
+    if (auto t = r.controller->optional_matrix("sensor_transform", "-", kParticipationRange)) {
       m.controller.sensor_transform = std::move(*t);
     }
   }

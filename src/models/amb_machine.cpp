@@ -54,6 +54,32 @@ void require_definite(const Eigen::MatrixXd& m, bool strictly, const std::string
   }
 }
 
+// The numerical rank of m: singular values above 1e-10 of the largest (the matrices hold 2–4
+// significant digits; dependence well above rounding is dependence).
+Eigen::Index numerical_rank(const Eigen::MatrixXd& m) {
+  if (m.size() == 0) return 0;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  const double largest = sigma.maxCoeff();
+  if (!(largest > 0.0)) return 0;
+  Eigen::Index rank = 0;
+  for (Eigen::Index i = 0; i < sigma.size(); ++i) {
+    if (sigma(i) > 1e-10 * largest) ++rank;
+  }
+  return rank;
+}
+
+// A matrix that must have full rank min(rows, cols): B_b (every bearing moves the rotor its own
+// way) and C_S (every sensor plane sees its own combination of modes).
+void require_full_rank(const Eigen::MatrixXd& m, const std::string& field, const std::string& why) {
+  const Eigen::Index required = std::min(m.rows(), m.cols());
+  const Eigen::Index rank = numerical_rank(m);
+  if (rank < required) {
+    reject(field, "has rank " + std::to_string(rank) + " < required " + std::to_string(required) +
+                      " (" + why + ")");
+  }
+}
+
 void require_positive_field(double value, const std::string& field) {
   if (!(std::isfinite(value) && value > 0.0)) reject(field, "expected a finite positive number");
 }
@@ -122,6 +148,12 @@ void validate_machine(const AmbMachine& machine) {
                            shape(r.sensor_output));
   }
   require_shape(r.sensor_output, r.sensor_output.rows(), n, "rotor.Cs");
+  require_full_rank(r.bearing_input, "rotor.Bb",
+                    "min(modes, bearings): a zero column is a bearing that moves no mode, "
+                    "dependent columns are bearings that cannot be told apart");
+  require_full_rank(r.sensor_output, "rotor.Cs",
+                    "min(modes, sensor planes): a zero row is a sensor that sees no mode, "
+                    "dependent rows are sensors that cannot be told apart");
   require_symmetric(r.mass, "rotor.M");
   require_symmetric(r.damping, "rotor.D");
   require_symmetric(r.stiffness, "rotor.K");
@@ -254,6 +286,17 @@ ModalStructure modal_structure(const ModalRotor& rotor, const std::vector<int>& 
             std::to_string(k) + " rigid modes, " + std::to_string(rotor.num_sensors()) +
             " sensor planes and " + std::to_string(rotor.num_bearings()) + " bearings");
   }
+  const Eigen::Index n = rotor.stiffness.rows();
+  if (rotor.sensor_output.cols() != n) {
+    throw MachineFieldError("rotor.Cs", "expected " + std::to_string(n) +
+                                            " columns (one per mode, as rotor.K has rows), got " +
+                                            std::to_string(rotor.sensor_output.cols()));
+  }
+  if (rotor.bearing_input.rows() != n) {
+    throw MachineFieldError("rotor.Bb", "expected " + std::to_string(n) +
+                                            " rows (one per mode, as rotor.K has), got " +
+                                            std::to_string(rotor.bearing_input.rows()));
+  }
   Eigen::MatrixXd cs(k, k), bb(k, k);
   for (int j = 0; j < k; ++j) {
     cs.col(j) = rotor.sensor_output.col(rigid_modes[static_cast<std::size_t>(j)]);
@@ -261,13 +304,22 @@ ModalStructure modal_structure(const ModalRotor& rotor, const std::vector<int>& 
   }
   const Eigen::FullPivLU<Eigen::MatrixXd> lu_cs(cs), lu_bb(bb);
   // 1e-10: the rigid-body columns of C_S (rows of B_b) must be independent well above
-  // rounding, or the modal controller would amplify sensor noise without bound.
-  if (lu_cs.rcond() < 1e-10 || lu_bb.rcond() < 1e-10) {
-    throw MachineFieldError("controller.structure",
-                            "the rigid-body columns of rotor.Cs or rows of rotor.Bb are "
-                            "(nearly) dependent: the sensors or bearings cannot tell the rigid "
-                            "modes apart, so no modal controller exists");
-  }
+  // rounding, or the modal controller would amplify sensor noise without bound. Judged by the
+  // singular values: FullPivLU::rcond() is NaN for an exactly singular matrix (and 1 for any
+  // 1×1 one), so it would let a singular matrix through.
+  const auto refuse_dependent = [&](const Eigen::MatrixXd& part, const char* field,
+                                    const char* what) {
+    const Eigen::Index rank = numerical_rank(part);
+    if (rank < k) {
+      throw MachineFieldError(
+          field, std::string("its rigid-body ") + what + " have rank " + std::to_string(rank) +
+                     " < required " + std::to_string(k) +
+                     " (one per rigid mode): the sensors or bearings cannot tell the rigid modes "
+                     "apart, so no modal controller (controller.structure = \"modal\") exists");
+    }
+  };
+  refuse_dependent(cs, "rotor.Cs", "columns");
+  refuse_dependent(bb, "rotor.Bb", "rows");
   ModalStructure modal{lu_cs.inverse(), lu_bb.inverse(), {}};
   for (int mode : rigid_modes) {
     modal.channel_names.push_back(mode < static_cast<int>(rotor.mode_names.size())

@@ -284,6 +284,90 @@ channels = [2]
   expect_contains(shape.what(), "3");
 }
 
+TEST(IoAmbMachineFile, EveryNumberHasAPhysicalRange) {
+  // Values no machine has, each refused at its field with the range it must lie in.
+  const struct {
+    const char* assignment;
+    const char* field;
+    const char* range;
+  } cases[] = {
+      {"bearings[0].kc=1e300", "bearings[0].kc", "must be in [0.001, 1e+07] [N/A]"},
+      {"bearings[1].kI=1e-300", "bearings[1].kI", "must be in [1e-06, 1e+06] [V/A]"},
+      {"bearings[0].kp=5e-324", "bearings[0].kp", "must be 0 or in [0.001, 1e+12] [N/m]"},
+      {"bearings[0].L_dyn=1e308", "bearings[0].L_dyn", "[1e-09, 1000] [H]"},
+      {"controller.blocks[0].kp=1e308", "controller.blocks[0].kp",
+       "must be 0 or have a magnitude in [1e-06, 1e+09] [A/m]"},
+      {"controller.blocks[0].Ti=1e-300", "controller.blocks[0].Ti",
+       "must be 0 or in [1e-12, 1e+06] [s]"},
+      {"controller.blocks[0].kd=-1e300", "controller.blocks[0].kd", "[1e-12, 1e+06]"},
+      {"controller.blocks[1].omega_rad_s=1e300", "controller.blocks[1].omega_rad_s",
+       "[0.001, 1e+09] [rad/s]"},
+      {"controller.blocks[1].zeta=5e-324", "controller.blocks[1].zeta", "[1e-06, 1000]"},
+      {"controller.coupling[0][1]=1e300", "controller.coupling[0][1]", "[1e-09, 1e+09]"},
+      {"rotor.M[0][0]=1e300", "rotor.M[0][0]", "[1e-12, 1e+09] [modal kg]"},
+      {"rotor.K[2][2]=1e300", "rotor.K[2][2]", "[1e-12, 1e+15] [N/m]"},
+      {"rotor.Bb[0][0]=1e-300", "rotor.Bb[0][0]", "[1e-09, 1e+09]"},
+      {"rotor.G_scale=1e-300", "rotor.G_scale", "[1e-12, 1e+12]"},
+      {"machine.max_speed_rpm=1e300", "machine.max_speed_rpm", "[0, 1e+07] [1/min]"},
+      {"sensors.gains[0]=1e300", "sensors.gains[0]", "[1e-06, 1e+06]"},
+      {"bearings[0].magnetics.nominal_gap_m=5e-324", "bearings[0].magnetics.nominal_gap_m",
+       "[1e-06, 1] [m]"},
+      {"bearings[0].magnetics.pole_face_area_m2=1e308", "bearings[0].magnetics.pole_face_area_m2",
+       "[1e-10, 10] [m^2]"},
+      {"touchdown.contact_stiffness_n_per_m=1e300", "touchdown.contact_stiffness_n_per_m",
+       "[1, 1e+13] [N/m]"},
+      {"uncertainty.performance_radius=1e-300", "uncertainty.performance_radius", "[1e-06, 1000]"},
+      {"uncertainty.bearing_gain=[1e-300, 1.5]", "uncertainty.bearing_gain[0]", "[1e-06, 1e+06]"},
+  };
+  for (const auto& c : cases) {
+    const InputError e = error_with({c.assignment});
+    EXPECT_EQ(e.field(), c.field) << c.assignment << ": " << e.what();
+    expect_contains(e.what(), c.range);
+  }
+}
+
+TEST(IoAmbMachineFile, TransferFunctionCoefficientsHaveAWindow) {
+  const std::string block =
+      "\n[[controller.blocks]]\ntype = \"tf\"\nnum = [1.0]\nden = [1e-320, 1.0]\n";
+  const InputError subnormal =
+      error_in_text(example_with("[uncertainty]", block + "\n[uncertainty]"));
+  EXPECT_EQ(subnormal.field(), "controller.blocks[2].den[0]") << subnormal.what();
+  expect_contains(subnormal.what(), "must be 0 or have a magnitude in [1e-150, 1e+150]");
+  const std::string ss =
+      "\n[[controller.blocks]]\ntype = \"ss\"\nA = [[-1.0]]\nB = [[1e300]]\nC = [[1.0]]\n"
+      "D = [[0.0]]\n";
+  const InputError huge = error_in_text(example_with("[uncertainty]", ss + "\n[uncertainty]"));
+  EXPECT_EQ(huge.field(), "controller.blocks[2].B[0][0]") << huge.what();
+}
+
+TEST(IoAmbMachineFile, BearingAndSensorMatricesNeedFullRank) {
+  const InputError bb = error_with({"rotor.Bb=[[0, 0], [0, 0], [0, 0]]"});
+  expect_located(bb, "lantto-compressor.toml", example_line("Bb = "), "rotor.Bb");
+  expect_contains(bb.what(), "has rank 0 < required 2");
+  const InputError cs = error_with({"rotor.Cs=[[0, 0, 0], [0, 0, 0]]"});
+  expect_located(cs, "lantto-compressor.toml", example_line("Cs = "), "rotor.Cs");
+  expect_contains(cs.what(), "has rank 0 < required 2");
+  // Two sensor planes that see the same combination of modes cannot be told apart.
+  const InputError same = error_with({"rotor.Cs=[[1.0, 0.3, 0.25], [1.0, 0.3, 0.25]]"});
+  expect_contains(same.what(), "rotor.Cs");
+  expect_contains(same.what(), "has rank 1 < required 2");
+}
+
+TEST(IoAmbMachineFile, ModalControllerNeedsIndependentRigidBodyColumns) {
+  // The rigid-body columns (translation, tilt) of Cs are dependent, the whole Cs is not: the
+  // modal controller's T_S = inverse of those columns does not exist.
+  std::string text = read_text_file(kCompressorFile);
+  const std::size_t at = text.find("coupling = [[1.0, 0.36],");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, text.find("\n", text.find("[0.36, 1.0]]", at)) - at, "structure = \"modal\"");
+  const std::size_t cs = text.find("Cs = [[1.0, 0.30, 0.25],");
+  ASSERT_NE(cs, std::string::npos);
+  text.replace(text.find("[1.0, -0.31, 0.27]]", cs), 19, "[1.0, 0.30, 0.27]]");
+  const InputError e = error_in_text(text);
+  EXPECT_EQ(e.field(), "rotor.Cs") << e.what();
+  expect_contains(e.what(), "rigid-body columns have rank 1 < required 2");
+}
+
 // [bearings.magnetics] of both bearings is the axis derived from the appendix's dimensions in
 // docs/large-signal.md: the geometry bit for bit (the file writes the derived numbers in
 // shortest round-trip form), the iron law fitted through the same two points to 1e-12.
