@@ -43,18 +43,18 @@ std::vector<std::string> read_names(const TableReader& reader, std::string_view 
 }
 
 lti::StateSpace read_state_space(const TableReader& ss) {
-  const Eigen::MatrixXd a = ss.require_matrix("a", "");
+  const Eigen::MatrixXd a = ss.require_matrix("a", "", NumberRange::Coefficient());
   if (a.rows() == 0) ss.fail("a", "must be a non-empty square matrix (n×n with n ≥ 1)");
   if (a.rows() != a.cols()) ss.fail("a", "must be square (n×n), but is " + dims(a));
   const Eigen::Index n = a.rows();
 
-  const Eigen::MatrixXd b = ss.require_matrix("b", "");
+  const Eigen::MatrixXd b = ss.require_matrix("b", "", NumberRange::Coefficient());
   if (b.rows() != n) {
     ss.fail("b", "must have " + plural(n, "row") + " (as many as a has), but has " +
                      std::to_string(b.rows()));
   }
   if (b.cols() == 0) ss.fail("b", "must have at least one column (one per input)");
-  const Eigen::MatrixXd c = ss.require_matrix("c", "");
+  const Eigen::MatrixXd c = ss.require_matrix("c", "", NumberRange::Coefficient());
   if (c.cols() != n) {
     ss.fail("c", "must have " + plural(n, "column") + " (as many as a has rows), but has " +
                      std::to_string(c.cols()));
@@ -64,7 +64,7 @@ lti::StateSpace read_state_space(const TableReader& ss) {
   const Eigen::Index p = c.rows();
 
   Eigen::MatrixXd d = Eigen::MatrixXd::Zero(p, m);
-  if (const auto given = ss.optional_matrix("d", "")) {
+  if (const auto given = ss.optional_matrix("d", "", NumberRange::Coefficient())) {
     if (given->rows() != p || given->cols() != m) {
       ss.fail("d", "must be " + std::to_string(p) + "×" + std::to_string(m) +
                        " (outputs × inputs, from the rows of c and the columns of b), but is " +
@@ -84,8 +84,10 @@ lti::StateSpace read_state_space(const TableReader& ss) {
 
 /// numerator/denominator of one channel, checked.
 lti::RationalFunction read_rational(const TableReader& reader) {
-  const auto numerator_coefficients = reader.require_number_array("numerator", "");
-  const auto denominator_coefficients = reader.require_number_array("denominator", "", {}, 1);
+  const auto numerator_coefficients =
+      reader.require_number_array("numerator", "", NumberRange::Coefficient());
+  const auto denominator_coefficients =
+      reader.require_number_array("denominator", "", NumberRange::Coefficient(), 1);
   lti::RationalFunction channel;
   channel.numerator = lti::Polynomial(numerator_coefficients);
   channel.denominator = lti::Polynomial(denominator_coefficients);
@@ -185,20 +187,21 @@ models::LtiModel build_model(TomlDocument& document, std::span<const Override> o
 
   std::vector<std::string> applied;
   for (const auto& override_ : overrides) applied.push_back(override_.text());
-  models::LtiModel model{std::move(name), std::move(description), document.source_name(),
-                 std::move(applied),
-                 form == Form::kStateSpace
-                     ? std::variant<lti::StateSpace, lti::TransferFunction>(
-                           read_state_space(root.require_table("state_space")))
-                     : std::variant<lti::StateSpace, lti::TransferFunction>(
-                           read_transfer_function(root.require_table("transfer_function")))};
+  models::LtiModel model{
+      std::move(name), std::move(description), document.source_name(), std::move(applied),
+      form == Form::kStateSpace
+          ? std::variant<lti::StateSpace, lti::TransferFunction>(
+                read_state_space(root.require_table("state_space")))
+          : std::variant<lti::StateSpace, lti::TransferFunction>(
+                read_transfer_function(root.require_table("transfer_function")))};
   root.finish();
   return model;
 }
 
 }  // namespace
 
-models::LtiModel read_lti_file(const std::filesystem::path& path, std::span<const Override> overrides) {
+models::LtiModel read_lti_file(const std::filesystem::path& path,
+                               std::span<const Override> overrides) {
   TomlDocument document = TomlDocument::from_file(path);
   return build_model(document, overrides);
 }
@@ -267,7 +270,7 @@ std::string format_lti_file(const lti::StateSpace& sys, const std::string& name,
 }
 
 models::LtiModel parse_lti_text(std::string_view toml_text, std::string source_name,
-                        std::span<const Override> overrides) {
+                                std::span<const Override> overrides) {
   TomlDocument document = TomlDocument::from_text(toml_text, std::move(source_name));
   return build_model(document, overrides);
 }

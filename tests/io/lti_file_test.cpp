@@ -158,6 +158,45 @@ class IoLtiFileText : public ::testing::Test {
   }
 };
 
+TEST_F(IoLtiFileText, EntriesAndCoefficientsHaveAWindow) {
+  const auto huge = error_of("[state_space]\na = [[-1.0]]\nb = [[1e300]]\nc = [[1.0]]\n");
+  expect_located(huge, "mem.toml", 6, "state_space.b[0][0]");
+  expect_contains(huge.expectation(), "must be 0 or have a magnitude in [1e-150, 1e+150]");
+  const auto tiny =
+      error_of("[state_space]\na = [[-1.0]]\nb = [[1.0]]\nc = [[1.0]]\nd = [[5e-324]]\n");
+  expect_located(tiny, "mem.toml", 8, "state_space.d[0][0]");
+  const auto denominator = capture_input_error([] {
+    (void)parse_lti_text(
+        "[system]\nname = \"t\"\nform = \"transfer_function\"\n[transfer_function]\n"
+        "numerator = [1.0]\ndenominator = [1e-320, 1.0]\n",
+        "mem.toml");
+  });
+  expect_located(denominator, "mem.toml", 6, "transfer_function.denominator[0]");
+  expect_contains(denominator.expectation(), "[1e-150, 1e+150]");
+}
+
+TEST_F(IoLtiFileText, ControlCharactersInNamesAreRefused) {
+  const auto error = capture_input_error([] {
+    (void)parse_lti_text(
+        "[system]\nname = \"t\\u001b[2J\"\nform = \"state_space\"\n[state_space]\n"
+        "a = [[-1.0]]\nb = [[1.0]]\nc = [[1.0]]\n",
+        "mem.toml");
+  });
+  expect_located(error, "mem.toml", 2, "system.name");
+  expect_contains(error.expectation(), "control characters");
+  const auto input =
+      error_of("[state_space]\na = [[-1.0]]\nb = [[1.0]]\nc = [[1.0]]\ninputs = [\"u\\r\"]\n");
+  expect_located(input, "mem.toml", 8, "state_space.inputs[0]");
+}
+
+TEST(IoLtiFile, DirectoriesAndDevicesAreNotSystemFiles) {
+  const auto directory =
+      capture_input_error([] { (void)read_lti_file(AMBRA_SOURCE_DIR "/tests/data"); });
+  expect_contains(directory.what(), "is a directory");
+  const auto device = capture_input_error([] { (void)read_lti_file("/dev/zero"); });
+  expect_contains(device.what(), "not a regular file");
+}
+
 TEST_F(IoLtiFileText, CColumnsMustMatchA) {
   const auto error = error_of("[state_space]\na = [[-1.0]]\nb = [[1.0]]\nc = [[1.0, 2.0]]\n");
   expect_located(error, "mem.toml", 7, "state_space.c");
@@ -242,7 +281,7 @@ TEST_F(IoLtiFileText, MimoRefusesTopLevelCoefficients) {
 TEST(IoLtiFile, FormattedFileReadsBackExactly) {
   Eigen::MatrixXd a(2, 2), b(2, 1), c(1, 2), d(1, 1);
   a << 0.0, 1.0, -2.0, -0.1 / 3.0;
-  b << 1e-300, 7.0;
+  b << 1e-150, 7.0;  // the smallest magnitude a file may hold (docs/machine-files.md)
   c << 3.0e12, -1.0 / 7.0;
   d << 2.0;
   const lti::StateSpace sys(a, b, c, d, {"in \"quoted\""}, {"out"}, {"x", "v"});
