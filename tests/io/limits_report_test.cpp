@@ -118,5 +118,21 @@ TEST(IoLimitsReport, JsonWritesAnInfiniteBoundAsInf) {
   EXPECT_EQ(j["unconstrained"]["S_CM"]["bound"], "inf");
 }
 
+// A bandwidth range far below p0 (issue 19: wc_rad_s = [1, 2]) makes every T bound overflow to
+// +inf: the figure is drawn with a note saying so, never an error.
+TEST(IoLimitsReport, AnAllInfiniteBoundIsANoteNotAnError) {
+  analysis::LimitsOptions o;
+  o.box_interior_samples = 16;
+  o.surface_points = 5;
+  o.surface_bandwidth_min_rad_s = 1.0;
+  o.surface_bandwidth_max_rad_s = 2.0;
+  const analysis::LimitsResult r = analysis::analyze_limits("MBC500", testing::mbc500(), o);
+  std::map<std::string, std::string> files;
+  for (auto& f : render_limits_figures(r)) files.emplace(f.name, f.content);
+  const std::string& svg = files.at("figure4_T_PM.svg");
+  EXPECT_NE(svg.find("every bound is +inf for wc in [1, 2] rad/s"), std::string::npos)
+      << svg.substr(0, 400);
+}
+
 }  // namespace
 }  // namespace ambra::io

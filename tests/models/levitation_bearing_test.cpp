@@ -98,14 +98,22 @@ TEST(LevitationBearing, RejectsNonPhysicalParameters) {
 }
 
 // Each parameter finite and positive, their products not: an exception about the inputs, never
-// an abort (issue 19: mu0 = 1e10 reached a broken-invariant check).
+// an abort (issue 19: such inputs reached a broken-invariant check).
 TEST(LevitationBearing, DegenerateParametersThrowInsteadOfAborting) {
   LevitationBearingParameters p = mbc500();
   p.mu0 = 1e300;
   p.turns = 1e300;
   EXPECT_THROW(derive_constants(p), std::invalid_argument);
+  // Each inside the file ranges, together too stiff for double precision: R/L = 2e-20 1/s next to
+  // k_x = 1e40 1/s^2.
   p = mbc500();
-  p.mu0 = 1e10;
+  p.mu0 = 1e-5;
+  p.turns = 1e6;
+  p.gap_area_m2 = 10.0;
+  p.nominal_gap_m = 1e-6;
+  p.bias_current_a = 1e4;
+  p.mass_kg = 1e-6;
+  p.resistance_ohm = 1e-6;
   EXPECT_THROW(unstable_pole_and_zero(p), std::invalid_argument);
   p = mbc500();
   p.bias_current_a = 1e-300;
