@@ -243,7 +243,11 @@ std::vector<double> polished_crossovers(const LoopType& loop, Crossover kind,
       Complex l, dlog;
       if (!loop.evaluate(w, &l, &dlog) || !(l.real() < 0.0)) continue;
     }
-    if (polish(loop, kind, &w)) found.push_back(w);
+    // A candidate that Newton drags toward ω = 0 by more than half its value is the rounded
+    // image of a double zero at s = 0 (|L(0)| = 1 or L(0) real, the DC case handled apart):
+    // there log|L| or ∠L only touches its level, so the residual shrinks without a crossing.
+    const double start = w;
+    if (polish(loop, kind, &w) && std::abs(w - start) <= 0.5 * start) found.push_back(w);
   }
   std::sort(found.begin(), found.end());
   std::vector<double> unique;

@@ -441,6 +441,8 @@ TEST(Margins, StateSpaceRouteAgreesWithTheTransferFunctionOnEveryTestLoop) {
       {{0.5, 1.0}, {1.0, 1.0}}};
   constexpr double kAgreement = 1e-9;
   for (const TestLoop& l : loops) {
+    SCOPED_TRACE(::testing::Message() << "loop with " << l.den.size() - 1 << " poles, L(1j) = "
+                                      << l(1.0));
     const StabilityMargins by_tf = stability_margins(l.tf());
     const StabilityMargins by_ss = stability_margins(to_state_space(l.tf()));
     EXPECT_EQ(by_ss.closed_loop_stable, by_tf.closed_loop_stable);
