@@ -12,6 +12,12 @@ namespace ambra::io {
 
 namespace {
 
+// Size limits (docs/machine-files.md, "System files"): beyond them the analyses take minutes or
+// their polynomials mean nothing.
+constexpr Eigen::Index kMaxStates = 1000;
+constexpr int kMaxTransferFunctionDegree = 100;
+
+
 enum class Form { kStateSpace, kTransferFunction };
 
 std::string dims(const Eigen::MatrixXd& m) {
@@ -47,6 +53,11 @@ lti::StateSpace read_state_space(const TableReader& ss) {
   if (a.rows() == 0) ss.fail("a", "must be a non-empty square matrix (n×n with n ≥ 1)");
   if (a.rows() != a.cols()) ss.fail("a", "must be square (n×n), but is " + dims(a));
   const Eigen::Index n = a.rows();
+  if (n > kMaxStates) {
+    ss.fail("a", std::to_string(n) + " states, above the " + std::to_string(kMaxStates) +
+                     " that ambra analyses (its eigenvalue problems of size 2n cost O(n³): about "
+                     "two minutes at 1000 states); reduce the model first (balanced truncation)");
+  }
 
   const Eigen::MatrixXd b = ss.require_matrix("b", "", NumberRange::Coefficient());
   if (b.rows() != n) {
@@ -93,6 +104,13 @@ lti::RationalFunction read_rational(const TableReader& reader) {
   channel.denominator = lti::Polynomial(denominator_coefficients);
   if (channel.denominator.is_zero()) {
     reader.fail("denominator", "must not be zero (all coefficients are 0)");
+  }
+  if (channel.denominator.degree() > kMaxTransferFunctionDegree) {
+    reader.fail("denominator",
+                "degree " + std::to_string(channel.denominator.degree()) + " is above " +
+                    std::to_string(kMaxTransferFunctionDegree) +
+                    ": the roots of polynomials of such degree are lost to rounding (Wilkinson); "
+                    "give the system in state space (form = \"state_space\")");
   }
   if (!channel.is_proper()) {
     reader.fail("numerator", "improper transfer function: numerator degree " +
