@@ -175,11 +175,23 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
       yhi = std::max(yhi, s.y[i]);
     }
   }
-  // With every axis end fixed an empty frame is still a figure (its annotations say why it is
-  // empty); otherwise there is no range to draw.
+  // Without a drawable point (a response that is zero or infinite everywhere) the figure is
+  // still drawn: an empty frame on the fixed ends or a unit range, which says so, since the
+  // analysis behind it is valid.
+  std::vector<PlotAnnotation> annotations = options.annotations;
   const bool fixed_axes = options.x_min && options.x_max && options.y_min && options.y_max;
-  if (!std::isfinite(xlo) && !fixed_axes)
-    throw std::invalid_argument("plot '" + options.title + "': no drawable point");
+  if (!std::isfinite(xlo)) {
+    xlo = x.log ? 1.0 : 0.0;
+    xhi = x.log ? 10.0 : 1.0;
+    ylo = y.log ? 1.0 : 0.0;
+    yhi = y.log ? 10.0 : 1.0;
+    if (!fixed_axes) {
+      const double ax = options.x_min.value_or(xlo);
+      const double ay = (options.y_min.value_or(ylo) + options.y_max.value_or(yhi)) / 2.0;
+      annotations.push_back(
+          {ax, ay, "no finite point to draw: every value is zero, infinite or undefined"});
+    }
+  }
   for (const auto& r : options.reference_lines) {
     if (y.drawable(r.y)) {
       ylo = std::min(ylo, r.y);
@@ -333,7 +345,7 @@ std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOp
     }
     svg << dots.str() << "</g>\n";
   }
-  for (const auto& a : options.annotations) {
+  for (const auto& a : annotations) {
     if (!x.drawable(a.x) || !y.drawable(a.y)) continue;
     svg << "<text class=\"annotation\" data-x=\"" << a.x << "\" data-y=\"" << a.y << "\" x=\""
         << x.to_px(a.x) + 4 << "\" y=\"" << y.to_px(a.y) - 4 << "\" font-size=\"10\" fill=\"#333\">"

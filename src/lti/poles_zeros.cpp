@@ -151,12 +151,34 @@ std::vector<Complex> poles(const StateSpace& sys) {
   // scaled models (entries over many decades) accurate, as MATLAB's eig does by default.
   Eigen::MatrixXd a = sys.a(), b = sys.b(), c = sys.c();
   balance_states(a, b, c);
-  const Eigen::EigenSolver<Eigen::MatrixXd> solver(a, /*computeEigenvectors=*/false);
-  if (solver.info() != Eigen::Success) {
+  // Eigen's real Schur iteration gives up after 40 sweeps per eigenvalue; rare matrices (seen: a
+  // gyroscopic machine model at one speed and G scale, converging at neighbouring values) need
+  // more, or the different shifts of the complex Schur iteration, as LAPACK's dhseqr
+  // falls back to other shift strategies. Only when all three fail is there no answer.
+  const Eigen::Index n = a.rows();
+  Eigen::EigenSolver<Eigen::MatrixXd> real_solver;
+  for (const Eigen::Index sweeps : {Eigen::Index{40}, Eigen::Index{2000}}) {
+    real_solver.setMaxIterations(sweeps * n);
+    real_solver.compute(a, /*computeEigenvectors=*/false);
+    if (real_solver.info() == Eigen::Success) {
+      const Eigen::VectorXcd ev = real_solver.eigenvalues();
+      std::vector<Complex> result(ev.data(), ev.data() + ev.size());
+      sort_roots(result);
+      return result;
+    }
+  }
+  Eigen::ComplexEigenSolver<Eigen::MatrixXcd> complex_solver;
+  complex_solver.setMaxIterations(2000 * n);
+  complex_solver.compute(a.cast<Complex>(), /*computeEigenvectors=*/false);
+  if (complex_solver.info() != Eigen::Success) {
     throw std::runtime_error("poles: the eigenvalue iteration did not converge");
   }
-  const Eigen::VectorXcd ev = solver.eigenvalues();
+  const Eigen::VectorXcd ev = complex_solver.eigenvalues();
   std::vector<Complex> result(ev.data(), ev.data() + ev.size());
+  // The complex iteration does not pair conjugates exactly: a real matrix's eigenvalues are.
+  for (Complex& z : result) {
+    if (std::abs(z.imag()) <= 1e3 * kEps * std::abs(z)) z.imag(0.0);
+  }
   sort_roots(result);
   return result;
 }
@@ -196,9 +218,14 @@ std::vector<Complex> transmission_zeros(const StateSpace& sys, double tolerance)
   const Eigen::MatrixXd a_z = ab * null_space;
   const Eigen::MatrixXd e_z = null_space.topRows(n);
 
+  // As for the poles: more sweeps when the default number does not suffice (seen on a loop
+  // with entries spanning twenty decades).
   Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> qz;
-  qz.setMaxIterations(static_cast<Eigen::Index>(std::max<Eigen::Index>(400, 40 * n)));
-  qz.compute(a_z, e_z, /*computeEigenvectors=*/false);
+  for (const Eigen::Index sweeps : {Eigen::Index{40}, Eigen::Index{2000}}) {
+    qz.setMaxIterations(std::max<Eigen::Index>(10 * sweeps, sweeps * n));
+    qz.compute(a_z, e_z, /*computeEigenvectors=*/false);
+    if (qz.info() == Eigen::Success) break;
+  }
   if (qz.info() != Eigen::Success) {
     throw std::runtime_error("transmission_zeros: the QZ iteration did not converge");
   }

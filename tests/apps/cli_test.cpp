@@ -355,4 +355,16 @@ TEST(Cli, APoleOnTheAxisIsMarginalNotStable) {
   EXPECT_EQ(nominal["loop"]["closed_loop_stability"], "stable");
 }
 
+
+// Entries spanning twenty decades (x' = 1e20·v) need more QZ sweeps than Eigen's default: the
+// zeros still come out, and the controller's zero -1/T_d = -250 rad/s, which no plant change
+// moves, is among them (to 1e-6: the reduction's rank decisions at this scaling cost digits).
+TEST(Cli, BadlyScaledLoopStillGetsItsZeros) {
+  const nlohmann::json j =
+      run_json({"lti", example("mbc500_pd_loop.toml"), "--set", "state_space.a[0][1]=1e20"});
+  ASSERT_EQ(j["transmission_zeros"].size(), 1u);
+  EXPECT_NEAR(pole(j["transmission_zeros"][0]).real(), -250.0, 250.0 * 1e-6);
+  EXPECT_EQ(pole(j["transmission_zeros"][0]).imag(), 0.0);
+}
+
 }  // namespace

@@ -106,6 +106,19 @@ TEST(CliMachine, NyquistJsonCarriesTheCertifiedAndExactIntervals) {
   }
 }
 
+// An eigenproblem on which Eigen's real Schur iteration gives up at its default number of sweeps
+// (the compressor with G_scale = 2, its gyroscopic matrix 2000 times the paper's, at top speed;
+// 1.9 and 2.1 converge): the poles come from the fallbacks, and the Nyquist criterion, computed
+// without them, agrees.
+TEST(CliMachine, EigenvaluesOfAHardCaseComeFromTheFallback) {
+  const auto run = run_cli({"poles", kCompressorFile, "--set", "rotor.G_scale=2", "--speed",
+                            "50000", "--json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(j["nyquist"]["consistent_with_poles"].get<bool>());
+  EXPECT_EQ(j["closed_loop_stability"], j["closed_loop_stable"].get<bool>() ? "stable" : "unstable");
+}
+
 TEST(CliMachine, BadInputExitsTwoWithOneLine) {
   for (const auto& args : std::vector<std::vector<std::string>>{
            {"poles", kCompressorFile, "--set", "rotor.M=[[1.0, 2.0], [2.0, 1.0]]"},

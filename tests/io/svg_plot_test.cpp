@@ -42,7 +42,10 @@ TEST(IoSvgPlot, NonFiniteAndNonPositivePointsBreakTheLine) {
   // Two separate sub-paths: two "M" moves, no NaN text.
   EXPECT_EQ(std::count(svg.begin(), svg.end(), 'M'), 2);
   EXPECT_EQ(svg.find("nan"), std::string::npos);
-  EXPECT_THROW(render_line_plot({{"s", {1.0}, {NAN}, false}}, o), std::invalid_argument);
+  // Nothing drawable at all (a response that is zero on a log axis): an empty frame that says so.
+  const std::string empty = render_line_plot({{"s", {1.0}, {NAN}, false}}, o);
+  EXPECT_NE(empty.find("no finite point to draw"), std::string::npos);
+  EXPECT_EQ(empty.find("nan"), std::string::npos);
 }
 
 }  // namespace

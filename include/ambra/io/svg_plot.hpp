@@ -88,8 +88,9 @@ struct PlotAxes {
 /// is a <g class="series" data-label data-kind="line|fill|markers" data-points> with a <title>
 /// (hover), every band a <g class="band">, every reference line a <g class="reference-line">,
 /// every annotation a <text class="annotation" data-x data-y>.
-/// Throws std::invalid_argument when no series has a drawable point, unless all four axis ends
-/// (x_min, x_max, y_min, y_max) are fixed: then the empty frame is drawn with its annotations.
+/// When no series has a drawable point the frame is drawn empty, on the fixed axis ends or a unit
+/// range, with the annotation "no finite point to draw" unless all four ends are fixed (then
+/// the caller's annotations say why it is empty).
 std::string render_line_plot(const std::vector<PlotSeries>& series, const PlotOptions& options,
                              PlotAxes* axes = nullptr);
 
