@@ -56,9 +56,10 @@ if(NOT AMBRA_SANITIZE)
   set(AMBRA_FUZZ_SECONDS 120 CACHE STRING "Seconds the suite's mutation fuzzer runs")
   add_test(NAME cli_mutation_fuzz
            COMMAND ambra_fuzz --ambra $<TARGET_FILE:ambra_cli> --examples ${PROJECT_SOURCE_DIR}/examples
-                   --work ${PROJECT_BINARY_DIR}/fuzz-work --seconds ${AMBRA_FUZZ_SECONDS} --jobs 2
+                   --work ${PROJECT_BINARY_DIR}/fuzz-work --seconds ${AMBRA_FUZZ_SECONDS} --jobs 1
                    --timeout 30)
-  set_tests_properties(cli_mutation_fuzz PROPERTIES TIMEOUT 400 PROCESSORS 2)
+  # One core, started first (COST), so that the rest of the suite runs beside it on the other.
+  set_tests_properties(cli_mutation_fuzz PROPERTIES TIMEOUT 400 PROCESSORS 1 COST 10000)
 endif()
 
 # The layers (cmake/ambra_layers.cmake): every include of every layer is allowed (the build runs

@@ -67,7 +67,7 @@ void read_limits(const TableReader& t, analysis::LimitsOptions& o) {
     o.derating_upper = (*g)[1];
   }
   o.box_interior_samples =
-      static_cast<int>(t.integer_or("box_interior_samples", o.box_interior_samples, 0, 10000000));
+      static_cast<int>(t.integer_or("box_interior_samples", o.box_interior_samples, 0, 1000000));
   if (const auto box = t.optional_table("box")) {
     for (BearingParameter p : kBoxParameters) {
       if (box->has(analysis::parameter_name(p))) o.box.push_back(read_interval(*box, p));
@@ -83,7 +83,7 @@ void read_limits(const TableReader& t, analysis::LimitsOptions& o) {
       o.surface_bandwidth_min_rad_s = (*wc)[0];
       o.surface_bandwidth_max_rad_s = (*wc)[1];
     }
-    o.surface_points = static_cast<int>(s->integer_or("points", o.surface_points, 2, 100000));
+    o.surface_points = static_cast<int>(s->integer_or("points", o.surface_points, 2, 10000));
     if (const auto rho = s->optional_number_array("rho", "-", NumberRange::Closed(1e-6, 1.0), 1)) {
       o.surface_levels = *rho;
     }
