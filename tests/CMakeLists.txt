@@ -62,6 +62,20 @@ if(NOT AMBRA_SANITIZE)
   set_tests_properties(cli_mutation_fuzz PROPERTIES TIMEOUT 400 PROCESSORS 1 COST 10000)
 endif()
 
+# The libFuzzer target on the readers and analyses (tests/fuzz/reader_fuzz_target.cpp), for long
+# coverage-guided runs by developers (README, "Fuzzing"): clang only, with the library built
+# under the sanitizers (AMBRA_SANITIZE) so that a finding is reported where it happens.
+option(AMBRA_LIBFUZZER "Build the libFuzzer target ambra_reader_fuzz (clang)" OFF)
+if(AMBRA_LIBFUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AMBRA_LIBFUZZER needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_executable(ambra_reader_fuzz fuzz/reader_fuzz_target.cpp)
+  target_link_libraries(ambra_reader_fuzz PRIVATE ambra::ambra ambra_warnings)
+  target_compile_options(ambra_reader_fuzz PRIVATE -fsanitize=fuzzer)
+  target_link_options(ambra_reader_fuzz PRIVATE -fsanitize=fuzzer)
+endif()
+
 # The layers (cmake/ambra_layers.cmake): every include of every layer is allowed (the build runs
 # the same check per layer), and the check does find an upward, a sideways and an internal
 # include in a planted tree (tests/data/layers/), each reported with its file and line.

@@ -44,7 +44,7 @@ int control_character_at(std::string_view text, std::size_t i) {
 }
 
 std::string code_point_text(int code) {
-  std::array<char, 8> buffer{};
+  std::array<char, 16> buffer{};  // "\\u" or "U+" and up to 8 hex digits
   std::snprintf(buffer.data(), buffer.size(), "U+%04X", static_cast<unsigned>(code));
   return buffer.data();
 }
@@ -55,7 +55,7 @@ std::string quote_text(std::string_view text) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (const int code = control_character_at(text, i); code >= 0) {
-      std::array<char, 8> buffer{};
+      std::array<char, 16> buffer{};  // "\\u" or "U+" and up to 8 hex digits
       std::snprintf(buffer.data(), buffer.size(), "\\u%04X", static_cast<unsigned>(code));
       out += buffer.data();
       if (code >= 0x80) ++i;

@@ -241,7 +241,10 @@ std::vector<Complex> transmission_zeros(const StateSpace& sys, double tolerance)
     if (std::abs(betas(k)) * a_norm < tolerance * std::abs(alphas(k)) * e_norm || betas(k) == 0.0) {
       continue;
     }
-    zeros.push_back(alphas(k) / betas(k));
+    // An overflowed quotient (entries near the ends of the double range) is no number either:
+    // a zero is reported only when it is finite, never as NaN.
+    const Complex z = alphas(k) / betas(k);
+    if (std::isfinite(z.real()) && std::isfinite(z.imag())) zeros.push_back(z);
   }
   sort_roots(zeros);
   return zeros;
