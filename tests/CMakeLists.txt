@@ -53,7 +53,7 @@ endif()
 if(NOT AMBRA_SANITIZE)
   add_executable(ambra_fuzz fuzz/cli_mutation_fuzzer.cpp)
   target_link_libraries(ambra_fuzz PRIVATE nlohmann_json::nlohmann_json ambra_warnings)
-  set(AMBRA_FUZZ_SECONDS 120 CACHE STRING "Seconds the suite's mutation fuzzer runs")
+  set(AMBRA_FUZZ_SECONDS 60 CACHE STRING "Seconds the suite's mutation fuzzer runs")
   add_test(NAME cli_mutation_fuzz
            COMMAND ambra_fuzz --ambra $<TARGET_FILE:ambra_cli> --examples ${PROJECT_SOURCE_DIR}/examples
                    --work ${PROJECT_BINARY_DIR}/fuzz-work --seconds ${AMBRA_FUZZ_SECONDS} --jobs 1

@@ -139,6 +139,43 @@ System reduce(System s, double threshold) {
   return s;
 }
 
+// The eigenvalues α/β of the pencil (S, T) in generalized real Schur form (S quasi upper
+// triangular, T upper triangular): a 1×1 block gives (S_ii, T_ii); a 2×2 block the two roots of
+// det(S₂ - λT₂) = aλ² + bλ + c with a = t₀₀t₁₁, b = -(s₀₀t₁₁ + s₁₁t₀₀ - s₁₀t₀₁), c = det S₂,
+// each as a pair (α, β) so that an infinite eigenvalue keeps β = 0.
+void generalized_eigenvalues(const Eigen::MatrixXd& s, const Eigen::MatrixXd& t,
+                             Eigen::VectorXcd& alphas, Eigen::VectorXd& betas) {
+  const Eigen::Index n = s.rows();
+  for (Eigen::Index i = 0; i < n;) {
+    if (i == n - 1 || s(i + 1, i) == 0.0) {
+      alphas(i) = s(i, i);
+      betas(i) = t(i, i);
+      ++i;
+      continue;
+    }
+    const double a = t(i, i) * t(i + 1, i + 1);
+    const double b =
+        -(s(i, i) * t(i + 1, i + 1) + s(i + 1, i + 1) * t(i, i) - s(i + 1, i) * t(i, i + 1));
+    const double c = s(i, i) * s(i + 1, i + 1) - s(i, i + 1) * s(i + 1, i);
+    const double discriminant = b * b - 4.0 * a * c;
+    if (discriminant < 0.0) {
+      // The usual case: a complex pair, whose real part -b/2a suffers no cancellation.
+      const double root = std::sqrt(-discriminant);
+      alphas(i) = Complex(-b, root);
+      alphas(i + 1) = Complex(-b, -root);
+      betas(i) = betas(i + 1) = 2.0 * a;
+    } else {
+      // Two real roots (rounding kept them in one block): q/a and c/q without cancellation.
+      const double q = -0.5 * (b + std::copysign(std::sqrt(discriminant), b));
+      alphas(i) = q;
+      betas(i) = a;
+      alphas(i + 1) = c;
+      betas(i + 1) = q;
+    }
+    i += 2;
+  }
+}
+
 System dual(const System& s) {
   return System{s.a.transpose(), s.c.transpose(), s.b.transpose(), s.d.transpose()};
 }
@@ -219,18 +256,20 @@ std::vector<Complex> transmission_zeros(const StateSpace& sys, double tolerance)
   const Eigen::MatrixXd e_z = null_space.topRows(n);
 
   // As for the poles: more sweeps when the default number does not suffice (seen on a loop
-  // with entries spanning twenty decades).
-  Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> qz;
+  // with entries spanning twenty decades). RealQZ is used directly because, unlike
+  // GeneralizedEigenSolver, it can be asked whether it converged after it did not.
+  Eigen::RealQZ<Eigen::MatrixXd> qz(n);
   for (const Eigen::Index sweeps : {Eigen::Index{40}, Eigen::Index{2000}}) {
     qz.setMaxIterations(std::max<Eigen::Index>(10 * sweeps, sweeps * n));
-    qz.compute(a_z, e_z, /*computeEigenvectors=*/false);
+    qz.compute(a_z, e_z, /*computeQZ=*/false);
     if (qz.info() == Eigen::Success) break;
   }
   if (qz.info() != Eigen::Success) {
     throw std::runtime_error("transmission_zeros: the QZ iteration did not converge");
   }
-  const Eigen::VectorXcd alphas = qz.alphas();
-  const Eigen::VectorXd betas = qz.betas();
+  Eigen::VectorXcd alphas(n);
+  Eigen::VectorXd betas(n);
+  generalized_eigenvalues(qz.matrixS(), qz.matrixT(), alphas, betas);
   const double a_norm = a_z.norm();
   const double e_norm = e_z.norm();
   std::vector<Complex> zeros;
