@@ -665,6 +665,7 @@ int fuzz(const FuzzOptions& options) {
   std::map<std::string, long> outcomes;
   std::map<std::string, long> failures;
   std::vector<std::string> failure_lines;
+  Clock::time_point last_progress = begin;
   double slowest = 0.0;
   long slowest_index = -1;
   auto more = [&] {
@@ -719,6 +720,16 @@ int fuzz(const FuzzOptions& options) {
       slot.reset();
     }
     if (!any_running && !more()) break;
+    // Progress on stderr every 10 s, for long runs.
+    if (Clock::now() - last_progress > std::chrono::seconds(10)) {
+      last_progress = Clock::now();
+      const double so_far = std::chrono::duration<double>(last_progress - begin).count();
+      long failed_so_far = 0;
+      for (const auto& [kind, count] : failures) failed_so_far += count;
+      std::cerr << "ambra_fuzz: " << done << " mutants in " << static_cast<long>(so_far) << " s ("
+                << static_cast<long>(static_cast<double>(done) / so_far) << "/s), "
+                << failed_so_far << " failed\n";
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   long failed = 0;
