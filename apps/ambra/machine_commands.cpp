@@ -89,10 +89,9 @@ std::function<int()> add_poles_command(CLI::App& app) {
       options.break_point = m.break_point;
       const analysis::MachineStability r =
           analysis::analyze_machine_stability(m.file.machine, m.speed_rad_s, options);
-      const int status =
-          deliver(make_output(io::format_stability_summary(r), io::to_json(r), m.file.source,
-                              io::render_stability_figures(r)),
-                  args->out_dir, "poles.json", args->json, args->format);
+      const int status = deliver(make_output(io::format_stability_summary(r), io::to_json(r),
+                                             m.file.source, io::render_stability_figures(r)),
+                                 args->out_dir, "poles.json", args->json, args->format);
       if (!r.nyquist_consistent) {
         return report_inconclusive(
             "the closed-loop eigenvalues and the Nyquist criterion disagree (nyquist.status, "

@@ -202,8 +202,9 @@ std::function<int()> add_report_command(CLI::App& app) {
   command->add_flag("!--no-hammer", a->hammer,
                     "Machines: leave out the hammer test in the time domain (run when every "
                     "bearing has [bearings.magnetics])");
-  command->add_option("--wc", a->bandwidth_rad_s,
-                      "Bearings: bandwidth wc of Constraint 1 [rad/s] (default: the file's)")
+  command
+      ->add_option("--wc", a->bandwidth_rad_s,
+                   "Bearings: bandwidth wc of Constraint 1 [rad/s] (default: the file's)")
       ->check(number_above(0.0, 1e9, "rad/s"));
   command->add_option("--rho", a->level, "Bearings: roll-off level rho in (0, 1]")
       ->check(number_above(0.0, 1.0, ""));

@@ -86,9 +86,8 @@ std::function<int()> add_simulate_command(CLI::App& app) {
       ->capture_default_str()
       ->check(number_above(0.0, 600.0, "s"));
   command
-      ->add_option(
-          "--balance-grade", sim->balance_grade_mm_s,
-          "Run-up unbalance: ISO 1940-1 grade G [mm/s] at machine.max_speed_rpm")
+      ->add_option("--balance-grade", sim->balance_grade_mm_s,
+                   "Run-up unbalance: ISO 1940-1 grade G [mm/s] at machine.max_speed_rpm")
       ->capture_default_str()
       ->check(number_in(0.0, 4000.0, "mm/s"));
   command

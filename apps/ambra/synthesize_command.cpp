@@ -111,7 +111,8 @@ int run_machine_redesign(const SynthesizeArguments& args) {
     options.targets.speeds_rpm = {0.0, models::rad_s_to_rpm(file.machine.max_speed_rad_s)};
   }
   // The option's check (number_above) has refused anything but a finite ratio > 0.
-  if (args.controller_gain_ratio) options.targets.controller_gain_ratio = *args.controller_gain_ratio;
+  if (args.controller_gain_ratio)
+    options.targets.controller_gain_ratio = *args.controller_gain_ratio;
   options.progress = [](int evaluation, double best) {
     if (evaluation % 100 == 0) {
       std::cerr << "ambra synthesize: " << evaluation << " evaluations, best score " << best
@@ -178,10 +179,11 @@ std::function<int()> add_synthesize_command(CLI::App& app) {
   command->add_option("--minimize", args->minimize, "S, T or both (default)")
       ->check(CLI::IsMember({"S", "T", "both"}));
   command
-      ->add_option("--epsilon", args->control_weight,
-                   "Weight on the control, W2 = eps on the normalized plant (default " +
-                       (std::ostringstream() << synthesis::BearingSynthesisOptions{}.control_weight).str() +
-                       "): smaller comes closer to the bound with more bandwidth")
+      ->add_option(
+          "--epsilon", args->control_weight,
+          "Weight on the control, W2 = eps on the normalized plant (default " +
+              (std::ostringstream() << synthesis::BearingSynthesisOptions{}.control_weight).str() +
+              "): smaller comes closer to the bound with more bandwidth")
       ->type_name("EPS")
       ->check(number_above(0.0, 1.0, ""));
   command->add_option("--order", args->order,

@@ -6,9 +6,9 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "ambra/models/amb_loop.hpp"
 #include "ambra/lti/balancing.hpp"
 #include "ambra/lti/poles_zeros.hpp"
+#include "ambra/models/amb_loop.hpp"
 #include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::analysis {
@@ -126,8 +126,8 @@ CampbellResult sweep_campbell(const models::AmbMachine& machine, const CampbellO
     point.speed_rad_s = top * i / (options.speeds - 1);
     point.speed_rpm = models::rad_s_to_rpm(point.speed_rad_s);
     point.stable = true;
-    const double band = lti::imaginary_axis_band(
-        models::closed_loop_state_space(machine, point.speed_rad_s).a());
+    const double band =
+        lti::imaginary_axis_band(models::closed_loop_state_space(machine, point.speed_rad_s).a());
     for (const ModalPole& p : closed_loop_modal_poles(machine, point.speed_rad_s)) {
       // A pole on or right of the axis is always listed: the verdict must show its cause.
       const bool not_stable = p.root.value_rad_s.real() >= -band;

@@ -17,7 +17,6 @@ namespace {
 constexpr Eigen::Index kMaxStates = 1000;
 constexpr int kMaxTransferFunctionDegree = 100;
 
-
 enum class Form { kStateSpace, kTransferFunction };
 
 std::string dims(const Eigen::MatrixXd& m) {

@@ -433,8 +433,8 @@ StabilityMargins stability_margins(const TransferFunction& loop) {
     return lv;
   };
   add_phase_margins(
-      polished_crossovers(l, Crossover::kGain, positive_frequencies(in_x(gain_poly, 0), w0)),
-      value, &result);
+      polished_crossovers(l, Crossover::kGain, positive_frequencies(in_x(gain_poly, 0), w0)), value,
+      &result);
   // DC: L(0) = n(0)/d(0) is real; a crossover when finite and negative.
   const double n0 = n.coefficient_of_power(0);
   const double d0 = d.coefficient_of_power(0);

@@ -277,7 +277,6 @@ TEST(Cli, UnwritableOutIsABadInput) {
   expect_one_error_line(run);
 }
 
-
 // A run that fails part way leaves the folder as it was (issue 19): bode.svg exists as a folder,
 // so the whole set is refused before anything is written, and the files of an earlier run stay.
 TEST(Cli, FailedOutputLeavesTheFolderAsItWas) {
@@ -354,7 +353,6 @@ TEST(Cli, APoleOnTheAxisIsMarginalNotStable) {
   EXPECT_EQ(nominal["stability"], "unstable");
   EXPECT_EQ(nominal["loop"]["closed_loop_stability"], "stable");
 }
-
 
 // Entries spanning twenty decades (x' = 1e20·v) need more QZ sweeps than Eigen's default: the
 // zeros still come out, and the controller's zero -1/T_d = -250 rad/s, which no plant change

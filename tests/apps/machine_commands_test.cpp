@@ -111,12 +111,13 @@ TEST(CliMachine, NyquistJsonCarriesTheCertifiedAndExactIntervals) {
 // 1.9 and 2.1 converge): the poles come from the fallbacks, and the Nyquist criterion, computed
 // without them, agrees.
 TEST(CliMachine, EigenvaluesOfAHardCaseComeFromTheFallback) {
-  const auto run = run_cli({"poles", kCompressorFile, "--set", "rotor.G_scale=2", "--speed",
-                            "50000", "--json"});
+  const auto run =
+      run_cli({"poles", kCompressorFile, "--set", "rotor.G_scale=2", "--speed", "50000", "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_TRUE(j["nyquist"]["consistent_with_poles"].get<bool>());
-  EXPECT_EQ(j["closed_loop_stability"], j["closed_loop_stable"].get<bool>() ? "stable" : "unstable");
+  EXPECT_EQ(j["closed_loop_stability"],
+            j["closed_loop_stable"].get<bool>() ? "stable" : "unstable");
 }
 
 TEST(CliMachine, BadInputExitsTwoWithOneLine) {

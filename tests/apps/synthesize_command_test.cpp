@@ -120,8 +120,7 @@ TEST(CliSynthesize, BadArgumentsExitTwoWithOneLine) {
   EXPECT_NE(eps.err.find("--epsilon: '-1' is outside (0, 1]"), std::string::npos) << eps.err;
   const auto ratio = run_cli({"synthesize", kCompressorFile, "--controller-gain-ratio", "0"});
   EXPECT_EQ(ratio.exit_code, 2);
-  EXPECT_NE(ratio.err.find("--controller-gain-ratio: '0' is outside (0, 1e+06]"),
-            std::string::npos)
+  EXPECT_NE(ratio.err.find("--controller-gain-ratio: '0' is outside (0, 1e+06]"), std::string::npos)
       << ratio.err;
   const auto ratio_on_bearing =
       run_cli({"synthesize", kMbc500File, "--controller-gain-ratio", "2"});

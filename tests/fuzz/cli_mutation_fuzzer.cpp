@@ -727,8 +727,8 @@ int fuzz(const FuzzOptions& options) {
       long failed_so_far = 0;
       for (const auto& [kind, count] : failures) failed_so_far += count;
       std::cerr << "ambra_fuzz: " << done << " mutants in " << static_cast<long>(so_far) << " s ("
-                << static_cast<long>(static_cast<double>(done) / so_far) << "/s), "
-                << failed_so_far << " failed\n";
+                << static_cast<long>(static_cast<double>(done) / so_far) << "/s), " << failed_so_far
+                << " failed\n";
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }

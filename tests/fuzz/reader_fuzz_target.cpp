@@ -29,8 +29,7 @@ namespace {
   std::abort();
 }
 
-void check_verdict(bool stable, const std::vector<ambra::analysis::Root>& poles,
-                   const char* name) {
+void check_verdict(bool stable, const std::vector<ambra::analysis::Root>& poles, const char* name) {
   for (const ambra::analysis::Root& p : poles) {
     if (stable && !(p.value_rad_s.real() < 0.0)) {
       finding(std::string(name) + " is stable with a pole at Re " +
@@ -51,8 +50,8 @@ void analyse_system(std::string_view text) {
 
 void analyse_machine(std::string_view text) {
   const ambra::io::AmbMachineFile file = ambra::io::parse_amb_machine_text(text, "fuzz.toml");
-  const ambra::analysis::MachineStability r = ambra::analysis::analyze_machine_stability(
-      file.machine, file.machine.nominal_speed_rad_s);
+  const ambra::analysis::MachineStability r =
+      ambra::analysis::analyze_machine_stability(file.machine, file.machine.nominal_speed_rad_s);
   if (r.closed_loop_stable && r.closed_loop_rhp_poles != 0) {
     finding("machine: stable with right-half-plane poles");
   }

@@ -421,7 +421,6 @@ TEST(Margins, StateSpaceLoopGivesTheSameMargins) {
   EXPECT_NEAR(m.phase_margins[0].frequency_rad_s, std::sqrt(x), 1e-10);
 }
 
-
 // Two routes that must agree: the polynomial crossovers of the transfer function and the zeros
 // of Φ = L(s)L(-s) - 1 and Ψ = L(s) - L(-s) of its realization, on every loop of the tests above
 // (the cancelled unstable factor aside: a minimal realization no longer has it, by design).
@@ -441,8 +440,8 @@ TEST(Margins, StateSpaceRouteAgreesWithTheTransferFunctionOnEveryTestLoop) {
       {{0.5, 1.0}, {1.0, 1.0}}};
   constexpr double kAgreement = 1e-9;
   for (const TestLoop& l : loops) {
-    SCOPED_TRACE(::testing::Message() << "loop with " << l.den.size() - 1 << " poles, L(1j) = "
-                                      << l(1.0));
+    SCOPED_TRACE(::testing::Message()
+                 << "loop with " << l.den.size() - 1 << " poles, L(1j) = " << l(1.0));
     const StabilityMargins by_tf = stability_margins(l.tf());
     const StabilityMargins by_ss = stability_margins(to_state_space(l.tf()));
     EXPECT_EQ(by_ss.closed_loop_stable, by_tf.closed_loop_stable);

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "ambra/analysis/root.hpp"
-#include "ambra/models/lti_model.hpp"
 #include "ambra/lti/hinf_norm.hpp"
 #include "ambra/lti/margins.hpp"
 #include "ambra/lti/poles_zeros.hpp"
+#include "ambra/models/lti_model.hpp"
 
 namespace ambra::analysis {
 

@@ -17,10 +17,10 @@ struct HinfNormOptions {
 /// Result of hinf_norm().
 struct HinfNorm {
   enum class Status {
-    kOk,        ///< value within relative_tolerance of ‖G‖∞
-    kUnstable,  ///< A has a pole with Re λ ≥ -imaginary_axis_band(A) (poles_zeros.hpp: on
-                ///< the axis to working precision, or right of it): the norm is infinite /
-                ///< undefined, value is +∞
+    kOk,           ///< value within relative_tolerance of ‖G‖∞
+    kUnstable,     ///< A has a pole with Re λ ≥ -imaginary_axis_band(A) (poles_zeros.hpp: on
+                   ///< the axis to working precision, or right of it): the norm is infinite /
+                   ///< undefined, value is +∞
     kNotConverged  ///< max_iterations reached; value is the best lower bound
   };
   Status status = Status::kOk;
