@@ -381,7 +381,18 @@ bool set_peak_margins(const StateSpace& loop, StabilityMargins* result) {
   return true;
 }
 
-void require_siso(const StateSpace& loop) {
+// L(jω) alone, for the margins' reports (the crossovers are polished already).
+template <typename LoopType>
+std::function<Complex(double)> loop_value(const LoopType& l) {
+  return [&l](double w) {
+    Complex lv, dlog;
+    l.evaluate(w, &lv, &dlog);
+    return lv;
+  };
+}
+
+template <typename System>
+void require_siso(const System& loop) {
   if (!loop.is_siso()) {
     throw std::invalid_argument("stability_margins: the loop must be SISO, got " +
                                 std::to_string(loop.num_outputs()) + " outputs x " +
@@ -392,11 +403,7 @@ void require_siso(const StateSpace& loop) {
 }  // namespace
 
 StabilityMargins stability_margins(const TransferFunction& loop) {
-  if (!loop.is_siso()) {
-    throw std::invalid_argument("stability_margins: the loop must be SISO, got " +
-                                std::to_string(loop.num_outputs()) + " outputs x " +
-                                std::to_string(loop.num_inputs()) + " inputs");
-  }
+  require_siso(loop);
   if (!loop.is_proper()) {
     throw std::invalid_argument(
         "stability_margins: the loop transfer function is improper (numerator degree above "
@@ -427,11 +434,7 @@ StabilityMargins stability_margins(const TransferFunction& loop) {
               combine(multiply(d_re, d_re), 1.0, multiply(d_im, d_im), 1.0), -1.0);
   const Ascending phase_poly = combine(multiply(n_im, d_re), 1.0, multiply(n_re, d_im), -1.0);
 
-  const auto value = [&l](double w) {
-    Complex lv, dlog;
-    l.evaluate(w, &lv, &dlog);
-    return lv;
-  };
+  const std::function<Complex(double)> value = loop_value(l);
   add_phase_margins(
       polished_crossovers(l, Crossover::kGain, positive_frequencies(in_x(gain_poly, 0), w0)), value,
       &result);
@@ -468,11 +471,7 @@ StabilityMargins stability_margins(const StateSpace& loop) {
   // the Hessenberg evaluations far less sensitive to rounding for badly scaled models.
   const StateSpace balanced = balance_states_with_io(loop);
   const StateSpaceLoop l(balanced);
-  const auto value = [&l](double w) {
-    Complex lv, dlog;
-    l.evaluate(w, &lv, &dlog);
-    return lv;
-  };
+  const std::function<Complex(double)> value = loop_value(l);
   add_phase_margins(polished_crossovers(l, Crossover::kGain,
                                         axis_zero_frequencies(gain_crossover_system(balanced))),
                     value, &result);
