@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "ambra/lti/interconnect.hpp"
 #include "ambra/lti/poles_zeros.hpp"
@@ -21,6 +22,40 @@ Frequency make_frequency(double omega_rad_s) {
   // hinf_norm() reports a supremum approached as ω → ∞ with the largest double.
   if (omega_rad_s >= std::numeric_limits<double>::max()) return {kInf, kInf};
   return {omega_rad_s, to_hz(omega_rad_s)};
+}
+
+// G_ij(0) of one channel, exactly: common factors s^k of numerator and denominator cancel, and
+// then n(0)/d(0). Empty when the channel keeps a pole at s = 0.
+std::optional<double> channel_dc_gain(const lti::RationalFunction& g) {
+  auto lowest_power = [](const lti::Polynomial& p) {
+    int k = 0;
+    while (k < p.degree() && p.coefficient_of_power(k) == 0.0) ++k;
+    return k;
+  };
+  if (g.numerator.is_zero()) return 0.0;
+  const int kn = lowest_power(g.numerator), kd = lowest_power(g.denominator);
+  if (kn < kd) return std::nullopt;
+  if (kn > kd) return 0.0;
+  return g.numerator.coefficient_of_power(kn) / g.denominator.coefficient_of_power(kd);
+}
+
+// G(0) of a transfer function from its channels: entry by entry to rounding, where a state-space
+// realization is accurate only relative to the largest channel (a 1e20 channel beside a 2/3
+// one leaves the small one wrong in its first digit).
+LtiAnalysis::DcGainStatus dc_gain_of_channels(const lti::TransferFunction& g,
+                                              Eigen::MatrixXd* value) {
+  value->resize(g.num_outputs(), g.num_inputs());
+  for (int i = 0; i < g.num_outputs(); ++i) {
+    for (int j = 0; j < g.num_inputs(); ++j) {
+      const std::optional<double> v = channel_dc_gain(g.channel(i, j));
+      if (!v || !std::isfinite(*v)) {
+        value->resize(0, 0);
+        return LtiAnalysis::DcGainStatus::kPoleAtOrigin;
+      }
+      (*value)(i, j) = *v;
+    }
+  }
+  return LtiAnalysis::DcGainStatus::kOk;
 }
 
 }  // namespace
@@ -52,11 +87,15 @@ LtiAnalysis analyze_lti(const models::LtiModel& model, const LtiAnalysisOptions&
   result.stability = lti::classify_poles(poles, lti::imaginary_axis_band(ss.a()));
   result.stable = result.stability == lti::StabilityVerdict::kStable;
 
-  const lti::DcGain dc = lti::dc_gain(ss);
-  result.dc_gain_status = dc.status == lti::DcGain::Status::kOk
-                              ? LtiAnalysis::DcGainStatus::kOk
-                              : LtiAnalysis::DcGainStatus::kPoleAtOrigin;
-  if (dc.status == lti::DcGain::Status::kOk) result.dc_gain = dc.value;
+  if (tf != nullptr) {
+    result.dc_gain_status = dc_gain_of_channels(*tf, &result.dc_gain);
+  } else {
+    const lti::DcGain dc = lti::dc_gain(ss);
+    result.dc_gain_status = dc.status == lti::DcGain::Status::kOk
+                                ? LtiAnalysis::DcGainStatus::kOk
+                                : LtiAnalysis::DcGainStatus::kPoleAtOrigin;
+    if (dc.status == lti::DcGain::Status::kOk) result.dc_gain = dc.value;
+  }
 
   // ‖G‖∞ is infinite for a pole on the axis, whatever side rounding puts it on.
   lti::HinfNorm hinf;

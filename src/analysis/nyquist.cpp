@@ -117,9 +117,13 @@ class DetEvaluator {
   Sample operator()(Complex s) {
     ++evaluations_;
     const Eigen::MatrixXcd l = loop_(s);
-    if (l.rows() == 0 || l.rows() != l.cols()) {
+    Sample out;
+    out.s = s;
+    // An empty L(s) is a loop evaluated at one of its poles: no finite value, like an overflow.
+    if (l.size() == 0) return out;
+    if (l.rows() != l.cols()) {
       throw std::invalid_argument(
-          "evaluate_nyquist_criterion: the loop must be square and not empty, but L(s) is " +
+          "evaluate_nyquist_criterion: the loop must be square, but L(s) is " +
           std::to_string(l.rows()) + "×" + std::to_string(l.cols()));
     }
     if (size_ < 0) size_ = l.rows();
@@ -127,8 +131,6 @@ class DetEvaluator {
       throw std::invalid_argument("evaluate_nyquist_criterion: L(s) changed size from " +
                                   std::to_string(size_) + " to " + std::to_string(l.rows()));
     }
-    Sample out;
-    out.s = s;
     if (!l.allFinite()) return out;
     out.finite = true;
     Eigen::MatrixXcd m = l;
@@ -155,6 +157,8 @@ class DetEvaluator {
   }
 
   int evaluations() const { return evaluations_; }
+  /// The size of L; -1 while every evaluation has been empty.
+  Eigen::Index size() const { return size_; }
   bool budget_left() const { return evaluations_ < max_evaluations_; }
 
  private:
@@ -484,6 +488,11 @@ NyquistResult evaluate_nyquist_criterion(const LoopFunction& loop,
     settled = std::all_of(circle_samples.begin(), circle_samples.end(), [&](const Sample& x) {
       return std::abs(x.det - mid.det) <= kSettleTolerance * std::abs(mid.det);
     });
+  }
+  if (eval.size() < 0) {
+    throw std::invalid_argument(
+        "evaluate_nyquist_criterion: L(s) is empty (0×0) on the whole closing circle: the loop "
+        "must be square and not empty");
   }
   result.contour_radius_rad_s = radius;
   if (!settled) {

@@ -57,8 +57,13 @@ std::vector<double> linear_ticks(double lo, double hi) {
     step = f * mag;
     if (span / step <= 7.0) break;
   }
+  // Ticks by integer index: an accumulated v += step stops advancing once step is below the
+  // rounding of v, and fit_range() keeps the span wide enough for at most 8 of them.
   std::vector<double> ticks;
-  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * span; v += step) {
+  const double first = std::ceil(lo / step);
+  for (int k = 0; k <= 10; ++k) {
+    const double v = (first + k) * step;
+    if (v > hi + 1e-9 * span) break;
     ticks.push_back(std::abs(v) < 1e-12 * span ? 0.0 : v);
   }
   return ticks;
@@ -79,8 +84,10 @@ std::vector<double> log_ticks(double lo, double hi) {
 }
 
 void fit_range(Axis& axis, double lo, double hi) {
+  // A range narrower than 1e-9 of its values (one value, or values that differ by rounding)
+  // is widened: its ticks would not be distinct numbers.
   if (axis.log) {
-    if (hi <= lo) {
+    if (!(hi > lo * (1.0 + 1e-9))) {
       lo /= 2.0;
       hi *= 2.0;
     }
@@ -88,8 +95,8 @@ void fit_range(Axis& axis, double lo, double hi) {
     axis.hi = hi;
     return;
   }
-  if (hi <= lo) {
-    const double pad = lo == 0.0 ? 1.0 : 0.1 * std::abs(lo);
+  if (!(hi - lo > 1e-9 * std::max(std::abs(lo), std::abs(hi)))) {
+    const double pad = lo == 0.0 && hi == 0.0 ? 1.0 : 0.1 * std::max(std::abs(lo), std::abs(hi));
     lo -= pad;
     hi += pad;
   }

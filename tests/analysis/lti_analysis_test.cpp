@@ -6,6 +6,7 @@
 #include <cmath>
 #include <complex>
 #include <functional>
+#include <limits>
 #include <numbers>
 
 #include "ambra/numerics/constants.hpp"
@@ -169,6 +170,31 @@ TEST(LtiAnalysis, RosenbrockHasItsRightHalfPlaneZero) {
   EXPECT_NEAR(a.hinf_norm, peak, 1e-6 * peak);
   EXPECT_EQ(a.loop_status, LtiAnalysis::LoopStatus::kNotSiso);
   EXPECT_FALSE(a.loop.has_value());
+}
+
+TEST(LtiAnalysis, TransferFunctionDcGainIsExactEntryByEntry) {
+  // Channels 20 orders of magnitude apart: a realization is accurate relative to the 1e20 one
+  // only, so G(0) comes from the channels. Closed forms: 1e20/(0+1), 2/(0-1), 2/(0+3) after
+  // cancelling s in s/(s² + 3s), and 0 for s/(s + 1). 4 ulps of each entry.
+  using lti::Polynomial;
+  using lti::RationalFunction;
+  const RationalFunction big{Polynomial({1e20}), Polynomial({1.0, 1.0})};
+  const RationalFunction unstable{Polynomial({2.0}), Polynomial({1.0, -1.0})};
+  const RationalFunction cancelled{Polynomial({2.0, 0.0}), Polynomial({1.0, 3.0, 0.0})};
+  const RationalFunction derivative{Polynomial({1.0, 0.0}), Polynomial({1.0, 1.0})};
+  const LtiAnalysis a =
+      analyze_lti(model_of(lti::TransferFunction({{big, unstable}, {cancelled, derivative}})));
+  ASSERT_EQ(a.dc_gain_status, LtiAnalysis::DcGainStatus::kOk);
+  const double ulps = 4.0 * std::numeric_limits<double>::epsilon();
+  EXPECT_NEAR(a.dc_gain(0, 0), 1e20, ulps * 1e20);
+  EXPECT_NEAR(a.dc_gain(0, 1), -2.0, ulps * 2.0);
+  EXPECT_NEAR(a.dc_gain(1, 0), 2.0 / 3.0, ulps);
+  EXPECT_EQ(a.dc_gain(1, 1), 0.0);
+  // A channel that keeps its pole at s = 0 (1/(s² + s)) has no DC gain, whatever the others.
+  const RationalFunction integrating{Polynomial({1.0}), Polynomial({1.0, 1.0, 0.0})};
+  const LtiAnalysis b = analyze_lti(model_of(lti::TransferFunction({{big, integrating}})));
+  EXPECT_EQ(b.dc_gain_status, LtiAnalysis::DcGainStatus::kPoleAtOrigin);
+  EXPECT_EQ(b.dc_gain.size(), 0);
 }
 
 TEST(LtiAnalysis, UnstableSystemHasNoHinfNorm) {

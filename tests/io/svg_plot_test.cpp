@@ -48,6 +48,23 @@ TEST(IoSvgPlot, NonFiniteAndNonPositivePointsBreakTheLine) {
   EXPECT_EQ(empty.find("nan"), std::string::npos);
 }
 
+TEST(IoSvgPlot, RangesNarrowerThanRoundingGetDistinctTicks) {
+  // Values that differ in the last bits only (a flat response of 400 + 1e-13): stepping a tick
+  // by a step below the rounding of 400 would never advance. The axis is widened instead, to a
+  // handful of labelled ticks.
+  const std::string svg = render_line_plot({{"flat", {1.0, 2.0}, {400.0, 400.0 + 1e-13}, false}},
+                                           PlotOptions{});
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  const int labels = occurrences(svg, "text-anchor=\"end\"");
+  EXPECT_GE(labels, 2);
+  EXPECT_LE(labels, 11);
+  PlotOptions log;
+  log.log_x = true;
+  const std::string log_svg =
+      render_line_plot({{"point", {3.0, 3.0 * (1.0 + 1e-15)}, {1.0, 2.0}, false}}, log);
+  EXPECT_NE(log_svg.find("</svg>"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ambra::io
 

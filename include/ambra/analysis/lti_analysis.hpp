@@ -68,8 +68,10 @@ struct LtiAnalysis {
 
   enum class DcGainStatus { kOk, kPoleAtOrigin };
   DcGainStatus dc_gain_status = DcGainStatus::kOk;
-  Eigen::MatrixXd dc_gain;  ///< G(0), outputs × inputs, in output units per input unit; empty
-                            ///< unless kOk
+  /// G(0), outputs × inputs, in output units per input unit; empty unless kOk. A transfer
+  /// function's comes from its channels (n_ij(0)/d_ij(0) once common powers of s cancel, exact to
+  /// rounding entry by entry); a state space's is D − C A⁻¹ B (lti::dc_gain()).
+  Eigen::MatrixXd dc_gain;
 
   lti::HinfNorm::Status hinf_status = lti::HinfNorm::Status::kOk;
   double hinf_norm = 0.0;  ///< ‖G‖∞ [output/input]; +∞ when unstable
