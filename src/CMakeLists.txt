@@ -57,5 +57,5 @@ target_include_directories(ambra PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/
                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # toml++ is public: io/toml_reader.hpp exposes toml::table to readers of new machine files.
 target_link_libraries(ambra PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
-                            PRIVATE ${DSDP_LIBRARY} ${SLICOT_LIBRARY} NLopt::nlopt)
+                            PRIVATE ${DSDP_LIBRARY} ${SLICOT_LIBRARY} ${LAPACK_LIBRARIES} NLopt::nlopt)
 target_compile_features(ambra PUBLIC cxx_std_20)

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <vector>
 
 #include "ambra/lti/balancing.hpp"
 #include "ambra/numerics/constants.hpp"
+#include "ambra/numerics/dense_eigenvalues.hpp"
 
 namespace ambra::lti {
 
@@ -41,18 +44,20 @@ HessenbergRealization::HessenbergRealization(const StateSpace& sys) : d_(sys.d()
   Eigen::MatrixXd b = sys.b();
   Eigen::MatrixXd c = sys.c();
   balance_states_with_io(a, b, c);
-  const Eigen::HessenbergDecomposition<Eigen::MatrixXd> hess(a);
-  const Eigen::MatrixXd q = hess.matrixQ();
-  h_ = hess.matrixH();
-  b_ = q.transpose() * b;
-  c_ = c * q;
-  const Eigen::EigenSolver<Eigen::MatrixXd> eig(h_, /*computeEigenvectors=*/false);
-  for (Eigen::Index i = 0; i < n; ++i) eigenvalues_.push_back(eig.eigenvalues()(i));
+  numerics::HessenbergForm hess = numerics::hessenberg_form(a);
+  h_ = std::move(hess.h);
+  b_ = hess.q.transpose() * b;
+  c_ = c * hess.q;
+  // Without eigenvalues (no iteration converged) only an exactly singular sI - H is detected.
+  if (const std::optional<Eigen::VectorXcd> eigenvalues = numerics::dense_eigenvalues(h_)) {
+    eigenvalues_.assign(eigenvalues->begin(), eigenvalues->end());
+  }
   pole_distance_tolerance_ =
       kPoleDistanceFactor * std::max(1.0, a.cwiseAbs().colwise().sum().maxCoeff());
 }
 
-Eigen::MatrixXcd HessenbergRealization::evaluate(Complex s, ResponseStatus* status) const {
+Eigen::MatrixXcd HessenbergRealization::evaluate(Complex s, ResponseStatus* status,
+                                                 Eigen::MatrixXcd* derivative) const {
   const Eigen::Index n = h_.rows();
   *status = ResponseStatus::kOk;
   for (const Complex& lambda : eigenvalues_) {
@@ -61,7 +66,10 @@ Eigen::MatrixXcd HessenbergRealization::evaluate(Complex s, ResponseStatus* stat
       return {};
     }
   }
-  if (n == 0) return d_.cast<Complex>();
+  if (n == 0) {
+    if (derivative != nullptr) *derivative = Eigen::MatrixXcd::Zero(d_.rows(), d_.cols());
+    return d_.cast<Complex>();
+  }
 
   // Factor sI - H = P·L·U in place by Gaussian elimination: on an upper Hessenberg matrix only
   // the subdiagonal needs eliminating, each step touching rows k and k+1, so O(n²) in all. The
@@ -72,13 +80,18 @@ Eigen::MatrixXcd HessenbergRealization::evaluate(Complex s, ResponseStatus* stat
   RowMajorComplex u = (-h_).cast<Complex>();
   u.diagonal().array() += s;
   RowMajorComplex z = b_.cast<Complex>();
+  // The elimination M = E_{n-2}P_{n-2}···E_0P_0 (M(sI - H) = U), kept for the derivative.
+  std::vector<Complex> multipliers(derivative != nullptr ? static_cast<std::size_t>(n) : 0, 0.0);
+  std::vector<char> swapped(multipliers.size(), 0);
   for (Eigen::Index k = 0; k + 1 < n; ++k) {
     if (std::abs(u(k + 1, k)) > std::abs(u(k, k))) {
       u.row(k).segment(k, n - k).swap(u.row(k + 1).segment(k, n - k));
       z.row(k).swap(z.row(k + 1));
+      if (derivative != nullptr) swapped[static_cast<std::size_t>(k)] = 1;
     }
     if (u(k, k) == Complex(0.0)) continue;  // column already eliminated: nothing to do
     const Complex l = u(k + 1, k) / u(k, k);
+    if (derivative != nullptr) multipliers[static_cast<std::size_t>(k)] = l;
     u.row(k + 1).segment(k + 1, n - k - 1) -= l * u.row(k).segment(k + 1, n - k - 1);
     u(k + 1, k) = 0.0;
     z.row(k + 1) -= l * z.row(k);
@@ -101,6 +114,27 @@ Eigen::MatrixXcd HessenbergRealization::evaluate(Complex s, ResponseStatus* stat
   if (!g.allFinite()) {
     *status = ResponseStatus::kAtPole;
     return {};
+  }
+  if (derivative != nullptr) {
+    // G' = -(C̃ (sI - H)⁻¹)((sI - H)⁻¹ B̃) with (sI - H)⁻¹ = U⁻¹M: the right factor is U⁻¹Z by
+    // back substitution (row i of U against the rows below it, already solved), the left one
+    // Y·M, applying E_k (column k -= l_k·column k+1) and then P_k (a column swap) for
+    // k = n-2, ..., 0.
+    for (Eigen::Index i = n - 1; i >= 0; --i) {
+      const Eigen::Index rest = n - i - 1;
+      if (rest > 0) z.row(i) -= u.row(i).segment(i + 1, rest) * z.middleRows(i + 1, rest);
+      z.row(i) /= u(i, i);
+    }
+    for (Eigen::Index k = n - 2; k >= 0; --k) {
+      const auto index = static_cast<std::size_t>(k);
+      y.col(k) -= multipliers[index] * y.col(k + 1);
+      if (swapped[index] != 0) y.col(k).swap(y.col(k + 1));
+    }
+    *derivative = -(y * z);
+    if (!derivative->allFinite()) {
+      *status = ResponseStatus::kAtPole;
+      return {};
+    }
   }
   return g;
 }

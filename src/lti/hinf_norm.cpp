@@ -5,8 +5,10 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ambra/lti/balancing.hpp"
@@ -14,6 +16,8 @@
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/numerics/argument_checks.hpp"
 #include "ambra/numerics/constants.hpp"
+#include "ambra/numerics/dense_eigenvalues.hpp"
+#include "ambra/numerics/golden_section.hpp"
 
 namespace ambra::lti {
 
@@ -34,6 +38,16 @@ using numerics::kEps;
 // The absolute term, rounding level of H, catches crossings near ω = 0.
 constexpr double kImagRelative = 1e-6;
 constexpr double kImagAbsolute = 100.0 * kEps;
+// Off the axis by less than this relative to |λ|: possibly a pair of crossings that rounding
+// coalesced (≈ sqrt(ε)·κ off the axis, κ the pair's conditioning; 1e-2 leaves room for κ ≈ 1e6).
+constexpr double kCoalescedRelative = 1e-2;
+// How many of the least damped poles seed the lower bound.
+constexpr std::size_t kLowerBoundPoles = 32;
+// ModalBound ranks the lower bound's seeds and screens the candidates from this many states on
+// (below, the O(n²) evaluations cost less than the decomposition), while κ(V) is below
+// kMaxModalCondition (beyond, its bound would pass every candidate on anyway).
+constexpr Eigen::Index kModalBoundStates = 64;
+constexpr double kMaxModalCondition = 1e8;
 
 // Parlett–Reinsch balancing stops once a sweep improves no row/column pair by 5% (the LAPACK
 // xGEBAL criterion); a few sweeps suffice in practice, 50 bounds pathological cases.
@@ -108,19 +122,23 @@ MatrixXd hamiltonian(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, co
 // |Im λ| of the eigenvalues of H, ascending: `axis` for those on the imaginary axis to the
 // tolerance above, `all` for every eigenvalue. Conjugate and mirrored copies (λ, λ̄, -λ, -λ̄)
 // give the same frequency.
-bool hamiltonian_frequencies(MatrixXd h, std::vector<double>* axis, std::vector<double>* all) {
+bool hamiltonian_frequencies(MatrixXd h, std::vector<double>* axis, std::vector<double>* near,
+                             std::vector<double>* all) {
   balance_matrix(h);
   const double scale = one_norm(h);
-  const Eigen::EigenSolver<MatrixXd> eig(h, /*computeEigenvectors=*/false);
-  if (eig.info() != Eigen::Success) return false;
+  const std::optional<Eigen::VectorXcd> eigenvalues = numerics::dense_eigenvalues(h);
+  if (!eigenvalues) return false;
   axis->clear();
+  near->clear();
   all->clear();
-  for (Eigen::Index i = 0; i < eig.eigenvalues().size(); ++i) {
-    const Complex lambda = eig.eigenvalues()(i);
+  for (const Complex& lambda : *eigenvalues) {
     const double w = std::abs(lambda.imag());
     all->push_back(w);
-    if (std::abs(lambda.real()) <= kImagRelative * std::abs(lambda) + kImagAbsolute * scale) {
+    const double off_axis = std::abs(lambda.real());
+    if (off_axis <= kImagRelative * std::abs(lambda) + kImagAbsolute * scale) {
       axis->push_back(w);
+    } else if (off_axis <= kCoalescedRelative * std::abs(lambda)) {
+      near->push_back(w);
     }
   }
   std::sort(axis->begin(), axis->end());
@@ -159,6 +177,94 @@ class SigmaEvaluator {
   HessenbergRealization realization_;
 };
 
+// An upper bound of σ_max(G(jω)) in O(n·p·m) operations, from the modal form
+// G(s) = D + Σ_i (C v_i)(w_iᵀ B)/(s − λ_i) with W = V⁻¹: the modal value plus a bound of its
+// rounding, ε·n·100·Σ_i ‖C v_i‖‖w_iᵀB‖/|s − λ_i|·(κ(V) + ‖A‖·‖w_i‖/|s − λ_i|) (the decomposition
+// is exact for a perturbation of A of size ~nε‖A‖, which moves λ_i by ~nε‖A‖‖w_i‖ and V by
+// ~nεκ(V); the factor 100 covers the constants). A frequency whose bound is below γ needs no
+// O(n²) evaluation: the certificate's 2n midpoints of a large model are mostly such.
+class ModalBound {
+ public:
+  ModalBound(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, const MatrixXd& d)
+      : d_(d.cast<Complex>()), d_norm_(sigma_max(d)), a_norm_(one_norm(a)) {
+    const std::optional<numerics::EigenDecomposition> e = numerics::dense_eigen_decomposition(a);
+    if (!e) return;
+    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(e->vectors);
+    const Eigen::MatrixXcd w = lu.inverse();
+    if (!w.allFinite()) return;
+    const double kappa =
+        e->vectors.cwiseAbs().colwise().sum().maxCoeff() * w.cwiseAbs().colwise().sum().maxCoeff();
+    if (!(kappa < kMaxModalCondition)) return;
+    lambda_ = e->values;
+    ct_ = c.cast<Complex>() * e->vectors;
+    bt_ = w * b.cast<Complex>();
+    const double n = static_cast<double>(a.rows());
+    weight_.resize(lambda_.size());
+    sensitivity_.resize(lambda_.size());
+    for (Eigen::Index i = 0; i < lambda_.size(); ++i) {
+      weight_(i) = 100.0 * n * kEps * ct_.col(i).norm() * bt_.row(i).norm();
+      sensitivity_(i) = a_norm_ * w.row(i).norm();
+    }
+    kappa_ = kappa;
+    valid_ = true;
+  }
+
+  bool valid() const { return valid_; }
+
+  /// σ_max of the modal form, and through `error` the bound of its rounding.
+  double estimate(double omega, double* error_bound) const {
+    const Complex s(0.0, omega);
+    Eigen::MatrixXcd g = d_;
+    double error = 100.0 * kEps * d_norm_;
+    for (Eigen::Index i = 0; i < lambda_.size(); ++i) {
+      const Complex r = 1.0 / (s - lambda_(i));
+      g.noalias() += r * (ct_.col(i) * bt_.row(i));
+      const double distance = std::abs(r);
+      error += weight_(i) * distance * (kappa_ + sensitivity_(i) * distance);
+    }
+    const double value = g.rows() == 1 && g.cols() == 1 ? std::abs(g(0, 0)) : sigma_max(g);
+    *error_bound = error;
+    return value;
+  }
+
+  double upper(double omega) const {
+    double error = 0.0;
+    const double value = estimate(omega, &error);
+    return std::isfinite(value + error) ? value + error : std::numeric_limits<double>::infinity();
+  }
+
+ private:
+  Eigen::MatrixXcd d_;
+  double d_norm_ = 0.0;
+  double a_norm_ = 0.0;
+  Eigen::VectorXcd lambda_;
+  Eigen::MatrixXcd ct_;  // p×n: C V
+  Eigen::MatrixXcd bt_;  // n×m: W B
+  Eigen::VectorXd weight_;
+  Eigen::VectorXd sensitivity_;
+  double kappa_ = 0.0;
+  bool valid_ = false;
+};
+
+// The largest σ_max on the bracket of `seed` between its neighbours in `frequencies` (sorted),
+// by golden section (80 steps shrink the bracket by 1e-17), stopping once σ_max > `enough`.
+Peak polish_peak(const SigmaEvaluator& evaluator, double seed,
+                 const std::vector<double>& frequencies, double enough) {
+  if (!(seed > 0.0) || !(seed < 0.25 * std::numeric_limits<double>::max())) return {};
+  const auto above = std::upper_bound(frequencies.begin(), frequencies.end(), seed);
+  const auto below = std::lower_bound(frequencies.begin(), frequencies.end(), seed);
+  const double hi = above != frequencies.end() ? *above : 2.0 * seed;
+  const double lo = below != frequencies.begin() ? *(below - 1) : 0.5 * seed;
+  const auto negative_sigma = [&evaluator](double w) {
+    Peak p;
+    evaluator.consider(w, &p);
+    return -p.value;
+  };
+  const numerics::GoldenMinimum m = numerics::golden_section_minimum(
+      negative_sigma, lo, hi, /*tol=*/0.0, /*max_steps=*/80, /*enough=*/-enough);
+  return {-m.value, m.argument};
+}
+
 }  // namespace
 
 void HinfNormOptions::validate() const {
@@ -182,16 +288,17 @@ HinfNorm hinf_norm(const StateSpace& sys, const HinfNormOptions& options) {
   const MatrixXd& d = sys.d();
   balance_states_with_io(a, b, c);
 
-  const Eigen::EigenSolver<MatrixXd> eig_a(a, /*computeEigenvectors=*/false);
-  if (eig_a.info() != Eigen::Success) {
+  const std::optional<Eigen::VectorXcd> poles_of_a = numerics::dense_eigenvalues(a);
+  if (!poles_of_a) {
     result.status = HinfNorm::Status::kNotConverged;
     return result;
   }
+  const Eigen::VectorXcd& eig_a = *poles_of_a;
   // A pole within the band of the axis makes the peak infinite to working precision: treated as
   // unstable rather than letting the level-set iteration chase it.
   const double axis_tolerance = imaginary_axis_band(sys.a());
-  for (Eigen::Index i = 0; i < eig_a.eigenvalues().size(); ++i) {
-    if (eig_a.eigenvalues()(i).real() >= -axis_tolerance) {
+  for (Eigen::Index i = 0; i < eig_a.size(); ++i) {
+    if (eig_a(i).real() >= -axis_tolerance) {
       result.status = HinfNorm::Status::kUnstable;
       result.value = std::numeric_limits<double>::infinity();
       return result;
@@ -201,17 +308,52 @@ HinfNorm hinf_norm(const StateSpace& sys, const HinfNormOptions& options) {
   const StateSpace balanced(a, b, c, d);
   const SigmaEvaluator evaluator(balanced);
 
-  // Initial lower bound (Bruinsma–Steinbuch): DC, every pole's damped and natural frequency,
-  // and infinity. The first finite frequency wins ties so that a flat response reports DC.
+  // Initial lower bound (Bruinsma–Steinbuch start from the least damped pole): DC, the damped
+  // and natural frequencies of the kLowerBoundPoles least damped poles, and infinity. The first
+  // finite frequency wins ties so that a flat response reports DC. Every pole of a 1000-state
+  // model would cost 2000 evaluations, as much as its eigenvalue problems; the lower bound only
+  // sets how many iterations follow.
+  // Large models: with a well-conditioned modal form, every pole's frequencies are ranked by
+  // the modal σ_max (O(n) each) and the best kLowerBoundPoles evaluated; otherwise those of the
+  // least damped poles.
+  std::optional<ModalBound> modal;
+  if (a.rows() >= kModalBoundStates) {
+    modal.emplace(a, b, c, d);
+    if (!modal->valid()) modal.reset();
+  }
   Peak lower;
   evaluator.consider(0.0, &lower);
   double largest_pole = 0.0;
-  for (Eigen::Index i = 0; i < eig_a.eigenvalues().size(); ++i) {
-    const Complex lambda = eig_a.eigenvalues()(i);
+  std::vector<Complex> upper;
+  for (Eigen::Index i = 0; i < eig_a.size(); ++i) {
+    const Complex lambda = eig_a(i);
     largest_pole = std::max(largest_pole, std::abs(lambda));
-    if (lambda.imag() > 0.0) evaluator.consider(lambda.imag(), &lower);
-    if (lambda.imag() >= 0.0) evaluator.consider(std::abs(lambda), &lower);
+    if (lambda.imag() >= 0.0 && std::abs(lambda) > 0.0) upper.push_back(lambda);
   }
+  std::vector<double> seeds;
+  if (modal) {
+    std::vector<std::pair<double, double>> ranked;  // (−modal σ_max, ω)
+    for (const Complex& z : upper) {
+      for (const double w : {z.imag(), std::abs(z)}) {
+        double error = 0.0;
+        if (w > 0.0) ranked.emplace_back(-modal->estimate(w, &error), w);
+      }
+    }
+    const std::size_t kept = std::min(ranked.size(), 2 * kLowerBoundPoles);
+    std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(kept),
+                      ranked.end());
+    for (std::size_t i = 0; i < kept; ++i) seeds.push_back(ranked[i].second);
+  } else {
+    const auto damping = [](Complex z) { return -z.real() / std::abs(z); };
+    const std::size_t kept = std::min(upper.size(), kLowerBoundPoles);
+    std::partial_sort(upper.begin(), upper.begin() + static_cast<std::ptrdiff_t>(kept), upper.end(),
+                      [&](Complex x, Complex y) { return damping(x) < damping(y); });
+    for (std::size_t i = 0; i < kept; ++i) {
+      if (upper[i].imag() > 0.0) seeds.push_back(upper[i].imag());
+      seeds.push_back(std::abs(upper[i]));
+    }
+  }
+  for (const double w : seeds) evaluator.consider(w, &lower);
   constexpr double kInfinityFrequency = std::numeric_limits<double>::max();
   if (sigma_d > lower.value) lower = {sigma_d, kInfinityFrequency};
 
@@ -228,22 +370,50 @@ HinfNorm hinf_norm(const StateSpace& sys, const HinfNormOptions& options) {
     }
   }
 
-  std::vector<double> axis, all, candidates;
+  std::vector<double> axis, near, all, candidates;
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
     result.iterations = iteration;
     const double gamma = lower.value * (1.0 + options.relative_tolerance);
-    if (!hamiltonian_frequencies(hamiltonian(a, b, c, d, gamma), &axis, &all)) break;
+    if (!hamiltonian_frequencies(hamiltonian(a, b, c, d, gamma), &axis, &near, &all)) break;
 
     // σ_max < γ at ω = 0 and ω → ∞ (both are below the lower bound), so {ω : σ_max > γ} is a
     // union of intervals whose ends are crossings, i.e. among `all`. Every interval contains
     // the midpoint of some pair of consecutive entries of `all`, spurious ones included; so
     // if no midpoint exceeds γ, no interval exists and γ bounds the norm from above.
+    // Two crossings that rounding coalesced into a quadruple ±a ± jb give four equal entries
+    // b, between which there is no midpoint: b itself is the candidate (seen with LAPACK's
+    // dgeev, which splits the pair on the other side of the axis than Eigen's iteration did).
+    // The crossings proper (on or near the axis) are tried first; only when none of them
+    // exceeds γ are the midpoints of every entry, the certificate, evaluated: once per call
+    // instead of once per iteration.
     candidates.clear();
     add_midpoints(axis, &candidates);
-    add_midpoints(all, &candidates);
-
+    candidates.insert(candidates.end(), near.begin(), near.end());
+    // A candidate whose modal bound is below γ cannot exceed it: no O(n²) evaluation.
+    const auto try_candidates = [&](Peak* peak) {
+      for (double w : candidates) {
+        if (modal && modal->upper(w) < gamma) continue;
+        evaluator.consider(w, peak);
+      }
+    };
     Peak best;
-    for (double w : candidates) evaluator.consider(w, &best);
+    try_candidates(&best);
+    if (!(best.value > gamma)) {
+      candidates.clear();
+      add_midpoints(all, &candidates);
+      try_candidates(&best);
+    }
+    if (!(best.value > gamma)) {
+      // The crossings' frequencies carry the eigenvalue problem's error, up to ~sqrt(ε)·κ
+      // relative (seen: 3e-3 for the companion-form modes of the hinf_norm tests), which can
+      // exceed the width of the interval where σ_max > γ near a sharp peak: every candidate then
+      // misses it. The peak lies between the computed crossings around the best frequencies so
+      // far; a golden-section search there finds it before γ is accepted as an upper bound.
+      for (const double seed : {lower.omega, best.omega}) {
+        const Peak polished = polish_peak(evaluator, seed, all, gamma);
+        if (polished.value > best.value) best = polished;
+      }
+    }
     if (best.value > lower.value) lower = best;
     if (!(best.value > gamma)) {
       result.status = HinfNorm::Status::kOk;

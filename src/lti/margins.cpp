@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "ambra/lti/hinf_norm.hpp"
 #include "ambra/lti/poles_zeros.hpp"
 #include "ambra/numerics/constants.hpp"
+#include "ambra/numerics/dense_eigenvalues.hpp"
 
 namespace ambra::lti {
 
@@ -156,42 +158,27 @@ class Loop {
 };
 
 // The loop in state space, for the route that needs no polynomial: one Hessenberg realization
-// of the 2n-state system with input [0; B] and outputs [C 0] and [0 C] over A₂ = [A I; 0 A],
-// whose transfer function is [C R² B; C R B] with R = (sI - A)⁻¹, so that one O(n²)
-// evaluation gives L(jω) = C R B + D and dL/ds = -C R² B.
+// of L, whose factorization of sI - H at each ω gives L(jω) = C R B + D and dL/ds = -C R² B
+// (R = (sI - A)⁻¹) in O(n²).
 class StateSpaceLoop {
  public:
-  explicit StateSpaceLoop(const StateSpace& l) : both_(derivative_system(l)), d_(l.d()(0, 0)) {}
+  explicit StateSpaceLoop(const StateSpace& l) : realization_(l) {}
 
   bool evaluate(double w, Complex* l, Complex* dlog) const {
     ResponseStatus status = ResponseStatus::kOk;
-    const Eigen::MatrixXcd g = both_.evaluate(Complex(0.0, w), &status);
+    Eigen::MatrixXcd derivative;
+    const Eigen::MatrixXcd g = realization_.evaluate(Complex(0.0, w), &status, &derivative);
     if (status != ResponseStatus::kOk) return false;
-    *l = g(1, 0) + d_;
+    *l = g(0, 0);
     if (*l == 0.0) return false;
     // d/dω log L(jω) = j·L'(jω)/L(jω).
-    *dlog = Complex(0.0, 1.0) * (-g(0, 0)) / *l;
+    *dlog = Complex(0.0, 1.0) * derivative(0, 0) / *l;
     return std::isfinite(l->real()) && std::isfinite(l->imag()) && std::isfinite(dlog->real()) &&
            std::isfinite(dlog->imag());
   }
 
  private:
-  static StateSpace derivative_system(const StateSpace& l) {
-    const Eigen::Index n = l.num_states();
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-    a.topLeftCorner(n, n) = l.a();
-    a.topRightCorner(n, n) = Eigen::MatrixXd::Identity(n, n);
-    a.bottomRightCorner(n, n) = l.a();
-    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(2 * n, 1);
-    b.bottomRows(n) = l.b();
-    Eigen::MatrixXd c = Eigen::MatrixXd::Zero(2, 2 * n);
-    c.block(0, 0, 1, n) = l.c();
-    c.block(1, n, 1, n) = l.c();
-    return StateSpace(a, b, c, Eigen::MatrixXd::Zero(2, 1));
-  }
-
-  HessenbergRealization both_;
-  double d_ = 0.0;
+  HessenbergRealization realization_;
 };
 
 enum class Crossover { kGain, kPhase };
@@ -491,9 +478,9 @@ StabilityMargins stability_margins(const StateSpace& loop) {
   if (d == -1.0) return result;  // 1 + L(∞) = 0: no closed loop
   const double k = 1.0 / (1.0 + d);
   const Eigen::MatrixXd closed = loop.a() - k * loop.b() * loop.c();
-  const Eigen::EigenSolver<Eigen::MatrixXd> eig(closed, /*computeEigenvectors=*/false);
-  if (eig.info() != Eigen::Success) return result;
-  std::vector<Complex> poles(eig.eigenvalues().begin(), eig.eigenvalues().end());
+  const std::optional<Eigen::VectorXcd> eigenvalues = numerics::dense_eigenvalues(closed);
+  if (!eigenvalues) return result;
+  std::vector<Complex> poles(eigenvalues->begin(), eigenvalues->end());
   if (classify_poles(poles, imaginary_axis_band(closed)) != StabilityVerdict::kStable) {
     return result;
   }

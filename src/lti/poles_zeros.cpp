@@ -19,12 +19,14 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "ambra/lti/balancing.hpp"
 #include "ambra/numerics/constants.hpp"
+#include "ambra/numerics/dense_eigenvalues.hpp"
 
 namespace ambra::lti {
 namespace {
@@ -36,6 +38,11 @@ using numerics::kEps;
 // many eps of σ_max(A): the factor HessenbergRealization uses for "s is at a pole", so that
 // dc_gain and the frequency response at ω = 0 agree on what is singular.
 constexpr double kPoleAtOriginFactor = 1e3;
+
+// transmission_zeros() takes the eigenvalues of A - B D⁻¹ C when the reduced D's reciprocal
+// condition number is at least this (after signal scaling D is of order one, so forming D⁻¹
+// loses at most four digits to the pencil's backward error), the pencil otherwise.
+constexpr double kWellConditionedD = 1e-4;
 
 void check_relative_tolerance(double tolerance, const char* function) {
   if (!(tolerance >= 0.0 && tolerance < 1.0)) {
@@ -111,29 +118,37 @@ System reduce(System s, double threshold) {
     const Eigen::MatrixXd c2 = u.leftCols(sigma).transpose() * s.c;
     const Eigen::MatrixXd d_bar = u.leftCols(sigma).transpose() * s.d;
     Eigen::Index tau = 0;
-    Eigen::MatrixXd v;
+    Eigen::MatrixXd range;  // n×τ: an orthonormal basis of C₁'s row space
     if (n > 0) {
-      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(c1, Eigen::ComputeFullV);
+      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(c1, Eigen::ComputeThinV);
       tau = numerical_rank(svd.singularValues(), threshold);
-      v.resize(n, n);
-      v << svd.matrixV().rightCols(n - tau), svd.matrixV().leftCols(tau);
+      range = svd.matrixV().leftCols(tau);
     }
     if (tau == 0) {
       s.c = c2;
       s.d = d_bar;
       break;
     }
+    // Q = [range basis, null-space basis] as τ Householder reflectors (the QR factorization of
+    // the range basis), so that QᵀAQ costs O(n²τ) where a dense n×n V cost two O(n³) products
+    // per step: the crossover systems of a 1000-state loop have n = 2000.
     const Eigen::Index k = n - tau;
-    const Eigen::MatrixXd a_t = v.transpose() * s.a * v;
-    const Eigen::MatrixXd b_t = v.transpose() * s.b;
-    const Eigen::MatrixXd c2_t = c2 * v;
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(range);
+    const auto q = qr.householderQ();
+    Eigen::MatrixXd w = s.a;
+    w.applyOnTheLeft(q.transpose());
+    w.applyOnTheRight(q);
+    Eigen::MatrixXd qb = s.b;
+    qb.applyOnTheLeft(q.transpose());
+    Eigen::MatrixXd c2q = c2;
+    c2q.applyOnTheRight(q);
     System next;
-    next.a = a_t.topLeftCorner(k, k);
-    next.b = b_t.topRows(k);
+    next.a = w.bottomRightCorner(k, k);
+    next.b = qb.bottomRows(k);
     next.c.resize(tau + sigma, k);
-    next.c << a_t.bottomLeftCorner(tau, k), c2_t.leftCols(k);
+    next.c << w.topRightCorner(tau, k), c2q.rightCols(k);
     next.d.resize(tau + sigma, m);
-    next.d << b_t.bottomRows(tau), d_bar;
+    next.d << qb.topRows(tau), d_bar;
     s = std::move(next);
   }
   return s;
@@ -184,38 +199,16 @@ System dual(const System& s) {
 
 std::vector<Complex> poles(const StateSpace& sys) {
   if (sys.num_states() == 0) return {};
-  // Eigen's eigensolver does not balance; balancing first keeps the eigenvalues of physically
-  // scaled models (entries over many decades) accurate, as MATLAB's eig does by default.
+  // Balancing first keeps the eigenvalues of physically scaled models (entries over many
+  // decades) accurate, as MATLAB's eig does by default (dgeev balances again; Eigen's fallback
+  // does not).
   Eigen::MatrixXd a = sys.a(), b = sys.b(), c = sys.c();
   balance_states(a, b, c);
-  // Eigen's real Schur iteration gives up after 40 sweeps per eigenvalue; rare matrices (seen: a
-  // gyroscopic machine model at one speed and G scale, converging at neighbouring values) need
-  // more, or the different shifts of the complex Schur iteration, as LAPACK's dhseqr
-  // falls back to other shift strategies. Only when all three fail is there no answer.
-  const Eigen::Index n = a.rows();
-  Eigen::EigenSolver<Eigen::MatrixXd> real_solver;
-  for (const Eigen::Index sweeps : {Eigen::Index{40}, Eigen::Index{2000}}) {
-    real_solver.setMaxIterations(sweeps * n);
-    real_solver.compute(a, /*computeEigenvectors=*/false);
-    if (real_solver.info() == Eigen::Success) {
-      const Eigen::VectorXcd ev = real_solver.eigenvalues();
-      std::vector<Complex> result(ev.data(), ev.data() + ev.size());
-      sort_roots(result);
-      return result;
-    }
-  }
-  Eigen::ComplexEigenSolver<Eigen::MatrixXcd> complex_solver;
-  complex_solver.setMaxIterations(2000 * n);
-  complex_solver.compute(a.cast<Complex>(), /*computeEigenvectors=*/false);
-  if (complex_solver.info() != Eigen::Success) {
-    throw std::runtime_error("poles: the eigenvalue iteration did not converge");
-  }
-  const Eigen::VectorXcd ev = complex_solver.eigenvalues();
-  std::vector<Complex> result(ev.data(), ev.data() + ev.size());
-  // The complex iteration does not pair conjugates exactly: a real matrix's eigenvalues are.
-  for (Complex& z : result) {
-    if (std::abs(z.imag()) <= 1e3 * kEps * std::abs(z)) z.imag(0.0);
-  }
+  // Where LAPACK's QR iteration does not converge, Eigen's with more sweeps and other shifts
+  // (numerics::dense_eigenvalues()): only when all fail is there no answer.
+  const std::optional<Eigen::VectorXcd> ev = numerics::dense_eigenvalues(a);
+  if (!ev) throw std::runtime_error("poles: the eigenvalue iteration did not converge");
+  std::vector<Complex> result(ev->data(), ev->data() + ev->size());
   sort_roots(result);
   return result;
 }
@@ -238,7 +231,25 @@ std::vector<Complex> transmission_zeros(const StateSpace& sys, double tolerance)
   const System f = dual(reduce(dual(reduce(s, threshold)), threshold));
   const Eigen::Index n = f.a.rows();
   if (n == 0) return {};
+
+  // D is invertible: with it well conditioned, the zeros are the eigenvalues of A - B D⁻¹ C (a
+  // standard eigenvalue problem, five times faster than the pencil below at n = 2000, where the
+  // crossover systems of a 1000-state loop are).
   const Eigen::Index p = f.d.rows();
+  if (p > 0) {
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(f.d);
+    if (lu.rcond() >= kWellConditionedD) {
+      const Eigen::MatrixXd closed = f.a - f.b * lu.solve(f.c);
+      if (const std::optional<Eigen::VectorXcd> ev = numerics::dense_eigenvalues(closed)) {
+        std::vector<Complex> zeros;
+        for (const Complex& z : *ev) {
+          if (std::isfinite(z.real()) && std::isfinite(z.imag())) zeros.push_back(z);
+        }
+        sort_roots(zeros);
+        return zeros;
+      }
+    }
+  }
 
   // Columns of N span the null space of [C D]; since D is invertible, [I 0] N is invertible and
   // [A - sI  B] N has the finite zeros as generalized eigenvalues.
@@ -255,21 +266,27 @@ std::vector<Complex> transmission_zeros(const StateSpace& sys, double tolerance)
   const Eigen::MatrixXd a_z = ab * null_space;
   const Eigen::MatrixXd e_z = null_space.topRows(n);
 
-  // As for the poles: more sweeps when the default number does not suffice (seen on a loop
-  // with entries spanning twenty decades). RealQZ is used directly because, unlike
-  // GeneralizedEigenSolver, it can be asked whether it converged after it did not.
-  Eigen::RealQZ<Eigen::MatrixXd> qz(n);
-  for (const Eigen::Index sweeps : {Eigen::Index{40}, Eigen::Index{2000}}) {
-    qz.setMaxIterations(std::max<Eigen::Index>(10 * sweeps, sweeps * n));
-    qz.compute(a_z, e_z, /*computeQZ=*/false);
-    if (qz.info() == Eigen::Success) break;
-  }
-  if (qz.info() != Eigen::Success) {
-    throw std::runtime_error("transmission_zeros: the QZ iteration did not converge");
-  }
   Eigen::VectorXcd alphas(n);
   Eigen::VectorXd betas(n);
-  generalized_eigenvalues(qz.matrixS(), qz.matrixT(), alphas, betas);
+  if (const auto pencil = numerics::dense_generalized_eigenvalues(a_z, e_z)) {
+    alphas = pencil->alpha;
+    betas = pencil->beta;
+  } else {
+    // As for the poles: more sweeps when LAPACK's QZ and the default number of Eigen's do not
+    // suffice (seen on a loop with entries spanning twenty decades). RealQZ is used directly
+    // because, unlike GeneralizedEigenSolver, it can be asked whether it converged after it did
+    // not.
+    Eigen::RealQZ<Eigen::MatrixXd> qz(n);
+    for (const Eigen::Index sweeps : {Eigen::Index{40}, Eigen::Index{2000}}) {
+      qz.setMaxIterations(std::max<Eigen::Index>(10 * sweeps, sweeps * n));
+      qz.compute(a_z, e_z, /*computeQZ=*/false);
+      if (qz.info() == Eigen::Success) break;
+    }
+    if (qz.info() != Eigen::Success) {
+      throw std::runtime_error("transmission_zeros: the QZ iteration did not converge");
+    }
+    generalized_eigenvalues(qz.matrixS(), qz.matrixT(), alphas, betas);
+  }
   const double a_norm = a_z.norm();
   const double e_norm = e_z.norm();
   std::vector<Complex> zeros;

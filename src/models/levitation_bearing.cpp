@@ -96,11 +96,27 @@ UnstablePoleAndZero unstable_pole_and_zero(const LevitationBearingParameters& p)
   // signs), and s² - γk_x exactly one positive zero. Parameters that are each in range can still
   // make the cubic too stiff to resolve in double precision (R/L of 1e20 next to k_x of 1): that
   // is a property of the inputs, not a broken invariant.
+  // The count can come out right with the wrong root: with k_I·k_e = k_x, the s coefficient of
+  // det(sI - A) = s³ + a s² + (β κ - α) s - a α (α = γ k_x, β = γ k_I, κ = k_e, a = R/L) is a
+  // cancellation, and a root is resolved only when that coefficient's rounding, ε(|βκ| + |α|),
+  // moves it by little: the root's relative condition Σ|c_i||p|^i / (|p|·|P'(p)|) times ε must
+  // leave 8 significant digits.
+  if (unstable == 1) {
+    const Eigen::MatrixXd& a = cm.a();
+    const double alpha = a(1, 0), beta = a(1, 2), kappa = -a(2, 1), rate = -a(2, 2);
+    const double p0 = r.p0_rad_s;
+    const double terms = p0 * p0 * p0 + rate * p0 * p0 +
+                         (std::abs(beta * kappa) + std::abs(alpha)) * p0 + rate * std::abs(alpha);
+    const double slope = p0 * std::abs(3.0 * p0 * p0 + 2.0 * rate * p0 + (beta * kappa - alpha));
+    if (!(std::numeric_limits<double>::epsilon() * terms <= 1e-8 * slope)) unstable = -1;
+  }
   if (unstable != 1 || nmp != 1) {
     throw std::invalid_argument(
-        "the linearized bearing's unstable pole and zero cannot be resolved numerically (found " +
-        std::to_string(unstable) + " unstable poles and " + std::to_string(nmp) +
-        " non-minimum-phase zeros, expected one each): the parameters are too far apart in "
+        "the linearized bearing's unstable pole and zero cannot be resolved numerically (" +
+        (unstable < 0 ? std::string("the unstable pole is not determined to 8 digits")
+                      : "found " + std::to_string(unstable) + " unstable poles and " +
+                            std::to_string(nmp) + " non-minimum-phase zeros, expected one each") +
+        "): the parameters are too far apart in "
         "scale (R/L = " +
         numerics::shortest_decimal(p.resistance_ohm / derive_constants(p).inductance_h) +
         " 1/s, gamma k_x = " +

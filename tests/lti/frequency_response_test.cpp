@@ -116,5 +116,36 @@ TEST(FrequencyResponse, HessenbergRealizationAtComplexPoints) {
   }
 }
 
+TEST(FrequencyResponse, HessenbergRealizationGivesTheDerivative) {
+  // G'(s) = -C (sI - A)⁻² B against the dense solve of the same formula, at points away from
+  // the spectrum (well conditioned, as above): 1e-11. Also against a central difference of G,
+  // whose truncation error h²·|G⁽³⁾|/6 at h = 1e-4 is ~1e-9 here: 1e-7.
+  const StateSpace sys = random_stable(12, 2, 3, 11);
+  const HessenbergRealization h(sys);
+  for (Complex s : {Complex(1.0, 1.0), Complex(-0.5, 3.0), Complex(4.0, -2.0)}) {
+    ResponseStatus st;
+    Eigen::MatrixXcd derivative;
+    const Eigen::MatrixXcd v = h.evaluate(s, &st, &derivative);
+    ASSERT_EQ(st, ResponseStatus::kOk);
+    EXPECT_LT(testing::relative_difference(v, testing::direct_response(sys, s)), 1e-11);
+    const Eigen::MatrixXcd resolvent =
+        (s * Eigen::MatrixXcd::Identity(12, 12) - sys.a().cast<Complex>()).inverse();
+    const Eigen::MatrixXcd want =
+        -sys.c().cast<Complex>() * resolvent * resolvent * sys.b().cast<Complex>();
+    EXPECT_LT(testing::relative_difference(derivative, want), 1e-11);
+    const double step = 1e-4;
+    const Eigen::MatrixXcd central =
+        (testing::direct_response(sys, s + step) - testing::direct_response(sys, s - step)) /
+        (2.0 * step);
+    EXPECT_LT(testing::relative_difference(derivative, central), 1e-7);
+  }
+  // A static gain has none.
+  const HessenbergRealization k(StateSpace::Gain(Eigen::MatrixXd::Constant(1, 2, 3.0)));
+  ResponseStatus st;
+  Eigen::MatrixXcd derivative;
+  k.evaluate(Complex(0.0, 1.0), &st, &derivative);
+  EXPECT_EQ(derivative, Eigen::MatrixXcd::Zero(1, 2));
+}
+
 }  // namespace
 }  // namespace ambra::lti

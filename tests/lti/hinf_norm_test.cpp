@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "ambra/numerics/constants.hpp"
 #include "support/direct_response.hpp"
 #include "support/random_matrix.hpp"
 
@@ -16,6 +17,7 @@ namespace {
 
 using Complex = std::complex<double>;
 using Eigen::MatrixXd;
+using numerics::kEps;
 
 // The contract of hinf_norm() (its documentation): with the default options the value is within
 // 1e-10 (relative) of the true norm. Written out, not read from the default under test, so that
@@ -373,11 +375,90 @@ TEST(HinfNorm, CrossingsThatRoundingPushesOffTheAxisAreNotMissed) {
         lo = x1;
       }
     }
-    const double reference = std::max(best, g(std::exp(0.5 * (lo + hi))));
-    // The contract 1e-10 plus the rounding of evaluating the realization near the peak, ε times
-    // ‖A‖/(distance of the pole to the axis) ≈ 2.2e-16·1e4/1e-3 ≈ 2e-9 after balancing: 3e-9.
-    EXPECT_NEAR(r.value, reference, 3e-9 * reference);
+    const double peak_w = std::exp(0.5 * (lo + hi));
+    const double reference = std::max(best, g(peak_w));
+    // Where the peak is: the modal formula at the reported frequency. A missed crossing ends at
+    // another frequency, 2e-5 to 1.2e-3 below the norm; 1e-9 is the contract 1e-10 plus the
+    // shift of the maximizer by the realization's rounding, which enters the value only
+    // quadratically (observed: 2e-12).
+    EXPECT_NEAR(g(r.peak_frequency_rad_s), reference, 1e-9 * reference);
+    // The value is σ of the realization there, whose rounding a backward-stable solve bounds by
+    // ε·κ(jωI − A) relative: the mixed companion forms make κ = 2.5e11 and 7e9 (observed
+    // errors: 1e-13 and 5.6e-9, which depend on the Hessenberg reduction's rounding).
+    const MatrixXd mixed = t_inv * a * t;
+    const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(
+        Complex(0.0, peak_w) * Eigen::MatrixXcd::Identity(n, n) - mixed.cast<Complex>());
+    const double kappa = svd.singularValues()(0) / svd.singularValues()(n - 1);
+    EXPECT_NEAR(r.value, reference, (1e-10 + kappa * kEps) * reference);
   }
+}
+
+TEST(HinfNorm, LargeModalSystemMatchesItsModalFormula) {
+  // 75 modes, ω_k log-uniform in [1, 1e4] rad/s, ζ_k in [0.005, 0.05], in modal blocks mixed by
+  // a random orthogonal Q (150 states: the lower bound ranked and the candidates screened by the
+  // modal form, kModalBoundStates = 64). Reference from the modal sum itself: 4001 points over
+  // ω_k·(1 ± 5ζ_k) around each mode, then golden section around the best. The grid spacing
+  // 2.5e-3·ζω leaves the peak value 1e-6 below at worst before the refinement, which converges
+  // to rounding; the orthogonal mixing keeps the realization's rounding near ε·‖A‖/(ζω) ≈ 1e-12.
+  // 1e-9 is the contract 1e-10 plus that.
+  std::mt19937 gen(2026);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  struct Mode {
+    double w, zeta, c;
+  };
+  std::vector<Mode> modes;
+  for (int k = 0; k < 75; ++k) {
+    modes.push_back({std::pow(10.0, 4.0 * unit(gen)), 0.005 + 0.045 * unit(gen), unit(gen) - 0.5});
+  }
+  const int n = 150;
+  MatrixXd a = MatrixXd::Zero(n, n), b = MatrixXd::Zero(n, 1), c = MatrixXd::Zero(1, n);
+  for (int k = 0; k < 75; ++k) {
+    const Mode& m = modes[static_cast<std::size_t>(k)];
+    // [0 ω; −ω −2ζω]: the balanced companion form, so that the blocks' entries are of order ω.
+    a(2 * k, 2 * k + 1) = m.w;
+    a(2 * k + 1, 2 * k) = -m.w;
+    a(2 * k + 1, 2 * k + 1) = -2.0 * m.zeta * m.w;
+    b(2 * k + 1, 0) = 1.0;
+    c(0, 2 * k) = m.c * m.w;  // G_k(s) = c_k ω_k²/(s² + 2ζ_kω_k s + ω_k²)
+  }
+  const MatrixXd q =
+      Eigen::HouseholderQR<MatrixXd>(testing::random_gaussian_matrix(gen, n, n)).householderQ();
+  const HinfNorm r =
+      hinf_norm(StateSpace(q.transpose() * a * q, q.transpose() * b, c * q, MatrixXd::Zero(1, 1)));
+  ASSERT_EQ(r.status, HinfNorm::Status::kOk);
+
+  const auto g = [&](double w) {
+    Complex sum = 0.0;
+    const Complex s(0.0, w);
+    for (const Mode& m : modes)
+      sum += m.c * m.w * m.w / (s * s + 2.0 * m.zeta * m.w * s + m.w * m.w);
+    return std::abs(sum);
+  };
+  double best = g(0.0), best_w = 0.0, cell = 0.0;
+  for (const Mode& m : modes) {
+    const double lo = m.w * (1.0 - 5.0 * m.zeta), hi = m.w * (1.0 + 5.0 * m.zeta);
+    for (int k = 0; k <= 4000; ++k) {
+      const double w = lo + (hi - lo) * k / 4000.0;
+      if (g(w) > best) {
+        best = g(w);
+        best_w = w;
+        cell = (hi - lo) / 4000.0;
+      }
+    }
+  }
+  double lo = best_w - cell, hi = best_w + cell;
+  const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
+  for (int it = 0; it < 100; ++it) {
+    const double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
+    if (g(x1) > g(x2)) {
+      hi = x2;
+    } else {
+      lo = x1;
+    }
+  }
+  const double reference = std::max(best, g(0.5 * (lo + hi)));
+  EXPECT_NEAR(r.value, reference, 1e-9 * reference);
+  EXPECT_NEAR(g(r.peak_frequency_rad_s), reference, 1e-9 * reference);
 }
 
 TEST(HinfNorm, UnstableAndMarginallyStableSystemsAreReported) {

@@ -118,9 +118,16 @@ TEST(LevitationBearing, DegenerateParametersThrowInsteadOfAborting) {
   p = mbc500();
   p.bias_current_a = 1e-300;
   EXPECT_THROW(unstable_pole_and_zero(p), std::invalid_argument);
+  // A rotor of 1e308 kg is far outside the machine-file range, but its pole is well conditioned:
+  // k_x = 1.15e-304 1/s², and with p ≪ R/L = 598 1/s the cubic's root is √(γ k_x) to a relative
+  // p/(R/L) ≈ 1e-155; the zero is √(γ k_x) exactly. 1e-12 allows for LAPACK's QR on a matrix
+  // whose entries span 300 decades after balancing.
   p = mbc500();
   p.mass_kg = 1e308;
-  EXPECT_THROW(unstable_pole_and_zero(p), std::invalid_argument);
+  const UnstablePoleAndZero tiny = unstable_pole_and_zero(p);
+  const double root = std::sqrt(p.derating * derive_constants(p).position_gain);
+  EXPECT_NEAR(tiny.p0_rad_s, root, 1e-12 * root);
+  EXPECT_NEAR(tiny.z0_rad_s, root, 1e-12 * root);
 }
 
 }  // namespace

@@ -38,7 +38,9 @@ class HessenbergRealization {
   /// G(s), p×m. Sets *status to kAtPole (and returns an empty matrix) when s lies within the
   /// rounding error of an eigenvalue of A: |s - λ| ≤ 1e3·ε·max(1, ‖A‖₁), or when a pivot of the
   /// elimination underflows that scale.
-  Eigen::MatrixXcd evaluate(std::complex<double> s, ResponseStatus* status) const;
+  /// With `derivative`, also G'(s) = -C (sI - A)⁻² B (p×m) from the same factorization.
+  Eigen::MatrixXcd evaluate(std::complex<double> s, ResponseStatus* status,
+                            Eigen::MatrixXcd* derivative = nullptr) const;
 
   int num_states() const { return static_cast<int>(h_.rows()); }
 
