@@ -1,9 +1,13 @@
 #include "ambra/analysis/lti_analysis.hpp"
 
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "ambra/lti/interconnect.hpp"
 #include "ambra/lti/poles_zeros.hpp"
@@ -77,6 +81,16 @@ LtiAnalysis analyze_lti(const models::LtiModel& model, const LtiAnalysisOptions&
   const auto* tf = std::get_if<lti::TransferFunction>(&model.system);
   const lti::StateSpace ss = tf != nullptr ? lti::to_state_space(*tf, options.realization_tolerance)
                                            : std::get<lti::StateSpace>(model.system);
+  if (tf != nullptr) {
+    const double mismatch = lti::realization_mismatch(*tf, ss);
+    if (!(mismatch <= lti::kMaxRealizationMismatch)) {
+      throw std::invalid_argument(
+          "analyze_lti: no state-space realization reproduces the transfer function in double "
+          "precision (the realization of order " +
+          std::to_string(ss.num_states()) + " is off by " + numerics::shortest_decimal(mismatch) +
+          " relative): its coefficients span too many decades");
+    }
+  }
   result.form = tf != nullptr ? "transfer_function" : "state_space";
   result.order = ss.num_states();
   result.inputs = tf != nullptr ? tf->input_names() : ss.input_names();

@@ -6,6 +6,8 @@
 
 #include "ambra/io/input_error.hpp"
 #include "ambra/io/toml_reader.hpp"
+#include "ambra/lti/transfer_function.hpp"
+#include "ambra/numerics/argument_checks.hpp"
 #include "text_format.hpp"
 
 namespace ambra::io {
@@ -121,6 +123,22 @@ lti::RationalFunction read_rational(const TableReader& reader) {
   return channel;
 }
 
+// A transfer function that no realization reproduces (coefficients over hundreds of decades: the
+// staircase cannot tell its dynamics from rounding) is refused here, where the table is known.
+lti::TransferFunction realizable(const TableReader& tf, lti::TransferFunction g) {
+  const lti::StateSpace ss = lti::to_state_space(g);
+  const double mismatch = lti::realization_mismatch(g, ss);
+  if (!(mismatch <= lti::kMaxRealizationMismatch)) {
+    tf.fail_table(
+        "no state-space realization reproduces this transfer function in double "
+        "precision (the realization of order " +
+        std::to_string(ss.num_states()) + " is off by " + numerics::shortest_decimal(mismatch) +
+        " relative): its coefficients span too many decades; scale the variables "
+        "(time in ms, lengths in mm) or give the system in state space");
+  }
+  return g;
+}
+
 lti::TransferFunction read_transfer_function(const TableReader& tf) {
   if (!tf.has("channel")) {
     // Several names without channels is most likely a MIMO system missing its channels.
@@ -135,9 +153,9 @@ lti::TransferFunction read_transfer_function(const TableReader& tf) {
     auto inputs = read_names(tf, "inputs", 1, "input");
     auto outputs = read_names(tf, "outputs", 1, "output");
     try {
-      return lti::TransferFunction(g.numerator, g.denominator,
-                                   inputs.empty() ? "u1" : inputs.front(),
-                                   outputs.empty() ? "y1" : outputs.front());
+      return realizable(tf, lti::TransferFunction(g.numerator, g.denominator,
+                                                  inputs.empty() ? "u1" : inputs.front(),
+                                                  outputs.empty() ? "y1" : outputs.front()));
     } catch (const std::invalid_argument& error) {
       tf.fail_table(std::string("not a valid transfer function: ") + error.what());
     }
@@ -176,7 +194,7 @@ lti::TransferFunction read_transfer_function(const TableReader& tf) {
     channels[row][column] = read_rational(entry);
   }
   try {
-    return lti::TransferFunction(std::move(channels), inputs, outputs);
+    return realizable(tf, lti::TransferFunction(std::move(channels), inputs, outputs));
   } catch (const std::invalid_argument& error) {
     tf.fail_table(std::string("not a valid transfer function: ") + error.what());
   }

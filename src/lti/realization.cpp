@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "ambra/lti/balancing.hpp"
+#include "ambra/lti/frequency_response.hpp"
 #include "ambra/lti/polynomial.hpp"
 #include "ambra/lti/state_space.hpp"
 #include "ambra/lti/transfer_function.hpp"
@@ -547,6 +548,34 @@ TransferFunction to_transfer_function(const StateSpace& sys, double cancellation
     }
   }
   return TransferFunction(std::move(channels), sys.input_names(), sys.output_names());
+}
+
+double realization_mismatch(const TransferFunction& g, const StateSpace& ss) {
+  constexpr Complex kOffAxis{0.3, 0.9};
+  std::vector<Complex> points{{0.0, 1.0}};
+  for (const auto& row : g.channels()) {
+    for (const RationalFunction& channel : row) {
+      for (const Complex& r : channel.denominator.roots()) {
+        const double scale = std::abs(r);
+        if (std::isfinite(scale) && scale > 0.0) points.push_back(scale * kOffAxis);
+      }
+    }
+  }
+  const HessenbergRealization realization(ss);
+  double worst = 0.0;
+  for (const Complex& s : points) {
+    const Eigen::MatrixXcd want = g.evaluate(s);
+    if (!want.allFinite()) continue;
+    ResponseStatus status = ResponseStatus::kOk;
+    const Eigen::MatrixXcd got = realization.evaluate(s, &status);
+    if (status != ResponseStatus::kOk || !got.allFinite()) continue;
+    const double size = want.norm();
+    const double difference = (got - want).norm();
+    if (difference == 0.0) continue;
+    worst =
+        std::max(worst, size > 0.0 ? difference / size : std::numeric_limits<double>::infinity());
+  }
+  return worst;
 }
 
 }  // namespace ambra::lti

@@ -135,6 +135,13 @@ TEST(IoLtiFile, ImproperTransferFunction) {
                   "improper transfer function: numerator degree 2 exceeds denominator degree 1");
 }
 
+TEST(IoLtiFile, UnrealizableTransferFunction) {
+  const auto error = bad_file_error("bad_unrealizable.toml");
+  expect_located(error, "bad_unrealizable.toml", 5, "transfer_function");
+  expect_contains(error.expectation(), "no state-space realization reproduces");
+  expect_contains(error.expectation(), "the realization of order 0 is off by 1 relative");
+}
+
 TEST(IoLtiFile, DuplicateChannel) {
   const auto error = bad_file_error("bad_duplicate_channel.toml");
   expect_located(error, "bad_duplicate_channel.toml", 16, "transfer_function.channel[1].output");

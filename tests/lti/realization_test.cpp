@@ -94,6 +94,24 @@ TEST(Realization, SisoRealizationReproducesTheTransferFunction) {
   });
 }
 
+TEST(Realization, MismatchSeparatesRoundingFromDroppedDynamics) {
+  // A good realization: within the response tolerance above. The MBC500 position plant with its
+  // s³ coefficient 1e-150 (roots -6e152 and ±296 rad/s): the staircase keeps no state, so the
+  // realization is 0 and off by exactly 1 relative. A realization of another system (one mode
+  // of (s + 2)(s² + 2s + 2) left out): off by order one.
+  const std::vector<double> num{2, -3, 5}, den{1, 4, 6, 4};
+  const TransferFunction g{Polynomial(num), Polynomial(den)};
+  EXPECT_LT(realization_mismatch(g, to_state_space(g)), kResponseTolerance);
+  const TransferFunction spread(Polynomial({19012.1739130}),
+                                Polynomial({1e-150, 597.826086957, 0.0, -52283478.2609}));
+  const StateSpace lost = to_state_space(spread);
+  EXPECT_EQ(lost.num_states(), 0);
+  EXPECT_DOUBLE_EQ(realization_mismatch(spread, lost), 1.0);
+  EXPECT_GT(realization_mismatch(spread, lost), kMaxRealizationMismatch);
+  const TransferFunction other(Polynomial({2.0, -3.0, 5.0}), Polynomial({1.0, 2.0, 2.0}));
+  EXPECT_GT(realization_mismatch(g, to_state_space(other)), 0.1);
+}
+
 TEST(Realization, BiproperChannelKeepsItsDirectTerm) {
   // (3s² + s + 2)/(2s² + s + 8): D = 3/2, order 2.
   const std::vector<double> num{3, 1, 2}, den{2, 1, 8};

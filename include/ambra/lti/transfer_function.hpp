@@ -58,6 +58,17 @@ class TransferFunction {
 /// `tolerance` is the relative rank tolerance of the staircase steps.
 StateSpace to_state_space(const TransferFunction& g, double tolerance = 1e-10);
 
+/// How far a realization `ss` of `g` is from it: the largest ‖G_ss(s) − G(s)‖_F / ‖G(s)‖_F over
+/// s = j and s = |r|·(0.3 + 0.9j) for every root r of every denominator (each channel's own
+/// frequency scales, off the axis and off the poles); points where either side is not finite
+/// are skipped. Rounding gives ~1e-12 for balanced realizations; a realization whose rank
+/// decisions dropped dynamics (coefficients over hundreds of decades) is off by O(1).
+double realization_mismatch(const TransferFunction& g, const StateSpace& ss);
+
+/// The realization_mismatch() above which a transfer function counts as not realizable in double
+/// precision: far above the rounding of a balanced realization, far below a dropped mode.
+inline constexpr double kMaxRealizationMismatch = 1e-6;
+
 /// Transfer function of a state-space system: for each channel,
 ///   G_ij(s) = c_i (sI - A)^-1 b_j + d_ij = [det(sI - A + b_j c_i) - det(sI - A)] / det(sI - A) +
 ///   d_ij
