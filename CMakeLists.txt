@@ -42,7 +42,7 @@ find_library(DSDP_LIBRARY dsdp REQUIRED)
 # SLICOT 5.0 (libslicot-dev) for H-infinity synthesis (SB10FD) and balanced truncation (AB09MD);
 # a Fortran library without headers or CMake config: ambra declares the routines it calls.
 find_library(SLICOT_LIBRARY slicot REQUIRED)
-# LAPACK (liblapack-dev; OpenBLAS's from libopenblas-dev when installed, blocked and threaded) for
+# LAPACK (liblapack-dev; OpenBLAS's, blocked, from libopenblas-serial-dev when installed) for
 # the eigenvalues of large dense matrices and pencils (numerics/dense_eigenvalues.hpp).
 find_package(LAPACK REQUIRED)
 # NLopt (libnlopt-cxx-dev): derivative-free search for the structured (modal) controller tuning.

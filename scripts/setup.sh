@@ -13,7 +13,7 @@ packages=(
   libboost-dev           # Boost.Math quadrature (Bode and Poisson integrals), Boost.Odeint (simulation)
   libdsdp-dev            # semidefinite programs (LMIs of the structured singular value)
   libslicot-dev          # H-infinity synthesis and balanced truncation (SLICOT SB10FD, AB09MD)
-  liblapack-dev libopenblas-dev  # eigenvalues of large matrices (LAPACK dgeev, dggev on OpenBLAS)
+  liblapack-dev libopenblas-serial-dev  # eigenvalues of large matrices (LAPACK on OpenBLAS, single-threaded)
   libnlopt-cxx-dev       # derivative-free tuning of the modal controller (NLopt subplex)
   pkg-config librsvg2-dev  # PNG versions of the figures (librsvg + cairo), ambra --format png
   chromium               # the browser test of the HTML report (tests/apps/report_command_test)

@@ -315,6 +315,19 @@ TEST(HinfNorm, AgreesWithRefinedDenseGridOnRandomMimoSystem) {
               std::log(w[best + 1] / w[best - 1]));
 }
 
+// A mode c·ω²/(s² + 2ζω s + ω²) of the modal references below.
+struct Mode {
+  double w, zeta, c;
+};
+
+// |Σ_k c_k ω_k²/(s² + 2ζ_kω_k s + ω_k²)| at s = jω: the modal sum, no realization involved.
+double modal_gain(const std::vector<Mode>& modes, double w) {
+  Complex sum = 0.0;
+  const Complex s(0.0, w);
+  for (const Mode& m : modes) sum += m.c * m.w * m.w / (s * s + 2.0 * m.zeta * m.w * s + m.w * m.w);
+  return std::abs(sum);
+}
+
 TEST(HinfNorm, CrossingsThatRoundingPushesOffTheAxisAreNotMissed) {
   // Modes Σ c_k ω_k²/(s² + 2ζ_kω_k s + ω_k²) spanning four decades, each in companion form
   // (entries up to ω_k² = 1e8), mixed by a non-orthogonal state transformation. The pair of
@@ -322,9 +335,6 @@ TEST(HinfNorm, CrossingsThatRoundingPushesOffTheAxisAreNotMissed) {
   // "|Re λ| ≤ 1e-6·|λ|" alone misses them and stops 1.2e-3 below the norm (6 states; the
   // 4-state case missed by 2e-5 in an -O2 build: how far off the axis rounding pushes the pair
   // depends on the compiler's floating-point schedule).
-  struct Mode {
-    double w, zeta, c;
-  };
   const std::vector<std::vector<Mode>> cases = {
       {{1.0, 1e-3, 1.0}, {1e4, 0.05, 3.0}},
       {{1.0, 1e-2, 1.0}, {1e4, 0.05, 3.0}, {30.0, 0.02, 3.0}}};
@@ -348,13 +358,7 @@ TEST(HinfNorm, CrossingsThatRoundingPushesOffTheAxisAreNotMissed) {
     // Reference from the modal formula (no realization involved): log grid of 2e5 points over
     // [0.1, 1e5] (spacing 6.9e-5, 29 points per half-power band of the sharpest mode), then
     // golden-section refinement in the best cell pair.
-    const auto g = [&](double w) {
-      Complex sum = 0.0;
-      const Complex s(0.0, w);
-      for (const Mode& m : modes)
-        sum += m.c * m.w * m.w / (s * s + 2.0 * m.zeta * m.w * s + m.w * m.w);
-      return std::abs(sum);
-    };
+    const auto g = [&](double w) { return modal_gain(modes, w); };
     const int points = 200001;
     double best_w = 0.1, best = 0.0;
     for (int k = 0; k < points; ++k) {
@@ -403,9 +407,6 @@ TEST(HinfNorm, LargeModalSystemMatchesItsModalFormula) {
   // 1e-9 is the contract 1e-10 plus that.
   std::mt19937 gen(2026);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  struct Mode {
-    double w, zeta, c;
-  };
   std::vector<Mode> modes;
   for (int k = 0; k < 75; ++k) {
     modes.push_back({std::pow(10.0, 4.0 * unit(gen)), 0.005 + 0.045 * unit(gen), unit(gen) - 0.5});
@@ -427,13 +428,7 @@ TEST(HinfNorm, LargeModalSystemMatchesItsModalFormula) {
       hinf_norm(StateSpace(q.transpose() * a * q, q.transpose() * b, c * q, MatrixXd::Zero(1, 1)));
   ASSERT_EQ(r.status, HinfNorm::Status::kOk);
 
-  const auto g = [&](double w) {
-    Complex sum = 0.0;
-    const Complex s(0.0, w);
-    for (const Mode& m : modes)
-      sum += m.c * m.w * m.w / (s * s + 2.0 * m.zeta * m.w * s + m.w * m.w);
-    return std::abs(sum);
-  };
+  const auto g = [&](double w) { return modal_gain(modes, w); };
   double best = g(0.0), best_w = 0.0, cell = 0.0;
   for (const Mode& m : modes) {
     const double lo = m.w * (1.0 - 5.0 * m.zeta), hi = m.w * (1.0 + 5.0 * m.zeta);

@@ -1,6 +1,6 @@
 #pragma once
 // Eigenvalues of dense real matrices and pencils by LAPACK (Debian's liblapack, OpenBLAS's
-// when libopenblas-dev is installed): dgeev's balanced multishift QR with aggressive early
+// when libopenblas-serial-dev is installed): dgeev's balanced multishift QR with aggressive early
 // deflation and dggev3's multishift QZ are blocked, about ten times faster than Eigen's unblocked
 // iterations at n = 2000, which is what makes the 2n-dimensional Hamiltonian and crossover problems
 // of a 1000-state model take seconds.
