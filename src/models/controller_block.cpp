@@ -15,6 +15,9 @@ template <class... Ts>
 struct Overloaded : Ts... {
   using Ts::operator()...;
 };
+// Deduction for aggregates is C++20, which clang 14 (the libFuzzer build's compiler) lacks.
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
 
 RationalFunction pid_function(const PidBlock& b) {
   const Polynomial kp = Polynomial::Constant(b.proportional_gain);

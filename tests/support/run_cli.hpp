@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace ambra::testing {
@@ -36,10 +37,22 @@ inline std::string read_text(const fs::path& path) {
   return text.str();
 }
 
+// One scratch folder per test process, removed with everything in it when the process ends
+// (the suite runs each test in a process of its own: 1400 folders a run were left in /tmp).
 inline fs::path scratch_dir() {
-  const fs::path dir = fs::temp_directory_path() / ("ambra_cli_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
+  struct Scratch {
+    fs::path dir = fs::temp_directory_path() / ("ambra_cli_test_" + std::to_string(::getpid()));
+    Scratch() { fs::create_directories(dir); }
+    Scratch(const Scratch&) = delete;
+    Scratch& operator=(const Scratch&) = delete;
+    ~Scratch() {
+      std::error_code ignored;
+      fs::remove_all(dir, ignored);
+    }
+  };
+  static const Scratch scratch;
+  fs::create_directories(scratch.dir);
+  return scratch.dir;
 }
 
 inline CliRun run_cli(const std::vector<std::string>& args) {
