@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -128,7 +129,9 @@ CampbellResult sweep_campbell(const models::AmbMachine& machine, const CampbellO
     point.stable = true;
     const double band =
         lti::imaginary_axis_band(models::closed_loop_state_space(machine, point.speed_rad_s).a());
+    std::vector<std::complex<double>> all_poles;
     for (const ModalPole& p : closed_loop_modal_poles(machine, point.speed_rad_s)) {
+      all_poles.push_back(p.root.value_rad_s);
       // A pole on or right of the axis is always listed: the verdict must show its cause.
       const bool not_stable = p.root.value_rad_s.real() >= -band;
       if (not_stable) point.stable = false;
@@ -147,6 +150,7 @@ CampbellResult sweep_campbell(const models::AmbMachine& machine, const CampbellO
       }
       point.poles.push_back(p);
     }
+    point.stability = lti::classify_poles(all_poles, band);
     if (!point.stable && result.stable_over_range) {
       result.stable_over_range = false;
       result.first_unstable_speed_rpm = point.speed_rpm;

@@ -611,6 +611,7 @@ nlohmann::json to_json(const analysis::CampbellResult& r) {
     points.push_back({{"speed_rpm", json_number(p.speed_rpm)},
                       {"speed_rad_s", json_number(p.speed_rad_s)},
                       {"stable", p.stable},
+                      {"stability", stability_verdict_name(p.stability)},
                       {"poles", poles}});
   }
   return {{"machine", r.machine},

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "ambra/analysis/root.hpp"
+#include "ambra/lti/poles_zeros.hpp"
 #include "ambra/models/amb_machine.hpp"
 
 namespace ambra::analysis {
@@ -49,7 +50,10 @@ struct CampbellOptions {
 struct CampbellPoint {
   double speed_rad_s = 0.0;
   double speed_rpm = 0.0;
-  /// Every closed-loop pole has Re λ < -lti::imaginary_axis_band() of the closed-loop A.
+  /// lti::classify_poles() of every closed-loop pole with lti::imaginary_axis_band() of the
+  /// closed-loop A: a pole within the band (a mode without stiffness) is marginal.
+  lti::StabilityVerdict stability = lti::StabilityVerdict::kUnstable;
+  /// stability is kStable: every closed-loop pole has Re λ < -band.
   bool stable = false;
   /// Oscillatory poles (Im λ > 0) up to max_frequency_hz, and every pole that is not stable.
   std::vector<ModalPole> poles;
