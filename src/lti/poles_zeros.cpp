@@ -145,10 +145,14 @@ System reduce(System s, double threshold) {
     System next;
     next.a = w.bottomRightCorner(k, k);
     next.b = qb.bottomRows(k);
+    // Row blocks assigned one by one: an empty one (σ = 0) in a comma initializer offsets a null
+    // pointer (clang's UBSan, found by the libFuzzer target).
     next.c.resize(tau + sigma, k);
-    next.c << w.topRightCorner(tau, k), c2q.rightCols(k);
+    next.c.topRows(tau) = w.topRightCorner(tau, k);
+    if (sigma > 0) next.c.bottomRows(sigma) = c2q.rightCols(k);
     next.d.resize(tau + sigma, m);
-    next.d << qb.topRows(tau), d_bar;
+    next.d.topRows(tau) = qb.topRows(tau);
+    if (sigma > 0) next.d.bottomRows(sigma) = d_bar;
     s = std::move(next);
   }
   return s;
