@@ -66,6 +66,15 @@ if(AMBRA_SANITIZE)
                                                   -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(ambra_warnings INTERFACE -fsanitize=address,undefined)
 endif()
+option(AMBRA_LIBFUZZER "Build the libFuzzer target ambra_reader_fuzz (clang)" OFF)
+if(AMBRA_LIBFUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AMBRA_LIBFUZZER needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # The library's edges are what libFuzzer's coverage guidance sees: without this only the
+  # target's own file is instrumented and the fuzzer mutates blindly.
+  target_compile_options(ambra_warnings INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 
 # The headers nearly every translation unit parses, compiled once per target family (library,
 # program, tests): Eigen with ambra's explicit instantiations of its decompositions

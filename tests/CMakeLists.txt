@@ -65,11 +65,7 @@ endif()
 # The libFuzzer target on the readers and analyses (tests/fuzz/reader_fuzz_target.cpp), for long
 # coverage-guided runs by developers (README, "Fuzzing"): clang only, with the library built
 # under the sanitizers (AMBRA_SANITIZE) so that a finding is reported where it happens.
-option(AMBRA_LIBFUZZER "Build the libFuzzer target ambra_reader_fuzz (clang)" OFF)
 if(AMBRA_LIBFUZZER)
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "AMBRA_LIBFUZZER needs clang: -DCMAKE_CXX_COMPILER=clang++")
-  endif()
   add_executable(ambra_reader_fuzz fuzz/reader_fuzz_target.cpp)
   target_link_libraries(ambra_reader_fuzz PRIVATE ambra::ambra ambra_warnings)
   target_compile_options(ambra_reader_fuzz PRIVATE -fsanitize=fuzzer)

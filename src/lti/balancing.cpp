@@ -4,6 +4,20 @@
 #include <cmath>
 
 namespace ambra::lti {
+namespace {
+
+// A system without inputs or outputs has a B or C with no columns or rows, whose data pointer is
+// null: taking its row or column would offset a null pointer (undefined behaviour that clang's
+// UBSan reports), so the similarity transform leaves such a matrix alone.
+void scale_state(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c, Eigen::Index j,
+                 double f) {
+  a.col(j) *= f;
+  a.row(j) /= f;
+  if (c.size() > 0) c.col(j) *= f;
+  if (b.size() > 0) b.row(j) /= f;
+}
+
+}  // namespace
 
 void balance_states(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
   const Eigen::Index n = a.rows();
@@ -18,10 +32,7 @@ void balance_states(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c) 
       const long exponent = std::lround(0.5 * (std::log2(row) - std::log2(column)));
       const double f = std::ldexp(1.0, static_cast<int>(exponent));
       if (f == 1.0 || column * f + row / f >= 0.95 * (column + row)) continue;
-      a.col(j) *= f;
-      c.col(j) *= f;
-      a.row(j) /= f;
-      b.row(j) /= f;
+      scale_state(a, b, c, j, f);
       changed = true;
     }
     if (!changed) break;
@@ -33,15 +44,14 @@ void balance_states_with_io(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::Matri
   for (int sweep = 0; sweep < 50; ++sweep) {
     bool changed = false;
     for (Eigen::Index i = 0; i < n; ++i) {
-      const double col = a.col(i).cwiseAbs().sum() - std::abs(a(i, i)) + c.col(i).cwiseAbs().sum();
-      const double row = a.row(i).cwiseAbs().sum() - std::abs(a(i, i)) + b.row(i).cwiseAbs().sum();
+      const double col = a.col(i).cwiseAbs().sum() - std::abs(a(i, i)) +
+                         (c.size() > 0 ? c.col(i).cwiseAbs().sum() : 0.0);
+      const double row = a.row(i).cwiseAbs().sum() - std::abs(a(i, i)) +
+                         (b.size() > 0 ? b.row(i).cwiseAbs().sum() : 0.0);
       if (col == 0.0 || row == 0.0) continue;
       const double f = std::exp2(std::round(0.5 * std::log2(row / col)));
       if (!(col * f + row / f < 0.95 * (col + row))) continue;
-      a.col(i) *= f;
-      c.col(i) *= f;
-      a.row(i) /= f;
-      b.row(i) /= f;
+      scale_state(a, b, c, i, f);
       changed = true;
     }
     if (!changed) break;

@@ -9,22 +9,31 @@ namespace {
 
 using Eigen::MatrixXd;
 
+// x into r at (row, col). An empty x is skipped: r may then be empty too, and a block of an empty
+// matrix at a non-zero offset offsets its null data pointer (undefined behaviour in Eigen 3.4.0's
+// Block, which clang's UBSan reports; found by the libFuzzer target on 0-state systems).
+void place(MatrixXd& r, Eigen::Index row, Eigen::Index col, const MatrixXd& x) {
+  if (x.size() > 0) r.block(row, col, x.rows(), x.cols()) = x;
+}
+
 MatrixXd block_diagonal(const MatrixXd& x, const MatrixXd& y) {
   MatrixXd r = MatrixXd::Zero(x.rows() + y.rows(), x.cols() + y.cols());
-  r.topLeftCorner(x.rows(), x.cols()) = x;
-  r.bottomRightCorner(y.rows(), y.cols()) = y;
+  place(r, 0, 0, x);
+  place(r, x.rows(), x.cols(), y);
   return r;
 }
 
 MatrixXd stack_rows(const MatrixXd& x, const MatrixXd& y) {
   MatrixXd r(x.rows() + y.rows(), x.cols());
-  r << x, y;
+  place(r, 0, 0, x);
+  place(r, x.rows(), 0, y);
   return r;
 }
 
 MatrixXd stack_cols(const MatrixXd& x, const MatrixXd& y) {
   MatrixXd r(x.rows(), x.cols() + y.cols());
-  r << x, y;
+  place(r, 0, 0, x);
+  place(r, 0, x.cols(), y);
   return r;
 }
 
@@ -49,9 +58,9 @@ StateSpace series(const StateSpace& g1, const StateSpace& g2) {
   }
   const Eigen::Index n1 = g1.num_states(), n2 = g2.num_states();
   MatrixXd a = MatrixXd::Zero(n1 + n2, n1 + n2);
-  a.topLeftCorner(n1, n1) = g1.a();
-  a.bottomLeftCorner(n2, n1) = g2.b() * g1.c();
-  a.bottomRightCorner(n2, n2) = g2.a();
+  place(a, 0, 0, g1.a());
+  place(a, n1, 0, g2.b() * g1.c());
+  place(a, n1, n1, g2.a());
   return StateSpace(a, stack_rows(g1.b(), g2.b() * g1.d()), stack_cols(g2.d() * g1.c(), g2.c()),
                     g2.d() * g1.d(), g1.input_names(), g2.output_names(),
                     concat(g1.state_names(), g2.state_names()));
@@ -91,10 +100,10 @@ StateSpace feedback(const StateSpace& g1, const StateSpace& g2, FeedbackSign sig
   const MatrixXd c1_closed = g1.c() + s * g1.d() * e * g2.d() * g1.c();
   const Eigen::Index n1 = g1.num_states(), n2 = g2.num_states();
   MatrixXd a(n1 + n2, n1 + n2);
-  a.topLeftCorner(n1, n1) = g1.a() + s * g1.b() * e * g2.d() * g1.c();
-  a.topRightCorner(n1, n2) = s * g1.b() * e * g2.c();
-  a.bottomLeftCorner(n2, n1) = g2.b() * c1_closed;
-  a.bottomRightCorner(n2, n2) = g2.a() + s * g2.b() * g1.d() * e * g2.c();
+  place(a, 0, 0, g1.a() + s * g1.b() * e * g2.d() * g1.c());
+  place(a, 0, n1, s * g1.b() * e * g2.c());
+  place(a, n1, 0, g2.b() * c1_closed);
+  place(a, n1, n1, g2.a() + s * g2.b() * g1.d() * e * g2.c());
   const MatrixXd b = stack_rows(g1.b() * e, g2.b() * g1.d() * e);
   const MatrixXd c = stack_cols(c1_closed, s * g1.d() * e * g2.c());
   return StateSpace(a, b, c, g1.d() * e, g1.input_names(), g1.output_names(),
@@ -132,12 +141,12 @@ StateSpace select(const StateSpace& g, const std::vector<int>& inputs,
   std::vector<std::string> in_names, out_names;
   for (std::size_t j = 0; j < inputs.size(); ++j) {
     check(inputs[j], g.num_inputs(), "input");
-    b.col(static_cast<Eigen::Index>(j)) = g.b().col(inputs[j]);
+    if (n > 0) b.col(static_cast<Eigen::Index>(j)) = g.b().col(inputs[j]);
     in_names.push_back(g.input_names()[static_cast<std::size_t>(inputs[j])]);
   }
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     check(outputs[i], g.num_outputs(), "output");
-    c.row(static_cast<Eigen::Index>(i)) = g.c().row(outputs[i]);
+    if (n > 0) c.row(static_cast<Eigen::Index>(i)) = g.c().row(outputs[i]);
     out_names.push_back(g.output_names()[static_cast<std::size_t>(outputs[i])]);
     for (std::size_t j = 0; j < inputs.size(); ++j) {
       d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = g.d()(outputs[i], inputs[j]);

@@ -139,20 +139,28 @@ System reduce(System s, double threshold) {
     w.applyOnTheLeft(q.transpose());
     w.applyOnTheRight(q);
     Eigen::MatrixXd qb = s.b;
-    qb.applyOnTheLeft(q.transpose());
+    if (m > 0) qb.applyOnTheLeft(q.transpose());
     Eigen::MatrixXd c2q = c2;
-    c2q.applyOnTheRight(q);
+    if (sigma > 0) c2q.applyOnTheRight(q);
+    // A block of an empty matrix (no inputs, or no states left: k = 0) at a non-zero offset
+    // offsets its null data pointer, undefined behaviour that clang's UBSan reports (found by
+    // the libFuzzer target); Eigen 3.4.0 forms it, as Drake found with 3.3.7 (its PR 17094).
+    // So every block below is taken only from and into a non-empty matrix.
     System next;
-    next.a = w.bottomRightCorner(k, k);
-    next.b = qb.bottomRows(k);
-    // Row blocks assigned one by one: an empty one (σ = 0) in a comma initializer offsets a null
-    // pointer (clang's UBSan, found by the libFuzzer target).
+    next.a.resize(k, k);
+    next.b.resize(k, m);
     next.c.resize(tau + sigma, k);
-    next.c.topRows(tau) = w.topRightCorner(tau, k);
-    if (sigma > 0) next.c.bottomRows(sigma) = c2q.rightCols(k);
     next.d.resize(tau + sigma, m);
-    next.d.topRows(tau) = qb.topRows(tau);
-    if (sigma > 0) next.d.bottomRows(sigma) = d_bar;
+    if (k > 0) {
+      next.a = w.bottomRightCorner(k, k);
+      next.c.topRows(tau) = w.topRightCorner(tau, k);
+      if (sigma > 0) next.c.bottomRows(sigma) = c2q.rightCols(k);
+    }
+    if (m > 0) {
+      if (k > 0) next.b = qb.bottomRows(k);
+      next.d.topRows(tau) = qb.topRows(tau);
+      if (sigma > 0) next.d.bottomRows(sigma) = d_bar;
+    }
     s = std::move(next);
   }
   return s;

@@ -75,6 +75,30 @@ TEST(Balancing, DiagonalPowersOfTwoKeepTheTransferFunction) {
   }
 }
 
+// A system without inputs or outputs (B n×0, C 0×n, whose data pointers are null) balances as
+// one whose B and C are zero columns and rows: neither contributes to the norms, so both
+// routes must give the same A, bit for bit.
+TEST(Balancing, NoInputsOrOutputsBalanceLikeZeroColumns) {
+  for (const bool with_io : {false, true}) {
+    Eigen::MatrixXd a0, b0, c0;
+    badly_scaled(a0, b0, c0);
+    Eigen::MatrixXd a_empty = a0, b_empty(5, 0), c_empty(0, 5);
+    Eigen::MatrixXd a_zero = a0, b_zero = Eigen::MatrixXd::Zero(5, 1),
+                    c_zero = Eigen::MatrixXd::Zero(1, 5);
+    if (with_io) {
+      balance_states_with_io(a_empty, b_empty, c_empty);
+      balance_states_with_io(a_zero, b_zero, c_zero);
+    } else {
+      balance_states(a_empty, b_empty, c_empty);
+      balance_states(a_zero, b_zero, c_zero);
+    }
+    EXPECT_EQ(a_empty, a_zero) << with_io;
+    EXPECT_NE(a_empty, a0) << with_io;  // the badly scaled A was balanced at all
+    EXPECT_EQ(b_empty.cols(), 0);
+    EXPECT_EQ(c_empty.rows(), 0);
+  }
+}
+
 // The StateSpace form keeps the names and the transfer function.
 TEST(Balancing, StateSpaceFormKeepsNames) {
   Eigen::MatrixXd a, b, c;

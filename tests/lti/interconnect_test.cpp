@@ -90,6 +90,38 @@ TEST(Interconnect, IllPosedFeedbackIsRejected) {
   EXPECT_THROW(feedback(lag(1, 1), StateSpace::Gain(MatrixXd::Ones(2, 1))), std::invalid_argument);
 }
 
+// Static gains (0 states: empty A, B, C, whose data pointers are null) through every
+// interconnection: the closed forms with k = 3 beside the lag 2/(s + 1).
+TEST(Interconnect, StaticGainsWithoutStates) {
+  const StateSpace k(MatrixXd(0, 0), MatrixXd(0, 1), MatrixXd(1, 0), MatrixXd::Constant(1, 1, 3.0));
+  const StateSpace g = lag(2.0, 1.0);
+  const StateSpace kk = series(k, k);
+  ASSERT_EQ(kk.num_states(), 0);
+  EXPECT_EQ(kk.d()(0, 0), 9.0);
+  const StateSpace closed_gain = feedback(k, k);  // 3/(1 + 9), no states
+  EXPECT_NEAR(closed_gain.d()(0, 0), 0.3, 1e-15);
+  const StateSpace both = append(k, append(k, g));
+  ASSERT_EQ(both.num_states(), 1);
+  for (Complex s : kPoints) {
+    const Complex lag_value = 2.0 / (s + 1.0);
+    const std::pair<StateSpace, Complex> cases[] = {
+        {series(k, g), 3.0 * lag_value},
+        {series(g, k), 3.0 * lag_value},
+        {parallel(k, g), 3.0 + lag_value},
+        {feedback(g, k), lag_value / (1.0 + 3.0 * lag_value)},
+        {feedback(k, g), 3.0 / (1.0 + 3.0 * lag_value)}};
+    for (const auto& [system, expected] : cases) {
+      EXPECT_NEAR(std::abs(direct_response(system, s)(0, 0) - expected) / std::abs(expected), 0.0,
+                  kResponseTol);
+    }
+    const Eigen::MatrixXcd h = direct_response(both, s);
+    EXPECT_EQ(h(0, 1), Complex(0.0));
+    EXPECT_NEAR(std::abs(h(2, 2) - lag_value), 0.0, kResponseTol * std::abs(lag_value));
+  }
+  const StateSpace picked = select(both, std::vector<int>{1}, std::vector<int>{1});
+  EXPECT_EQ(picked.d()(0, 0), 3.0);
+}
+
 TEST(Interconnect, AppendSelectAndRenameCarryNames) {
   const StateSpace g =
       append({lag(1.0, 1.0, "ix", "fx"), lag(2.0, 2.0, "iy", "fy"), lag(3.0, 3.0, "iz", "fz")});

@@ -213,6 +213,21 @@ TEST(PolesZeros, DecouplingModesAreInvariantZeros) {
                {{-1, 0}, {-2, 0}});
 }
 
+TEST(PolesZeros, SystemsWithoutInputsOrOutputsHaveTheirDecouplingModesAsZeros) {
+  // No inputs: the system matrix is [A - sI; C], of normal rank n, which drops exactly at the
+  // unobservable modes (-7 here); no outputs: [A - sI  B], dropping at the uncontrollable ones
+  // (-5). The empty B or C (null data pointers) goes through the staircase's every branch.
+  const MatrixXd a = Eigen::Vector3d(-1.0, -5.0, -7.0).asDiagonal();
+  MatrixXd c(1, 3), b(3, 1);
+  c << 1, 1, 0;
+  b << 1, 0, 1;
+  expect_roots(transmission_zeros(StateSpace(a, MatrixXd(3, 0), c, MatrixXd(1, 0))), {{-7, 0}});
+  expect_roots(transmission_zeros(StateSpace(a, b, MatrixXd(0, 3), MatrixXd(0, 1))), {{-5, 0}});
+  // Fully observable without inputs: no zeros.
+  c << 1, 1, 1;
+  EXPECT_TRUE(transmission_zeros(StateSpace(a, MatrixXd(3, 0), c, MatrixXd(1, 0))).empty());
+}
+
 TEST(PolesZeros, SquareSystemOfDeficientNormalRank) {
   // G = g(s) [1 1; 1 1] has normal rank 1, so its square Rosenbrock pencil is singular. With
   // g = (s - 2)/((s + 1)(s + 3)) (companion: A = [-4 -3; 1 0], b = e1, c = [1 -2]) the system
