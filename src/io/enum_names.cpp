@@ -2,18 +2,11 @@
 
 #include <variant>
 
+#include "ambra/numerics/overloaded.hpp"
+
 namespace ambra::io {
 
-namespace {
-
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
-
-}  // namespace
+using numerics::Overloaded;
 
 const char* stability_verdict_name(lti::StabilityVerdict verdict) {
   switch (verdict) {

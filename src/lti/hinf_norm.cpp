@@ -41,7 +41,8 @@ constexpr double kImagAbsolute = 100.0 * kEps;
 // Off the axis by less than this relative to |λ|: possibly a pair of crossings that rounding
 // coalesced (≈ sqrt(ε)·κ off the axis, κ the pair's conditioning; 1e-2 leaves room for κ ≈ 1e6).
 constexpr double kCoalescedRelative = 1e-2;
-// How many of the least damped poles seed the lower bound.
+// How many of the least damped poles seed the lower bound, each with its damped and natural
+// frequency (up to twice as many frequencies; the modal ranking keeps that many frequencies too).
 constexpr std::size_t kLowerBoundPoles = 32;
 // ModalBound ranks the lower bound's seeds and screens the candidates from this many states on
 // (below, the O(n²) evaluations cost less than the decomposition), while κ(V) is below
@@ -185,65 +186,75 @@ class SigmaEvaluator {
 // O(n²) evaluation: the certificate's 2n midpoints of a large model are mostly such.
 class ModalBound {
  public:
-  ModalBound(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, const MatrixXd& d)
-      : d_(d.cast<Complex>()), d_norm_(sigma_max(d)), a_norm_(one_norm(a)) {
+  /// The modal form of (A, B, C, D); none when A has no eigendecomposition or κ(V) is beyond
+  /// kMaxModalCondition.
+  static std::optional<ModalBound> of(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c,
+                                      const MatrixXd& d) {
     const std::optional<numerics::EigenDecomposition> e = numerics::dense_eigen_decomposition(a);
-    if (!e) return;
+    if (!e) return std::nullopt;
     const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(e->vectors);
     const Eigen::MatrixXcd w = lu.inverse();
-    if (!w.allFinite()) return;
+    if (!w.allFinite()) return std::nullopt;
     const double kappa =
         e->vectors.cwiseAbs().colwise().sum().maxCoeff() * w.cwiseAbs().colwise().sum().maxCoeff();
-    if (!(kappa < kMaxModalCondition)) return;
-    lambda_ = e->values;
-    ct_ = c.cast<Complex>() * e->vectors;
-    bt_ = w * b.cast<Complex>();
+    if (!(kappa < kMaxModalCondition)) return std::nullopt;
+    ModalBound m;
+    m.d_ = d.cast<Complex>();
+    m.d_norm_ = sigma_max(d);
+    m.kappa_ = kappa;
+    m.lambda_ = e->values;
+    m.ct_ = c.cast<Complex>() * e->vectors;
+    m.bt_ = w * b.cast<Complex>();
     const double n = static_cast<double>(a.rows());
-    weight_.resize(lambda_.size());
-    sensitivity_.resize(lambda_.size());
-    for (Eigen::Index i = 0; i < lambda_.size(); ++i) {
-      weight_(i) = 100.0 * n * kEps * ct_.col(i).norm() * bt_.row(i).norm();
-      sensitivity_(i) = a_norm_ * w.row(i).norm();
+    const double a_norm = one_norm(a);
+    m.weight_.resize(m.lambda_.size());
+    m.sensitivity_.resize(m.lambda_.size());
+    for (Eigen::Index i = 0; i < m.lambda_.size(); ++i) {
+      m.weight_(i) = 100.0 * n * kEps * m.ct_.col(i).norm() * m.bt_.row(i).norm();
+      m.sensitivity_(i) = a_norm * w.row(i).norm();
     }
-    kappa_ = kappa;
-    valid_ = true;
+    return m;
   }
 
-  bool valid() const { return valid_; }
+  /// σ_max of the modal form at jω: the ranking of the lower bound's seeds.
+  double value(double omega) const { return sigma_of(modal_response(omega)); }
 
-  /// σ_max of the modal form, and through `error` the bound of its rounding.
-  double estimate(double omega, double* error_bound) const {
+  /// The modal σ_max at jω plus the bound of its rounding: σ_max(G(jω)) is at most this.
+  double upper(double omega) const {
     const Complex s(0.0, omega);
-    Eigen::MatrixXcd g = d_;
     double error = 100.0 * kEps * d_norm_;
     for (Eigen::Index i = 0; i < lambda_.size(); ++i) {
-      const Complex r = 1.0 / (s - lambda_(i));
-      g.noalias() += r * (ct_.col(i) * bt_.row(i));
-      const double distance = std::abs(r);
-      error += weight_(i) * distance * (kappa_ + sensitivity_(i) * distance);
+      const double resolvent = 1.0 / std::abs(s - lambda_(i));
+      error += weight_(i) * resolvent * (kappa_ + sensitivity_(i) * resolvent);
     }
-    const double value = g.rows() == 1 && g.cols() == 1 ? std::abs(g(0, 0)) : sigma_max(g);
-    *error_bound = error;
-    return value;
-  }
-
-  double upper(double omega) const {
-    double error = 0.0;
-    const double value = estimate(omega, &error);
-    return std::isfinite(value + error) ? value + error : std::numeric_limits<double>::infinity();
+    const double bound = value(omega) + error;
+    return std::isfinite(bound) ? bound : std::numeric_limits<double>::infinity();
   }
 
  private:
+  ModalBound() = default;
+
+  Eigen::MatrixXcd modal_response(double omega) const {
+    const Complex s(0.0, omega);
+    Eigen::MatrixXcd g = d_;
+    for (Eigen::Index i = 0; i < lambda_.size(); ++i) {
+      g.noalias() += (1.0 / (s - lambda_(i))) * (ct_.col(i) * bt_.row(i));
+    }
+    return g;
+  }
+
+  static double sigma_of(const Eigen::MatrixXcd& g) {
+    return g.rows() == 1 && g.cols() == 1 ? std::abs(g(0, 0)) : sigma_max(g);
+  }
+
   Eigen::MatrixXcd d_;
   double d_norm_ = 0.0;
-  double a_norm_ = 0.0;
   Eigen::VectorXcd lambda_;
   Eigen::MatrixXcd ct_;  // p×n: C V
   Eigen::MatrixXcd bt_;  // n×m: W B
   Eigen::VectorXd weight_;
   Eigen::VectorXd sensitivity_;
   double kappa_ = 0.0;
-  bool valid_ = false;
 };
 
 // The largest σ_max on the bracket of `seed` between its neighbours in `frequencies` (sorted),
@@ -316,11 +327,8 @@ HinfNorm hinf_norm(const StateSpace& sys, const HinfNormOptions& options) {
   // Large models: with a well-conditioned modal form, every pole's frequencies are ranked by
   // the modal σ_max (O(n) each) and the best kLowerBoundPoles evaluated; otherwise those of the
   // least damped poles.
-  std::optional<ModalBound> modal;
-  if (a.rows() >= kModalBoundStates) {
-    modal.emplace(a, b, c, d);
-    if (!modal->valid()) modal.reset();
-  }
+  const std::optional<ModalBound> modal =
+      a.rows() >= kModalBoundStates ? ModalBound::of(a, b, c, d) : std::nullopt;
   Peak lower;
   evaluator.consider(0.0, &lower);
   double largest_pole = 0.0;
@@ -335,8 +343,7 @@ HinfNorm hinf_norm(const StateSpace& sys, const HinfNormOptions& options) {
     std::vector<std::pair<double, double>> ranked;  // (−modal σ_max, ω)
     for (const Complex& z : upper) {
       for (const double w : {z.imag(), std::abs(z)}) {
-        double error = 0.0;
-        if (w > 0.0) ranked.emplace_back(-modal->estimate(w, &error), w);
+        if (w > 0.0) ranked.emplace_back(-modal->value(w), w);
       }
     }
     const std::size_t kept = std::min(ranked.size(), 2 * kLowerBoundPoles);

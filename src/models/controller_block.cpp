@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "ambra/numerics/check.hpp"
+#include "ambra/numerics/overloaded.hpp"
 
 namespace ambra::models {
 
@@ -11,13 +12,7 @@ namespace {
 using lti::Polynomial;
 using lti::RationalFunction;
 
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-// Deduction for aggregates is C++20, which clang 14 (the libFuzzer build's compiler) lacks.
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
+using numerics::Overloaded;
 
 RationalFunction pid_function(const PidBlock& b) {
   const Polynomial kp = Polynomial::Constant(b.proportional_gain);

@@ -101,6 +101,42 @@ TEST(MachinePoles, CampbellFindsTheSpeedWhereCirculatoryDampingDestabilizes) {
   EXPECT_TRUE(sweep_campbell(m, options).stable_over_range);
 }
 
+// The verdict of each Campbell point in three states. The compressor: stable at every speed.
+// Its bending mode cut off from the bearings with its stiffness removed (K33 = 0, no circulatory
+// term): M s² + D s = 0 has the exact root s = 0 at every speed, which rounding puts a few ε·‖A‖
+// off the axis, either side: marginal, never stable, never unstable. The softened mode of the
+// test above: unstable past its critical speed.
+TEST(MachinePoles, CampbellPointsCarryStableMarginalOrUnstable) {
+  CampbellOptions options;
+  options.speeds = 5;
+  for (const CampbellPoint& p : sweep_campbell(testing::lantto_compressor(), options).points) {
+    EXPECT_EQ(p.stability, lti::StabilityVerdict::kStable) << p.speed_rpm;
+  }
+  models::AmbMachine m = testing::lantto_compressor();
+  m.rotor.bearing_input.row(2).setZero();
+  m.rotor.sensor_output.col(2).setZero();
+  m.rotor.gyroscopic(1, 2) = m.rotor.gyroscopic(2, 1) = 0.0;
+  m.rotor.circulatory_damping = false;
+  m.rotor.stiffness(2, 2) = 0.0;
+  const CampbellResult free_mode = sweep_campbell(m, options);
+  EXPECT_FALSE(free_mode.stable_over_range);
+  for (const CampbellPoint& p : free_mode.points) {
+    EXPECT_EQ(p.stability, lti::StabilityVerdict::kMarginal) << p.speed_rpm;
+    EXPECT_FALSE(p.stable);
+    // The pole at the origin is listed (every pole that is not stable is).
+    EXPECT_TRUE(std::any_of(p.poles.begin(), p.poles.end(), [](const ModalPole& q) {
+      return std::abs(q.root.value_rad_s) < 1e-6;
+    })) << p.speed_rpm;
+  }
+  m.rotor.stiffness(2, 2) = 5e6;
+  m.rotor.circulatory_damping = true;
+  options.speeds = 3;  // 0, 25 000 and 50 000 1/min: the critical speed is 23 229 1/min
+  const CampbellResult softened = sweep_campbell(m, options);
+  EXPECT_EQ(softened.points[0].stability, lti::StabilityVerdict::kStable);
+  EXPECT_EQ(softened.points[1].stability, lti::StabilityVerdict::kUnstable);
+  EXPECT_EQ(softened.points[2].stability, lti::StabilityVerdict::kUnstable);
+}
+
 // The rows account for every closed-loop eigenvalue: a row with Im > 0 stands for a conjugate
 // pair, a real row for one eigenvalue, and each eigenvalue of the state-space closed loop (an
 // independent eigensolver, lti::poles) is matched by a row to 1e-6 relative (both are the same
@@ -136,8 +172,7 @@ TEST(MachinePoles, RowsAccountForEveryEigenvalue) {
 
 TEST(MachinePoles, BadOptionsThrow) {
   for (const auto& change : std::vector<void (*)(CampbellOptions&)>{
-           [](CampbellOptions& o) { o.speeds = 1; },
-           [](CampbellOptions& o) { o.speeds = 100'001; },
+           [](CampbellOptions& o) { o.speeds = 1; }, [](CampbellOptions& o) { o.speeds = 100'001; },
            [](CampbellOptions& o) { o.max_speed_rad_s = -1.0; },
            [](CampbellOptions& o) { o.max_frequency_hz = 0.0; }}) {
     CampbellOptions options;
