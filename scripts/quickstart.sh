@@ -3,7 +3,8 @@
 # the nominal analysis of the compressor of paper 000 (poles and Nyquist at standstill and top
 # speed, Campbell sweep, generalized Nyquist diagram with certified margins, characteristic
 # loci, sensitivity and ISO zone, the bearings' magnetic circuit and the hammer test in the time
-# domain), the achievable-robustness limits of the MBC500 bearing (paper
+# domain), a compressor rotor given by its geometry (finite elements, reduced), the
+# achievable-robustness limits of the MBC500 bearing (paper
 # 003) and the LTI analyses of the example loops; then the HTML design-review reports of both
 # machines (`ambra report`, with the comparison of robustness methods). Prints the summaries and
 # verdicts and writes everything (HTML, JSON, SVG figures, CSV) to out/quickstart/.
@@ -37,6 +38,16 @@ echo "=== ambra magnetics $compressor ==="
 echo
 echo "=== ambra simulate $compressor (hammer test, gains 0.5-2.4) ==="
 "$ambra" simulate "$compressor" --out "$out/compressor-hammer"
+echo
+
+# A rotor described by its geometry (issue 20): the finite-element rotor reduced to its modes,
+# then the same machine analyses.
+beam=examples/beam-compressor.toml
+echo "=== ambra poles $beam --speed 50000 ==="
+"$ambra" poles "$beam" --speed 50000 --out "$out/beam-compressor-poles-50000rpm"
+echo
+echo "=== ambra campbell $beam ==="
+"$ambra" campbell "$beam" --out "$out/beam-compressor-campbell" | head -n 6
 echo
 
 echo "=== ambra limits examples/mbc500.toml --wc 1000 --rho 0.5 --k 2 ==="

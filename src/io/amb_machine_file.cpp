@@ -199,6 +199,24 @@ MagneticsReaders read_magnetics(const TableReader& t, models::RadialBearingAxisP
   return {t, std::move(iron), std::move(path)};
 }
 
+// The rotor as paper 000's modal matrices (A3).
+void read_modal_rotor(const TableReader& rotor, models::ModalRotor& r) {
+  r.mass = rotor.require_matrix("M", "modal kg", NumberRange::ZeroOrMagnitude(1e-12, 1e9));
+  const Eigen::Index n = r.mass.rows();
+  r.damping = rotor.optional_matrix("D", "N*s/m", NumberRange::ZeroOrMagnitude(1e-12, 1e12))
+                  .value_or(Eigen::MatrixXd::Zero(n, n));
+  r.stiffness = rotor.optional_matrix("K", "N/m", NumberRange::ZeroOrMagnitude(1e-12, 1e15))
+                    .value_or(Eigen::MatrixXd::Zero(n, n));
+  const double g_scale = rotor.number_or("G_scale", 1.0, "-", NumberRange::Closed(1e-12, 1e12));
+  r.gyroscopic =
+      g_scale * rotor.optional_matrix("G", "kg*m^2", NumberRange::ZeroOrMagnitude(1e-15, 1e12))
+                    .value_or(Eigen::MatrixXd::Zero(n, n));
+  r.bearing_input = rotor.require_matrix("Bb", "-", kParticipationRange);
+  r.sensor_output = rotor.require_matrix("Cs", "-", kParticipationRange);
+  r.circulatory_damping = rotor.bool_or("circulatory_damping", true);
+  r.mode_names = rotor.optional_string_array("modes").value_or(std::vector<std::string>{});
+}
+
 struct Readers {
   std::optional<TableReader> machine, rotor, sensors, controller, uncertainty, touchdown;
   std::vector<TableReader> bearings;
@@ -271,20 +289,10 @@ AmbMachineFile build_machine_file(TomlDocument& document, std::span<const Overri
 
   r.rotor = root.require_table("rotor");
   const TableReader& rotor = *r.rotor;
-  m.rotor.mass = rotor.require_matrix("M", "modal kg", NumberRange::ZeroOrMagnitude(1e-12, 1e9));
-  const Eigen::Index n = m.rotor.mass.rows();
-  m.rotor.damping = rotor.optional_matrix("D", "N*s/m", NumberRange::ZeroOrMagnitude(1e-12, 1e12))
-                        .value_or(Eigen::MatrixXd::Zero(n, n));
-  m.rotor.stiffness = rotor.optional_matrix("K", "N/m", NumberRange::ZeroOrMagnitude(1e-12, 1e15))
-                          .value_or(Eigen::MatrixXd::Zero(n, n));
-  const double g_scale = rotor.number_or("G_scale", 1.0, "-", NumberRange::Closed(1e-12, 1e12));
-  m.rotor.gyroscopic =
-      g_scale * rotor.optional_matrix("G", "kg*m^2", NumberRange::ZeroOrMagnitude(1e-15, 1e12))
-                    .value_or(Eigen::MatrixXd::Zero(n, n));
-  m.rotor.bearing_input = rotor.require_matrix("Bb", "-", kParticipationRange);
-  m.rotor.sensor_output = rotor.require_matrix("Cs", "-", kParticipationRange);
-  m.rotor.circulatory_damping = rotor.bool_or("circulatory_damping", true);
-  m.rotor.mode_names = rotor.optional_string_array("modes").value_or(std::vector<std::string>{});
+  enum class RotorModel { kModal, kBeam };
+  const RotorModel rotor_model = rotor.enum_or<RotorModel>(
+      "model", RotorModel::kModal, {{"modal", RotorModel::kModal}, {"beam", RotorModel::kBeam}});
+  if (rotor_model == RotorModel::kModal) read_modal_rotor(rotor, m.rotor);
 
   r.bearings = root.table_array("bearings");
   if (r.bearings.empty()) root.fail("bearings", "at least one [[bearings]] table is required");
@@ -312,9 +320,25 @@ AmbMachineFile build_machine_file(TomlDocument& document, std::span<const Overri
                                                           NumberRange::ZeroOrBetween(1e-6, 1e9));
   }
 
+  r.sensors = root.optional_table("sensors");
+  if (rotor_model == RotorModel::kBeam) {
+    f.rotor_geometry = read_rotor_geometry(root, rotor, r.bearings, r.sensors);
+    const models::FiniteElementRotor fe =
+        models::build_finite_element_rotor(f.rotor_geometry->geometry);
+    try {
+      m.rotor = models::reduce_to_modal_rotor(fe, models::free_free_modes(fe),
+                                              f.rotor_geometry->reduction);
+    } catch (const std::invalid_argument& e) {
+      // "rotor.modes.bending = N: the mesh has only ...": the field and value are the table's.
+      const std::string what = e.what();
+      const auto colon = what.find(": ");
+      rotor.require_table("modes").fail("bending",
+                                        colon == std::string::npos ? what : what.substr(colon + 2));
+    }
+  }
   const int outputs = 2 * static_cast<int>(m.rotor.sensor_output.rows());
   m.sensor_gains.assign(outputs, 1.0);
-  if ((r.sensors = root.optional_table("sensors"))) {
+  if (r.sensors) {
     if (const auto g = r.sensors->optional_number_array("gains", "-", kFactorRange, 1)) {
       if (static_cast<int>(g->size()) != outputs) {
         r.sensors->fail("gains", "expected " + std::to_string(outputs) +

@@ -146,7 +146,7 @@ void RotorGeometry::validate() const {
       require_in_closed(value, -bound, bound, indexed("rotor.supports", i, name));
     }
   }
-  require_in_closed(max_element_length_m, length / kMaxElements, length,
+  require_in_closed(max_element_length_m, length / kMaxElements, kMaxLength,
                     "rotor.mesh.max_element_length");
 }
 

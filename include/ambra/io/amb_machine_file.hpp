@@ -1,11 +1,13 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 
 #include "ambra/io/overrides.hpp"
+#include "ambra/io/rotor_geometry_file.hpp"
 #include "ambra/models/amb_machine.hpp"
 
 namespace ambra::io {
@@ -23,6 +25,9 @@ struct AmbMachineFile {
   std::string source;
   std::string description;
   models::AmbMachine machine;
+  /// The rotor's geometry when the file gives it (`[rotor] model = "beam"`); machine.rotor is
+  /// then its reduction.
+  std::optional<RotorGeometryInput> rotor_geometry;
 };
 
 /// Reads, applies `--set` overrides, validates. Throws InputError naming the file, line, field

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "ambra/io/toml_reader.hpp"
+#include "ambra/models/finite_element_rotor.hpp"
+#include "ambra/models/rotor_geometry.hpp"
+
+namespace ambra::io {
+
+/// A rotor given by its geometry in a machine file (`[rotor] model = "beam"`), as read: the
+/// geometry and how it is reduced to the machine model's modal rotor. docs/machine-files.md
+/// lists the keys.
+struct RotorGeometryInput {
+  models::RotorGeometry geometry;
+  models::ModalReductionOptions reduction;
+};
+
+/// Reads `[[materials]]`, the beam keys of `[rotor]` with `[[rotor.shaft]]`, `[[rotor.disks]]`,
+/// `[[rotor.supports]]` and `[rotor.mesh]`, `position_m` of every `[[bearings]]` table and
+/// `positions_m` of `[sensors]`. Every number is range-checked where it is read and every
+/// consistency rule (a bore below its outer diameter, a plane on the rotor, a named material)
+/// is reported at its table and line: InputError, never a model's exception.
+RotorGeometryInput read_rotor_geometry(const TableReader& root, const TableReader& rotor,
+                                       const std::vector<TableReader>& bearings,
+                                       const std::optional<TableReader>& sensors);
+
+}  // namespace ambra::io
