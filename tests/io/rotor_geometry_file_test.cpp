@@ -138,10 +138,10 @@ TEST(IoRotorGeometryFile, BadGeometryIsReportedAtItsLine) {
     const InputError e = error_in(beam_with("nu = 0.3", "nu = 0.5"));
     expect_located(e, "beam-compressor.toml", beam_line("nu = 0.3"), "materials[0].nu");
   }
-  {  // more bending modes than the mesh has: 30 elements give 58
+  {  // more bending modes than the mesh has (37 nodes: 72)
     const InputError e = error_in(beam_with("bending = 2", "bending = 200"));
     expect_located(e, "beam-compressor.toml", beam_line("bending = 2"), "rotor.modes.bending");
-    expect_contains(e.what(), "the mesh has only");
+    expect_contains(e.what(), "the mesh has only 72 bending modes");
   }
   {  // a modal-form key beside model = "beam"
     const InputError e = error_in(beam_with("model = \"beam\"", "model = \"beam\"\nM = [[1.0]]"));
