@@ -138,7 +138,9 @@ TEST(IoRotorGeometryFile, BadGeometryIsReportedAtItsLine) {
     const InputError e = error_in(beam_with("nu = 0.3", "nu = 0.5"));
     expect_located(e, "beam-compressor.toml", beam_line("nu = 0.3"), "materials[0].nu");
   }
-  {  // more bending modes than the mesh has (37 nodes: 72)
+  {  // more bending modes than the mesh has: the 13 intervals between section ends, planes and
+     // the disk split into 2+2+2+2+5+8+5+2+2+2+2+1+1 = 36 elements of at most 20 mm, 37
+     // nodes, 74 degrees of freedom, two of them rigid
     const InputError e = error_in(beam_with("bending = 2", "bending = 200"));
     expect_located(e, "beam-compressor.toml", beam_line("bending = 2"), "rotor.modes.bending");
     expect_contains(e.what(), "the mesh has only 72 bending modes");
