@@ -43,6 +43,9 @@ echo
 # A rotor described by its geometry (issue 20): the finite-element rotor reduced to its modes,
 # then the same machine analyses.
 beam=examples/beam-compressor.toml
+echo "=== ambra rotor $beam ==="
+"$ambra" rotor "$beam" --out "$out/beam-compressor-rotor"
+echo
 echo "=== ambra poles $beam --speed 50000 ==="
 "$ambra" poles "$beam" --speed 50000 --out "$out/beam-compressor-poles-50000rpm"
 echo

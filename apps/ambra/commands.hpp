@@ -85,6 +85,7 @@ analysis::LimitsResult analyze_bearing_limits(io::LevitationBearingFile file,
 /// The rotor–bearing–controller commands of paper 000 machines.
 std::function<int()> add_poles_command(CLI::App& app);
 std::function<int()> add_campbell_command(CLI::App& app);
+std::function<int()> add_rotor_command(CLI::App& app);
 std::function<int()> add_loci_command(CLI::App& app);
 std::function<int()> add_sensitivity_command(CLI::App& app);
 std::function<int()> add_nyquist_command(CLI::App& app);

@@ -31,7 +31,10 @@ struct LoadedMachine {
   models::LoopBreakPoint break_point = models::LoopBreakPoint::kBearingInput;
 };
 
-void add_machine_arguments(CLI::App& command, MachineArguments& args, bool with_speed);
+/// The FILE, --set, --speed (with_speed), --break (with_break), --json, --out and --format
+/// options of a machine command.
+void add_machine_arguments(CLI::App& command, MachineArguments& args, bool with_speed,
+                           bool with_break = true);
 
 /// A --speed value [1/min] in rad/s; throws UsageError unless it is finite and ≥ 0.
 double speed_from_rpm_argument(double rpm);

@@ -19,7 +19,8 @@
 
 namespace ambra::cli {
 
-void add_machine_arguments(CLI::App& command, MachineArguments& args, bool with_speed) {
+void add_machine_arguments(CLI::App& command, MachineArguments& args, bool with_speed,
+                           bool with_break) {
   command
       .add_option("FILE", args.file, "Machine file (TOML), e.g. examples/lantto-compressor.toml")
       ->required();
@@ -34,10 +35,12 @@ void add_machine_arguments(CLI::App& command, MachineArguments& args, bool with_
         ->type_name("RPM")
         ->check(number_in(0.0, kMaxSpeedRpm, "1/min"));
   }
-  command
-      .add_option("--break", args.break_point,
-                  "Where the loop is broken: bearing-input (default) or sensor-output")
-      ->check(CLI::IsMember({"bearing-input", "sensor-output"}));
+  if (with_break) {
+    command
+        .add_option("--break", args.break_point,
+                    "Where the loop is broken: bearing-input (default) or sensor-output")
+        ->check(CLI::IsMember({"bearing-input", "sensor-output"}));
+  }
   command.add_flag("--json", args.json, "Print one JSON document instead of the summary");
   command
       .add_option("--out", args.out_dir,

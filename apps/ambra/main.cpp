@@ -24,6 +24,7 @@ int run(int argc, char** argv) {
   const auto run_limits = ambra::cli::add_limits_command(app);
   const auto run_poles = ambra::cli::add_poles_command(app);
   const auto run_campbell = ambra::cli::add_campbell_command(app);
+  const auto run_rotor = ambra::cli::add_rotor_command(app);
   const auto run_loci = ambra::cli::add_loci_command(app);
   const auto run_sensitivity = ambra::cli::add_sensitivity_command(app);
   const auto run_nyquist = ambra::cli::add_nyquist_command(app);
@@ -61,6 +62,7 @@ int run(int argc, char** argv) {
   if (app.got_subcommand("limits")) return run_limits();
   if (app.got_subcommand("poles")) return run_poles();
   if (app.got_subcommand("campbell")) return run_campbell();
+  if (app.got_subcommand("rotor")) return run_rotor();
   if (app.got_subcommand("loci")) return run_loci();
   if (app.got_subcommand("sensitivity")) return run_sensitivity();
   if (app.got_subcommand("nyquist")) return run_nyquist();

@@ -282,6 +282,9 @@ TEST(FiniteElementRotor, ReductionGivesTheModalRotor) {
   EXPECT_EQ(m.stiffness(2, 2), modes.frequencies_rad_s(2) * modes.frequencies_rad_s(2));
   EXPECT_EQ(m.damping(3, 3), 2.0 * 0.01 * modes.frequencies_rad_s(3));
   EXPECT_EQ(m.gyroscopic, m.gyroscopic.transpose());
+  // The translation mode has no rotation: no gyroscopic coupling, exactly (not 1e-20).
+  EXPECT_EQ(m.gyroscopic.row(0).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_GT(m.gyroscopic(1, 1), 0.0);
   const RotorMassProperties p = rotor_mass_properties(r);
   for (int j = 0; j < 2; ++j) {
     const double zb = g.bearing_positions_m[j];

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ambra/analysis/rotor_truncation.hpp"
+#include "ambra/models/amb_machine.hpp"
+#include "ambra/models/finite_element_rotor.hpp"
+#include "ambra/models/rotor_geometry.hpp"
+
+namespace ambra::analysis {
+
+/// A kept mode whose shape changes sign between a sensor plane and the bearing nearest to it:
+/// the sensor sees the mode in antiphase with the force the bearing applies to it, so a
+/// controller that damps it at one plane drives it at the other (the classic AMB instability
+/// of non-collocation).
+struct NonCollocatedMode {
+  int mode = 0;  ///< 0-based, in the modal rotor
+  std::string mode_name;
+  int sensor = 0;
+  int bearing = 0;
+  double sensor_deflection = 0.0;   ///< the mass-normalized shape there [1/√kg]
+  double bearing_deflection = 0.0;  ///< [1/√kg]
+  double frequency_hz = 0.0;        ///< free-free
+};
+
+struct RotorAnalysisOptions {
+  int listed_modes = 10;  ///< free-free bending frequencies listed, in [1, 1000]
+  RotorTruncationOptions truncation;
+
+  /// Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+/// What `ambra rotor` reports of a rotor given by its geometry: the rigid rotor's mass
+/// properties, the mesh, the free-free bending frequencies, the kept modes that a sensor sees in
+/// antiphase with its bearing, and the truncation error of the machine's modal rotor.
+struct RotorAnalysis {
+  models::RotorMassProperties mass;
+  int elements = 0;
+  std::vector<double> node_positions_m;
+  std::vector<double> bending_frequencies_hz;  ///< the first listed_modes free-free ones
+  int kept_bending_modes = 0;
+  std::vector<NonCollocatedMode> non_collocated;
+  RotorTruncation truncation;
+};
+
+RotorAnalysis analyze_rotor(const models::AmbMachine& machine,
+                            const models::RotorGeometry& geometry,
+                            const models::ModalReductionOptions& reduction,
+                            const RotorAnalysisOptions& options);
+
+}  // namespace ambra::analysis

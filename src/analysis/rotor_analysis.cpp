@@ -1,0 +1,54 @@
+#include "ambra/analysis/rotor_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ambra/numerics/argument_checks.hpp"
+#include "ambra/numerics/constants.hpp"
+
+namespace ambra::analysis {
+
+void RotorAnalysisOptions::validate() const {
+  numerics::require_count(listed_modes, 1, 1000, "rotor.listed_modes");
+  truncation.validate();
+}
+
+RotorAnalysis analyze_rotor(const models::AmbMachine& machine,
+                            const models::RotorGeometry& geometry,
+                            const models::ModalReductionOptions& reduction,
+                            const RotorAnalysisOptions& options) {
+  options.validate();
+  const models::FiniteElementRotor fe = models::build_finite_element_rotor(geometry);
+  const models::FreeFreeModes modes = models::free_free_modes(fe);
+  RotorAnalysis r;
+  r.mass = models::rotor_mass_properties(fe);
+  r.elements = fe.num_nodes() - 1;
+  r.node_positions_m.assign(fe.node_positions_m.begin(), fe.node_positions_m.end());
+  const Eigen::Index bending = modes.frequencies_rad_s.size() - 2;
+  for (Eigen::Index k = 0; k < std::min<Eigen::Index>(bending, options.listed_modes); ++k) {
+    r.bending_frequencies_hz.push_back(modes.frequencies_rad_s(2 + k) / numerics::kTwoPi);
+  }
+  const models::ModalRotor& rotor = machine.rotor;
+  r.kept_bending_modes = rotor.num_modes() - 2;
+  for (int i = 0; i < rotor.num_sensors(); ++i) {
+    int nearest = 0;
+    for (int j = 1; j < rotor.num_bearings(); ++j) {
+      if (std::abs(geometry.bearing_positions_m[j] - geometry.sensor_positions_m[i]) <
+          std::abs(geometry.bearing_positions_m[nearest] - geometry.sensor_positions_m[i])) {
+        nearest = j;
+      }
+    }
+    for (int k = 2; k < rotor.num_modes(); ++k) {
+      const double at_sensor = rotor.sensor_output(i, k),
+                   at_bearing = rotor.bearing_input(k, nearest);
+      if (at_sensor * at_bearing < 0.0) {
+        r.non_collocated.push_back({k, rotor.mode_name(k), i, nearest, at_sensor, at_bearing,
+                                    modes.frequencies_rad_s(k) / numerics::kTwoPi});
+      }
+    }
+  }
+  r.truncation = check_rotor_truncation(machine, fe, modes, reduction, options.truncation);
+  return r;
+}
+
+}  // namespace ambra::analysis
