@@ -284,6 +284,21 @@ std::vector<FuzzTarget> fuzz_targets() {
         "controller.coupling[0][1]", "uncertainty.bearing_gain[0]", "uncertainty.sensor_gain[1]",
         "sensors.gains[0]"}},
       {"lantto-compressor-redesign.toml", machine, machine_options, {}},
+      {"beam-compressor.toml",
+       {{"rotor", "FILE", "--json"},
+        {"rotor", "FILE", "--json", "--out", "OUT"},
+        {"poles", "FILE", "--json"},
+        {"poles", "FILE", "--json", "--speed", "50000"},
+        {"campbell", "FILE", "--json", "--speeds", "5"},
+        {"loci", "FILE", "--json", "--points", "60"}},
+       {{"--modes", {"1", "1000", "0", "1e9"}},
+        {"--speed", {"50000", "0"}},
+        {"--speeds", {"2", "1"}},
+        {"--points", {"2", "0"}}},
+       {"rotor.shaft[3].outer_diameter_m", "rotor.shaft[6].outer_diameter_left_m",
+        "rotor.modes.bending", "rotor.modes.damping_ratios[0]", "rotor.mesh.max_element_length_m",
+        "bearings[0].position_m", "sensors.positions_m[1]", "materials[0].nu",
+        "rotor.disks[0].polar_inertia_kg_m2"}},
   };
 }
 
