@@ -349,6 +349,37 @@ TEST(FiniteElementRotor, GyroscopicSplitOfARigidRotorOnSprings) {
   EXPECT_GT(forward, translation);
 }
 
+// A peer: ROSS's rotor_example() (petrobras/ross, ross/rotor_assembly.py): a 1.5 m solid shaft
+// of 50 mm in six 0.25 m Timoshenko elements (steel E = 211 GPa, G = 81.2 GPa, ρ = 7810 kg/m³),
+// disks at nodes 2 and 4 given by their geometry (width 70 mm, bore 50 mm, outer 280 and
+// 350 mm), bearings at both ends with k_xx = 1e6, k_yy = 0.8e6 N/m, no damping. Its doctest
+// prints np.round(rotor.wd[:4]) = [83, 87, 255, 274] rad/s at standstill: ambra's four lowest
+// frequencies on the same mesh must round to the same integers (ROSS gives no more digits).
+TEST(FiniteElementRotor, RossRotorExampleFrequencies) {
+  RotorGeometry g;
+  g.materials = {{"steel", 211e9, 81.2e9, 7810.0}};
+  g.shaft = {cylinder(1.5, 0.05)};
+  g.max_element_length_m = 0.25;
+  for (const auto& [z, outer] : {std::pair{0.5, 0.28}, std::pair{1.0, 0.35}}) {
+    const double m = 7810.0 * kPi * (outer * outer - 0.05 * 0.05) * 0.07 / 4.0;
+    const double ip = m * (outer * outer + 0.05 * 0.05) / 8.0;
+    g.disks.push_back({"disk", z, m, ip, ip / 2.0 + m * 0.07 * 0.07 / 12.0});
+  }
+  g.supports = {{"left", 0.0, 1e6, 0.0, 0.0, 0.8e6}, {"right", 1.5, 1e6, 0.0, 0.0, 0.8e6}};
+  const FiniteElementRotor r = build_finite_element_rotor(g);
+  ASSERT_EQ(r.num_nodes(), 7);
+  const auto poles = supported_rotor_poles(r, 0.0);
+  ASSERT_TRUE(poles.has_value());
+  std::vector<double> w;
+  for (const std::complex<double>& z : *poles) {
+    if (z.imag() > 1.0) w.push_back(z.imag());
+  }
+  std::sort(w.begin(), w.end());
+  ASSERT_GE(w.size(), 4u);
+  const double ross[] = {83.0, 87.0, 255.0, 274.0};
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(std::round(w[i]), ross[i]) << w[i];
+}
+
 // Bad geometry gets a message naming the field.
 TEST(FiniteElementRotor, BadGeometryIsRefusedByField) {
   const auto message = [](const RotorGeometry& g) {
