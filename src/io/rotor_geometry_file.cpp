@@ -1,9 +1,11 @@
 #include "ambra/io/rotor_geometry_file.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "ambra/io/amb_machine_file.hpp"
 #include "ambra/numerics/argument_checks.hpp"
 #include "ambra/numerics/constants.hpp"
 
@@ -235,6 +237,56 @@ RotorGeometryInput read_rotor_geometry(const TableReader& root, const TableReade
     rotor.fail_table(e.what());
   }
   return in;
+}
+
+namespace {
+
+toml::array toml_rows(const Eigen::MatrixXd& m) {
+  toml::array rows;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    toml::array row;
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::string modal_machine_text(const std::filesystem::path& path,
+                               std::span<const Override> overrides,
+                               const models::ModalRotor& rotor) {
+  TomlDocument document = TomlDocument::from_file(path);
+  apply_overrides(document, overrides);
+  toml::table root = document.root();
+  root.erase("materials");
+  toml::table modal;
+  toml::array names;
+  for (const std::string& n : rotor.mode_names) names.push_back(n);
+  modal.insert("modes", std::move(names));
+  modal.insert("M", toml_rows(rotor.mass));
+  modal.insert("D", toml_rows(rotor.damping));
+  modal.insert("K", toml_rows(rotor.stiffness));
+  modal.insert("G", toml_rows(rotor.gyroscopic));
+  modal.insert("Bb", toml_rows(rotor.bearing_input));
+  modal.insert("Cs", toml_rows(rotor.sensor_output));
+  modal.insert("circulatory_damping", rotor.circulatory_damping);
+  root.insert_or_assign("rotor", std::move(modal));
+  if (toml::array* bearings = root["bearings"].as_array()) {
+    for (toml::node& b : *bearings) {
+      if (toml::table* t = b.as_table()) t->erase("position_m");
+    }
+  }
+  if (toml::table* sensors = root["sensors"].as_table()) sensors->erase("positions_m");
+  std::ostringstream text;
+  text << "# The modal form of " << document.source_name()
+       << " written by `ambra rotor --write-modal`: its rotor as the\n"
+          "# mass-normalized free-free modes ambra analyses (M = I, K = diag(w^2), D = "
+          "diag(2 zeta w));\n# every other table as in the file.\n\n"
+       << toml::toml_formatter{root} << "\n";
+  // Read back: the file must be one ambra accepts, with the same rotor.
+  (void)parse_amb_machine_text(text.str(), document.source_name() + " (modal form)");
+  return text.str();
 }
 
 }  // namespace ambra::io

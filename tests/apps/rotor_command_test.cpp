@@ -1,5 +1,5 @@
 // `ambra rotor` as a user runs it, and the rotor by geometry through the machine commands: the
-// same machine written in modal form from `ambra rotor`'s matrices gives the same analyses.
+// same machine written in modal form by `ambra rotor --write-modal` gives the same analyses.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,19 +24,6 @@ std::string read_file(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-std::string toml_matrix(const nlohmann::json& m) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < m.size(); ++i) {
-    out += i ? ", [" : "[";
-    for (std::size_t j = 0; j < m[i].size(); ++j) {
-      if (j) out += ", ";
-      out += m[i][j].dump();  // nlohmann writes the shortest form that reads back exactly
-    }
-    out += "]";
-  }
-  return out + "]";
 }
 
 // The JSON is self-consistent: K of the modal rotor holds the squared free-free frequencies, the
@@ -65,30 +52,18 @@ TEST(CliRotor, JsonOfTheBeamCompressor) {
   EXPECT_EQ(j["truncation"]["speeds"].size(), 2u);
 }
 
-// The geometry machine and the same machine written in today's modal form (its [rotor] from
-// `ambra rotor`'s matrices, every other table as in the file) give the same closed-loop poles at
-// top speed: the modal form is all the machine analyses see. 1e-9 relative: the matrices are
-// written in shortest round-trip form, so both runs solve the same eigenproblem bit for bit
-// (the bound leaves room for a differently ordered parse).
-TEST(CliRotor, TheModalFormOfTheRotorGivesTheSameAnalyses) {
-  const auto rotor_run = run_cli({"rotor", kBeamFile, "--json"});
-  ASSERT_EQ(rotor_run.exit_code, 0) << rotor_run.err;
-  const nlohmann::json rotor = nlohmann::json::parse(rotor_run.out)["modal_rotor"];
-  const std::string text = read_file(kBeamFile);
-  std::string modal =
-      text.substr(text.find("[machine]"), text.find("[[materials]]") - text.find("[machine]"));
-  modal += "[rotor]\nmodes = " + rotor["modes"].dump() + "\n";
-  for (const char* key : {"M", "D", "K", "G", "Bb", "Cs"}) {
-    modal += std::string(key) + " = " + toml_matrix(rotor[key]) + "\n";
-  }
-  std::istringstream rest(text.substr(text.find("[[bearings]]")));
-  std::string line;
-  while (std::getline(rest, line)) {
-    if (line.rfind("position", 0) == 0) continue;  // position_m, positions_m: geometry only
-    modal += line + "\n";
-  }
+// The geometry machine and the same machine in today's modal form, as `--write-modal` writes it
+// (its [rotor] the reduced matrices, every other table as in the file), give the same
+// closed-loop poles at top speed: the modal form is all the machine analyses see. The matrices
+// are written with 17 significant digits, so both runs solve the same eigenproblem to the last
+// bit of each entry; 1e-9 relative leaves room for the eigensolver's ordering of equal work.
+TEST(CliRotor, WriteModalGivesTheSameAnalyses) {
   const std::string path = ambra::testing::scratch_dir() / "modal-form.toml";
-  std::ofstream(path) << modal;
+  const auto rotor_run = run_cli({"rotor", kBeamFile, "--write-modal", path});
+  ASSERT_EQ(rotor_run.exit_code, 0) << rotor_run.err;
+  const std::string modal = read_file(path);
+  EXPECT_EQ(modal.find("materials"), std::string::npos);
+  EXPECT_EQ(modal.find("position"), std::string::npos);
   const auto from_geometry = run_cli({"poles", kBeamFile, "--speed", "50000", "--json"});
   const auto from_modal = run_cli({"poles", path, "--speed", "50000", "--json"});
   ASSERT_EQ(from_geometry.exit_code, 0) << from_geometry.err;

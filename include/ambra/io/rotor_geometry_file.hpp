@@ -1,8 +1,12 @@
 #pragma once
 
+#include <filesystem>
 #include <optional>
+#include <span>
+#include <string>
 #include <vector>
 
+#include "ambra/io/overrides.hpp"
 #include "ambra/io/toml_reader.hpp"
 #include "ambra/models/finite_element_rotor.hpp"
 #include "ambra/models/rotor_geometry.hpp"
@@ -25,5 +29,14 @@ struct RotorGeometryInput {
 RotorGeometryInput read_rotor_geometry(const TableReader& root, const TableReader& rotor,
                                        const std::vector<TableReader>& bearings,
                                        const std::optional<TableReader>& sensors);
+
+/// The machine file `path` (with `overrides`) in today's modal form: its `[rotor]` replaced by
+/// `rotor`'s matrices (the reduction ambra analyses), `[[materials]]` and the bearing and sensor
+/// positions removed, every other table as it was (comments are not kept: the file is written
+/// anew). The text is read back before it is returned; throws InputError when it is not a
+/// valid machine file.
+std::string modal_machine_text(const std::filesystem::path& path,
+                               std::span<const Override> overrides,
+                               const models::ModalRotor& rotor);
 
 }  // namespace ambra::io
