@@ -334,8 +334,8 @@ ModalRotor reduce_to_modal_rotor(const FiniteElementRotor& r, const FreeFreeMode
   // rotation at all: its row is ~1e-20 where the tilt's is ~1e-1), which would pass for a
   // coupling and which a machine file could not even hold (G's window starts at 1e-15).
   const double g_max = m.gyroscopic.cwiseAbs().maxCoeff();
-  m.gyroscopic = m.gyroscopic.unaryExpr(
-      [g_max](double x) { return std::abs(x) <= 1e-12 * g_max ? 0.0 : x; });
+  m.gyroscopic =
+      m.gyroscopic.unaryExpr([g_max](double x) { return std::abs(x) <= 1e-12 * g_max ? 0.0 : x; });
   m.bearing_input.resize(n, static_cast<Eigen::Index>(r.bearing_nodes.size()));
   for (std::size_t j = 0; j < r.bearing_nodes.size(); ++j) {
     m.bearing_input.col(static_cast<Eigen::Index>(j)) = phi.row(2 * r.bearing_nodes[j]).transpose();
