@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -78,6 +79,20 @@ TEST(CliRotor, WriteModalGivesTheSameAnalyses) {
     EXPECT_NEAR(b[i]["imag_rad_s"].get<double>(), im, 1e-9 * scale) << i;
     EXPECT_EQ(a[i]["mode"], b[i]["mode"]) << i;
   }
+}
+
+// Bad options: one line, exit 2, nothing written.
+TEST(CliRotor, BadOptionsAreRefused) {
+  const auto modes = run_cli({"rotor", kBeamFile, "--modes", "0"});
+  EXPECT_EQ(modes.exit_code, 2);
+  const std::filesystem::path folder = ambra::testing::scratch_dir() / "a-folder.toml";
+  std::filesystem::create_directories(folder);
+  const auto into_folder = run_cli({"rotor", kBeamFile, "--write-modal", folder.string()});
+  EXPECT_EQ(into_folder.exit_code, 2);
+  EXPECT_NE(into_folder.err.find("not a regular file"), std::string::npos) << into_folder.err;
+  EXPECT_TRUE(std::filesystem::is_directory(folder));
+  const auto with_break = run_cli({"rotor", kBeamFile, "--break", "sensor-output"});
+  EXPECT_EQ(with_break.exit_code, 2);  // the rotor's analyses have no loop break to choose
 }
 
 TEST(CliRotor, AModalRotorFileIsRefused) {
