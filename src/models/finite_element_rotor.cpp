@@ -283,7 +283,10 @@ FreeFreeModes free_free_modes(const FiniteElementRotor& r) {
 }
 
 void ModalReductionOptions::validate() const {
-  numerics::require_count(bending_modes, 0, 200, "rotor.modes.bending");
+  // The mesh's own count (at most 2 per node) is checked by the reduction; this bound only keeps
+  // the number sane: a 1000-element mesh has about 2000 bending modes, and the truncation check
+  // keeps them all. (A machine file's `bending` is limited to 200 where it is read.)
+  numerics::require_count(bending_modes, 0, 10'000, "rotor.modes.bending");
   numerics::require_in_closed(max_frequency_hz, 0.0, 1e7, "rotor.modes.max_frequency");
   for (std::size_t i = 0; i < damping_ratios.size(); ++i) {
     numerics::require_in_closed(damping_ratios[i], 0.0, 1.0,

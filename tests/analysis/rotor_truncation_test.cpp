@@ -60,6 +60,25 @@ TEST(RotorTruncation, TheErrorFallsAsModesAreAdded) {
   EXPECT_GT(t6.band_hz, t2.band_hz);
 }
 
+// A mesh with more than 200 bending modes (a machine file's limit for `bending`): the check keeps
+// them all (fuzz mutant 2741: `--set rotor.shaft[2].length_m=2` made 264 modes and an internal
+// error).
+TEST(RotorTruncation, AFineMeshKeepsEveryMode) {
+  const std::string path = ambra::testing::kExamplesDir + "beam-compressor.toml";
+  const io::Override longer{"rotor.shaft[2].length_m", "1.4"};  // > 200 bending modes
+  const io::AmbMachineFile f =
+      io::read_amb_machine_file(path, std::span<const io::Override>(&longer, 1));
+  const models::FiniteElementRotor fe =
+      models::build_finite_element_rotor(f.rotor_geometry->geometry);
+  const models::FreeFreeModes modes = models::free_free_modes(fe);
+  ASSERT_GT(modes.shapes.cols(), 202);
+  RotorTruncationOptions options;
+  options.speeds_rad_s = {0.0};
+  const RotorTruncation t =
+      check_rotor_truncation(f.machine, fe, modes, f.rotor_geometry->reduction, options);
+  EXPECT_EQ(t.full_modes, modes.shapes.cols());
+}
+
 TEST(RotorTruncation, BadOptionsThrow) {
   RotorTruncationOptions o;
   o.frequency_points = 2;
