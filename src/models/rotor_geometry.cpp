@@ -58,7 +58,9 @@ void RotorGeometry::validate() const {
   for (std::size_t i = 0; i < materials.size(); ++i) {
     const Material& m = materials[i];
     require_in_closed(m.youngs_modulus_pa, kMinModulus, kMaxModulus, indexed("materials", i, "E"));
-    require_in_closed(m.shear_modulus_pa, kMinModulus, kMaxModulus, indexed("materials", i, "G"));
+    // G = E/(2(1 + ν)) with ν < 0.5 is above E/3: the softest accepted E allows that G.
+    require_in_closed(m.shear_modulus_pa, kMinModulus / 3.0, kMaxModulus,
+                      indexed("materials", i, "G"));
     require_in_closed(m.density_kg_m3, kMinDensity, kMaxDensity, indexed("materials", i, "rho"));
     const double nu = m.youngs_modulus_pa / (2.0 * m.shear_modulus_pa) - 1.0;
     if (!(nu > -1.0 && nu < 0.5)) {

@@ -403,6 +403,9 @@ TEST(FiniteElementRotor, BadGeometryIsRefusedByField) {
   bad.materials[0].shear_modulus_pa = bad.materials[0].youngs_modulus_pa / 3.2;  // ν = 0.6
   EXPECT_NE(message(bad).find("Poisson"), std::string::npos);
   bad = g;
+  bad.materials[0] = {"rubber-like", 1e4, 1e4 / 2.6, 1000.0};  // the softest E, ν = 0.3: accepted
+  EXPECT_EQ(message(bad), "accepted");
+  bad = g;
   bad.materials[0].density_kg_m3 = 1e300;
   EXPECT_NE(message(bad).find("materials[0].rho"), std::string::npos);
   bad = g;
