@@ -34,23 +34,6 @@ CrossSection annulus(double outer, double inner) {
           kPi / 64.0 * (std::pow(outer, 4) - std::pow(inner, 4))};
 }
 
-// The section holding z (the last one whose start is at or before it).
-std::size_t section_at(const RotorGeometry& g, double z) {
-  double start = 0.0;
-  for (std::size_t i = 0; i + 1 < g.shaft.size(); ++i) {
-    const double end = start + g.shaft[i].length_m;
-    if (z < end) return i;
-    start = end;
-  }
-  return g.shaft.size() - 1;
-}
-
-double section_start(const RotorGeometry& g, std::size_t index) {
-  double start = 0.0;
-  for (std::size_t i = 0; i < index; ++i) start += g.shaft[i].length_m;
-  return start;
-}
-
 // The node nearest to z (the mesh has one within kCoincidentRelative of every forced position).
 int node_at(const VectorXd& nodes, double z) {
   Eigen::Index best = 0;
@@ -111,10 +94,12 @@ FiniteElementRotor build_finite_element_rotor(const RotorGeometry& g) {
   const double length = g.length_m();
   const double merge = kCoincidentRelative * length;
 
-  std::vector<double> forced{0.0};
-  double z = 0.0;
-  for (const ShaftSection& s : g.shaft) forced.push_back(z += s.length_m);
+  // starts[i] is where section i begins; the last entry is the rotor's end.
+  std::vector<double> starts{0.0};
+  for (const ShaftSection& s : g.shaft) starts.push_back(starts.back() + s.length_m);
+  std::vector<double> forced = starts;
   for (const RigidDisk& d : g.disks) forced.push_back(d.position_m);
+  for (const PassiveSupport& p : g.supports) forced.push_back(p.position_m);
   forced.insert(forced.end(), g.bearing_positions_m.begin(), g.bearing_positions_m.end());
   forced.insert(forced.end(), g.sensor_positions_m.begin(), g.sensor_positions_m.end());
   std::sort(forced.begin(), forced.end());
@@ -144,10 +129,12 @@ FiniteElementRotor build_finite_element_rotor(const RotorGeometry& g) {
   for (Eigen::Index e = 0; e + 1 < r.node_positions_m.size(); ++e) {
     const double z0 = r.node_positions_m(e), z1 = r.node_positions_m(e + 1);
     const double mid = 0.5 * (z0 + z1);
-    const std::size_t index = section_at(g, mid);
+    // The section holding the element's midpoint: the last one that starts before it.
+    const auto after = std::upper_bound(starts.begin() + 1, starts.end() - 1, mid);
+    const std::size_t index = static_cast<std::size_t>(after - starts.begin()) - 1;
     const ShaftSection& s = g.shaft[index];
     const Material& mat = g.materials[static_cast<std::size_t>(s.material)];
-    const double t = (mid - section_start(g, index)) / s.length_m;
+    const double t = (mid - starts[index]) / s.length_m;
     const double outer =
         s.outer_diameter_left_m + t * (s.outer_diameter_right_m - s.outer_diameter_left_m);
     const double inner =

@@ -380,6 +380,24 @@ TEST(FiniteElementRotor, RossRotorExampleFrequencies) {
   for (int i = 0; i < 4; ++i) EXPECT_EQ(std::round(w[i]), ross[i]) << w[i];
 }
 
+// Every plane gets its own node: a support, a disk, a bearing and a sensor between the uniform
+// mesh's nodes (every 50 mm) are nodes of the mesh, exactly where the file puts them.
+TEST(FiniteElementRotor, EveryPlaneIsANode) {
+  RotorGeometry g = uniform_beam(0.8, 0.06, 0.0, 16);
+  g.supports = {{"seal", 0.123, 1e5, 0.0, 0.0, 1e5}};
+  g.disks = {{"disk", 0.611, 1.0, 0.002, 0.0015}};
+  g.bearing_positions_m = {0.207};
+  g.sensor_positions_m = {0.333};
+  const FiniteElementRotor r = build_finite_element_rotor(g);
+  EXPECT_EQ(r.node_positions_m(r.support_nodes.at(0)), 0.123);
+  EXPECT_EQ(r.node_positions_m(r.bearing_nodes.at(0)), 0.207);
+  EXPECT_EQ(r.node_positions_m(r.sensor_nodes.at(0)), 0.333);
+  EXPECT_TRUE((r.node_positions_m.array() == 0.611).any());
+  for (Eigen::Index i = 0; i + 1 < r.node_positions_m.size(); ++i) {
+    EXPECT_LE(r.node_positions_m(i + 1) - r.node_positions_m(i), 0.05 * (1.0 + 1e-12)) << i;
+  }
+}
+
 // Bad geometry gets a message naming the field.
 TEST(FiniteElementRotor, BadGeometryIsRefusedByField) {
   const auto message = [](const RotorGeometry& g) {

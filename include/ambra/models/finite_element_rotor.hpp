@@ -20,9 +20,10 @@ namespace ambra::models {
 ///   P = the rotary matrix with the polar inertia per length p in place of j,
 ///
 /// μ the mass per length [kg/m], j and p the diametral and polar inertia per length [kg·m]
-/// (Friswell, Penny, Garvey, Lees, "Dynamics of Rotating Machines", 2010, eqs. 5.112–5.117,
-/// after Przemieniecki). The gyroscopic matrix of the two-plane model is ±ΩP between the
-/// planes (see FiniteElementRotor).
+/// (Przemieniecki, "Theory of Matrix Structural Analysis", 1968; Friedman and Kosmatka 1993,
+/// "An improved two-node Timoshenko beam finite element", Computers & Structures 47(3); as in
+/// Friswell, Penny, Garvey, Lees, "Dynamics of Rotating Machines", 2010, chapter 5). The gyroscopic
+/// matrix of the two-plane model is ±ΩP between the planes (see FiniteElementRotor).
 struct BeamElementMatrices {
   Eigen::Matrix4d stiffness;
   Eigen::Matrix4d mass;
@@ -55,7 +56,8 @@ struct FiniteElementRotor {
   int num_dofs() const { return 2 * num_nodes(); }
 };
 
-/// Meshes and assembles the rotor: nodes at every section end, disk, bearing and sensor position,
+/// Meshes and assembles the rotor: nodes at every section end, disk, support, bearing and sensor
+/// position,
 /// intervals between them divided into equal elements no longer than max_element_length_m. A
 /// conical section's element takes the diameters at its midpoint (the stepped approximation;
 /// its error falls as the square of the element length). Validates the geometry first.
