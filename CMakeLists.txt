@@ -45,6 +45,9 @@ find_library(SLICOT_LIBRARY slicot REQUIRED)
 # LAPACK (liblapack-dev; OpenBLAS's, blocked, from libopenblas-serial-dev when installed) for
 # the eigenvalues of large dense matrices and pencils (numerics/dense_eigenvalues.hpp).
 find_package(LAPACK REQUIRED)
+# Spectra (libspectra-dev, header-only, on Eigen): shift-and-invert Arnoldi for the poles of the
+# full finite-element rotor on its supports (analysis/supported_rotor.hpp).
+find_package(Spectra 1.0 REQUIRED)
 # NLopt (libnlopt-cxx-dev): derivative-free search for the structured (modal) controller tuning.
 find_package(NLopt 2.7 REQUIRED)
 

@@ -6,6 +6,7 @@
 // 20 ms, the full Campbell under 2 s.
 #include <benchmark/benchmark.h>
 
+#include "ambra/analysis/supported_rotor.hpp"
 #include "ambra/models/finite_element_rotor.hpp"
 
 namespace {
@@ -51,7 +52,7 @@ void BM_BuildAndReduceHundredElements(benchmark::State& state) {
   for (auto _ : state) {
     const ambra::models::FiniteElementRotor r = ambra::models::build_finite_element_rotor(g);
     const ambra::models::ModalRotor m =
-        ambra::models::reduce_to_modal_rotor(r, ambra::models::free_free_modes(r), options);
+        ambra::models::reduce_to_modal_rotor(r, ambra::models::free_free_modes(r).value(), options);
     benchmark::DoNotOptimize(m.stiffness.data());
   }
 }
@@ -69,6 +70,33 @@ void BM_FullModelCampbell51Speeds(benchmark::State& state) {
   state.counters["states"] = 4 * r.num_dofs();
 }
 BENCHMARK(BM_FullModelCampbell51Speeds)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The same 51 speeds as `ambra rotor --campbell` computes them: shift-and-invert Arnoldi on the
+// full model for every pole up to 5 kHz (the Campbell's default band), mode and whirl labels
+// included (analysis::sweep_supported_rotor_campbell).
+void BM_FullModelCampbell51SpeedsShiftInvert(benchmark::State& state) {
+  const ambra::models::FiniteElementRotor r =
+      ambra::models::build_finite_element_rotor(hundred_element_rotor());
+  const ambra::models::FreeFreeModes modes = ambra::models::free_free_modes(r).value();
+  ambra::analysis::CampbellOptions options;
+  options.speeds = 51;
+  options.max_speed_rad_s = 5000.0;
+  options.max_frequency_hz = static_cast<double>(state.range(0));
+  std::size_t listed = 0;
+  for (auto _ : state) {
+    const ambra::analysis::CampbellResult c = ambra::analysis::sweep_supported_rotor_campbell(
+        r, modes, ambra::models::ModalReductionOptions{}, options, "bench");
+    listed = c.points.back().poles.size();
+    benchmark::DoNotOptimize(c.points.data());
+  }
+  state.counters["states"] = 4 * r.num_dofs();
+  state.counters["poles_at_top_speed"] = static_cast<double>(listed);
+}
+BENCHMARK(BM_FullModelCampbell51SpeedsShiftInvert)
+    ->Arg(1000)
+    ->Arg(5000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 

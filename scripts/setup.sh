@@ -14,6 +14,7 @@ packages=(
   libdsdp-dev            # semidefinite programs (LMIs of the structured singular value)
   libslicot-dev          # H-infinity synthesis and balanced truncation (SLICOT SB10FD, AB09MD)
   liblapack-dev libopenblas-serial-dev  # eigenvalues of large matrices (LAPACK on OpenBLAS, single-threaded)
+  libspectra-dev         # shift-and-invert Arnoldi (the finite-element rotor on its supports)
   libnlopt-cxx-dev       # derivative-free tuning of the modal controller (NLopt subplex)
   pkg-config librsvg2-dev  # PNG versions of the figures (librsvg + cairo), ambra --format png
   chromium               # the browser test of the HTML report (tests/apps/report_command_test)

@@ -13,7 +13,7 @@ target_include_directories(ambra_layer_base INTERFACE $<BUILD_INTERFACE:${PROJEC
 target_include_directories(ambra_layer_base SYSTEM INTERFACE ${DSDP_INCLUDE_DIR})
 target_link_libraries(ambra_layer_base INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json
                                                  tomlplusplus::tomlplusplus Boost::headers
-                                                 NLopt::nlopt ambra_warnings)
+                                                 NLopt::nlopt Spectra::Spectra ambra_warnings)
 target_compile_features(ambra_layer_base INTERFACE cxx_std_20)
 
 set(objects "")

@@ -43,9 +43,9 @@ std::function<int()> add_rotor_command(CLI::App& app) {
       }
       analysis::RotorAnalysisOptions options;
       options.listed_modes = *listed;
-      const analysis::RotorAnalysis r =
-          analysis::analyze_rotor(m.file.machine, m.file.rotor_geometry->geometry,
-                                  m.file.rotor_geometry->reduction, options);
+      const io::RotorGeometryInput& g = *m.file.rotor_geometry;
+      const analysis::RotorAnalysis r = analysis::analyze_rotor(
+          m.file.machine, g.geometry, g.finite_elements, g.modes, g.reduction, options);
       if (!write_modal->empty()) {
         const std::filesystem::path target(*write_modal);
         const std::string text = io::modal_machine_text(

@@ -46,6 +46,22 @@ constexpr double kClearWhirl = 0.5;
 
 }  // namespace
 
+void label_whirl(ModalPole& pole, std::complex<double> qx, std::complex<double> qy,
+                 const Eigen::VectorXcd& eigenvalues, Eigen::Index self) {
+  const double forward = std::norm(qx + cd(0, 1) * qy);
+  const double backward = std::norm(qx - cd(0, 1) * qy);
+  pole.whirl_ratio = (forward - backward) / (forward + backward);
+  pole.whirl = pole.whirl_ratio > kClearWhirl    ? Whirl::kForward
+               : pole.whirl_ratio < -kClearWhirl ? Whirl::kBackward
+                                                 : Whirl::kMixed;
+  const cd lambda = eigenvalues(self);
+  for (Eigen::Index j = 0; j < eigenvalues.size(); ++j) {
+    if (j != self && std::abs(eigenvalues(j) - lambda) <= kDegenerateRelTol * std::abs(lambda)) {
+      pole.whirl = Whirl::kDegenerate;
+    }
+  }
+}
+
 std::vector<ModalPole> closed_loop_modal_poles(const models::AmbMachine& machine,
                                                double speed_rad_s) {
   const lti::StateSpace closed = models::closed_loop_state_space(machine, speed_rad_s);
@@ -84,19 +100,7 @@ std::vector<ModalPole> closed_loop_modal_poles(const models::AmbMachine& machine
       pole.mode_name = machine.rotor.mode_name(pole.mode);
     }
     if (oscillatory && pole.mode >= 0) {
-      const cd qx = v(pole.mode);
-      const cd qy = v(n + pole.mode);
-      const double forward = std::norm(qx + cd(0, 1) * qy);
-      const double backward = std::norm(qx - cd(0, 1) * qy);
-      pole.whirl_ratio = (forward - backward) / (forward + backward);
-      pole.whirl = pole.whirl_ratio > kClearWhirl    ? Whirl::kForward
-                   : pole.whirl_ratio < -kClearWhirl ? Whirl::kBackward
-                                                     : Whirl::kMixed;
-      for (Eigen::Index j = 0; j < eig.values.size(); ++j) {
-        if (j != i && std::abs(eig.values(j) - lambda) <= kDegenerateRelTol * std::abs(lambda)) {
-          pole.whirl = Whirl::kDegenerate;
-        }
-      }
+      label_whirl(pole, v(pole.mode), v(n + pole.mode), eig.values, i);
     } else if (oscillatory) {
       pole.whirl = Whirl::kMixed;
     }
@@ -114,50 +118,59 @@ void CampbellOptions::validate() const {
   numerics::require_positive(max_frequency_hz, "campbell.max_frequency_hz");
 }
 
+void append_campbell_point(CampbellResult& result, double speed_rad_s,
+                           const std::vector<ModalPole>& poles, double band,
+                           double max_frequency_hz) {
+  if (result.points.empty()) {
+    result.stable_over_range = true;
+    result.min_damping = 1.0;
+  }
+  CampbellPoint point;
+  point.speed_rad_s = speed_rad_s;
+  point.speed_rpm = models::rad_s_to_rpm(speed_rad_s);
+  point.stable = true;
+  std::vector<std::complex<double>> all_poles;
+  for (const ModalPole& p : poles) {
+    all_poles.push_back(p.root.value_rad_s);
+    // A pole on or right of the axis is always listed: the verdict must show its cause.
+    const bool not_stable = p.root.value_rad_s.real() >= -band;
+    if (not_stable) point.stable = false;
+    const bool shown =
+        p.root.value_rad_s.imag() > 0.0 && p.root.natural_frequency_hz <= max_frequency_hz;
+    if (!shown && !not_stable) continue;
+    if (!shown) {
+      point.poles.push_back(p);
+      continue;
+    }
+    if (p.root.damping && *p.root.damping < result.min_damping) {
+      result.min_damping = *p.root.damping;
+      result.min_damping_speed_rpm = point.speed_rpm;
+      result.min_damping_frequency_hz = p.root.natural_frequency_hz;
+      result.min_damping_mode = p.mode_name;
+    }
+    point.poles.push_back(p);
+  }
+  point.stability = lti::classify_poles(all_poles, band);
+  if (!point.stable && result.stable_over_range) {
+    result.stable_over_range = false;
+    result.first_unstable_speed_rpm = point.speed_rpm;
+  }
+  result.points.push_back(std::move(point));
+}
+
 CampbellResult sweep_campbell(const models::AmbMachine& machine, const CampbellOptions& options) {
   options.validate();
   const double top =
       options.max_speed_rad_s > 0.0 ? options.max_speed_rad_s : machine.max_speed_rad_s;
   CampbellResult result;
   result.machine = machine.name;
-  result.stable_over_range = true;
-  result.min_damping = std::numeric_limits<double>::infinity();
   for (int i = 0; i < options.speeds; ++i) {
-    CampbellPoint point;
-    point.speed_rad_s = top * i / (options.speeds - 1);
-    point.speed_rpm = models::rad_s_to_rpm(point.speed_rad_s);
-    point.stable = true;
+    const double speed = top * i / (options.speeds - 1);
     const double band =
-        lti::imaginary_axis_band(models::closed_loop_state_space(machine, point.speed_rad_s).a());
-    std::vector<std::complex<double>> all_poles;
-    for (const ModalPole& p : closed_loop_modal_poles(machine, point.speed_rad_s)) {
-      all_poles.push_back(p.root.value_rad_s);
-      // A pole on or right of the axis is always listed: the verdict must show its cause.
-      const bool not_stable = p.root.value_rad_s.real() >= -band;
-      if (not_stable) point.stable = false;
-      const bool shown = p.root.value_rad_s.imag() > 0.0 &&
-                         p.root.natural_frequency_hz <= options.max_frequency_hz;
-      if (!shown && !not_stable) continue;
-      if (!shown) {
-        point.poles.push_back(p);
-        continue;
-      }
-      if (p.root.damping && *p.root.damping < result.min_damping) {
-        result.min_damping = *p.root.damping;
-        result.min_damping_speed_rpm = point.speed_rpm;
-        result.min_damping_frequency_hz = p.root.natural_frequency_hz;
-        result.min_damping_mode = p.mode_name;
-      }
-      point.poles.push_back(p);
-    }
-    point.stability = lti::classify_poles(all_poles, band);
-    if (!point.stable && result.stable_over_range) {
-      result.stable_over_range = false;
-      result.first_unstable_speed_rpm = point.speed_rpm;
-    }
-    result.points.push_back(std::move(point));
+        lti::imaginary_axis_band(models::closed_loop_state_space(machine, speed).a());
+    append_campbell_point(result, speed, closed_loop_modal_poles(machine, speed), band,
+                          options.max_frequency_hz);
   }
-  if (!std::isfinite(result.min_damping)) result.min_damping = 1.0;
   return result;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "ambra/numerics/argument_checks.hpp"
 #include "ambra/numerics/constants.hpp"
@@ -15,11 +16,11 @@ void RotorAnalysisOptions::validate() const {
 
 RotorAnalysis analyze_rotor(const models::AmbMachine& machine,
                             const models::RotorGeometry& geometry,
+                            const models::FiniteElementRotor& fe,
+                            const models::FreeFreeModes& modes,
                             const models::ModalReductionOptions& reduction,
                             const RotorAnalysisOptions& options) {
   options.validate();
-  const models::FiniteElementRotor fe = models::build_finite_element_rotor(geometry);
-  const models::FreeFreeModes modes = models::free_free_modes(fe);
   RotorAnalysis r;
   r.mass = models::rotor_mass_properties(fe);
   r.elements = fe.num_nodes() - 1;
@@ -30,6 +31,21 @@ RotorAnalysis analyze_rotor(const models::AmbMachine& machine,
   }
   const models::ModalRotor& rotor = machine.rotor;
   r.kept_bending_modes = rotor.num_modes() - 2;
+  const Eigen::Index shown = std::min<Eigen::Index>(rotor.num_modes() + 1, modes.shapes.cols());
+  for (Eigen::Index k = 0; k < shown; ++k) {
+    RotorModeShape shape;
+    shape.name = k < rotor.num_modes() ? rotor.mode_name(static_cast<int>(k))
+                                       : "bending " + std::to_string(k - 1);
+    shape.frequency_hz = modes.frequencies_rad_s(k) / numerics::kTwoPi;
+    shape.kept = k < rotor.num_modes();
+    Eigen::VectorXd w(fe.num_nodes());
+    for (int i = 0; i < fe.num_nodes(); ++i) w(i) = modes.shapes(2 * i, k);
+    Eigen::Index largest = 0;
+    w.cwiseAbs().maxCoeff(&largest);
+    w /= w(largest);
+    shape.deflection.assign(w.begin(), w.end());
+    r.mode_shapes.push_back(std::move(shape));
+  }
   for (int i = 0; i < rotor.num_sensors(); ++i) {
     int nearest = 0;
     for (int j = 1; j < rotor.num_bearings(); ++j) {

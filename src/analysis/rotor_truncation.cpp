@@ -31,22 +31,9 @@ RotorTruncation check_rotor_truncation(const models::AmbMachine& reduced,
   result.kept_modes = reduced.rotor.num_modes();
   result.full_modes = static_cast<int>(modes.shapes.cols());
 
-  models::ModalReductionOptions all = reduction;
-  all.max_frequency_hz = 0.0;
-  all.bending_modes = result.full_modes - 2;
-  if (!reduction.damping_ratios.empty()) {
-    all.damping_ratios = {
-        *std::min_element(reduction.damping_ratios.begin(), reduction.damping_ratios.end())};
-    if (reduction.damping_ratios.size() > 1) {
-      // The kept modes keep their own ratios; the rest take the smallest.
-      all.damping_ratios.assign(static_cast<std::size_t>(all.bending_modes),
-                                all.damping_ratios.front());
-      std::copy(reduction.damping_ratios.begin(), reduction.damping_ratios.end(),
-                all.damping_ratios.begin());
-    }
-  }
   models::AmbMachine full = reduced;
-  full.rotor = models::reduce_to_modal_rotor(rotor, modes, all);
+  full.rotor = models::reduce_to_modal_rotor(
+      rotor, modes, models::keep_every_mode(reduction, result.full_modes - 2));
 
   const double top = modes.frequencies_rad_s(result.kept_modes - 1);
   result.band_hz = top / numerics::kTwoPi;

@@ -323,11 +323,18 @@ AmbMachineFile build_machine_file(TomlDocument& document, std::span<const Overri
   r.sensors = root.optional_table("sensors");
   if (rotor_model == RotorModel::kBeam) {
     f.rotor_geometry = read_rotor_geometry(root, rotor, r.bearings, r.sensors);
-    const models::FiniteElementRotor fe =
-        models::build_finite_element_rotor(f.rotor_geometry->geometry);
+    RotorGeometryInput& g = *f.rotor_geometry;
+    g.finite_elements = models::build_finite_element_rotor(g.geometry);
+    std::optional<models::FreeFreeModes> modes = models::free_free_modes(g.finite_elements);
+    if (!modes) {
+      rotor.fail("model", "the rotor's free-free modes cannot be computed: its masses and "
+                          "stiffnesses span too many decades for the mass matrix to be positive "
+                          "definite in double precision; check the units of the shaft, disks "
+                          "and added masses");
+    }
+    g.modes = std::move(*modes);
     try {
-      m.rotor = models::reduce_to_modal_rotor(fe, models::free_free_modes(fe),
-                                              f.rotor_geometry->reduction);
+      m.rotor = models::reduce_to_modal_rotor(g.finite_elements, g.modes, g.reduction);
     } catch (const std::invalid_argument& e) {
       // "rotor.modes.bending = N: the mesh has only ...": the field and value are the table's.
       const std::string what = e.what();

@@ -240,10 +240,10 @@ RotorMassProperties rotor_mass_properties(const FiniteElementRotor& r) {
   return p;
 }
 
-FreeFreeModes free_free_modes(const FiniteElementRotor& r) {
+std::optional<FreeFreeModes> free_free_modes(const FiniteElementRotor& r) {
   AMBRA_DEMAND(r.num_nodes() >= 2);
   const Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> solver(r.stiffness, r.mass);
-  AMBRA_DEMAND(solver.info() == Eigen::Success);
+  if (solver.info() != Eigen::Success || !solver.eigenvalues().allFinite()) return std::nullopt;
 
   VectorXd t, s;
   rigid_motions(r, t, s);
@@ -266,6 +266,7 @@ FreeFreeModes free_free_modes(const FiniteElementRotor& r) {
     modes.shapes.col(k) = phi / std::sqrt(phi.dot(r.mass * phi));
     modes.frequencies_rad_s(k) = std::sqrt(std::max(0.0, solver.eigenvalues()(k)));
   }
+  if (!modes.shapes.allFinite()) return std::nullopt;
   return modes;
 }
 
@@ -339,6 +340,28 @@ ModalRotor reduce_to_modal_rotor(const FiniteElementRotor& r, const FreeFreeMode
   for (Eigen::Index k = 0; k < bending; ++k)
     m.mode_names.push_back("bending " + std::to_string(k + 1));
   return m;
+}
+
+ModalReductionOptions keep_every_mode(const ModalReductionOptions& reduction, int bending_modes) {
+  ModalReductionOptions all = reduction;
+  all.max_frequency_hz = 0.0;
+  all.bending_modes = bending_modes;
+  if (reduction.damping_ratios.size() > 1) {
+    AMBRA_DEMAND(reduction.damping_ratios.size() <= static_cast<std::size_t>(bending_modes));
+    all.damping_ratios.assign(
+        static_cast<std::size_t>(bending_modes),
+        *std::min_element(reduction.damping_ratios.begin(), reduction.damping_ratios.end()));
+    std::copy(reduction.damping_ratios.begin(), reduction.damping_ratios.end(),
+              all.damping_ratios.begin());
+  }
+  return all;
+}
+
+MatrixXd physical_damping(const FiniteElementRotor& r, const FreeFreeModes& modes,
+                          const ModalRotor& modal) {
+  AMBRA_DEMAND(modes.shapes.cols() == r.num_dofs() && modal.num_modes() == r.num_dofs());
+  const MatrixXd m_phi = r.mass * modes.shapes;
+  return m_phi * modal.damping * m_phi.transpose();
 }
 
 }  // namespace ambra::models

@@ -21,7 +21,7 @@ BeamMachine beam_compressor(int bending) {
   const io::Override keep{"rotor.modes.bending", std::to_string(bending)};
   BeamMachine m{io::read_amb_machine_file(path, std::span<const io::Override>(&keep, 1)), {}, {}};
   m.rotor = models::build_finite_element_rotor(m.file.rotor_geometry->geometry);
-  m.modes = models::free_free_modes(m.rotor);
+  m.modes = models::free_free_modes(m.rotor).value();
   return m;
 }
 
@@ -70,7 +70,7 @@ TEST(RotorTruncation, AFineMeshKeepsEveryMode) {
       io::read_amb_machine_file(path, std::span<const io::Override>(&longer, 1));
   const models::FiniteElementRotor fe =
       models::build_finite_element_rotor(f.rotor_geometry->geometry);
-  const models::FreeFreeModes modes = models::free_free_modes(fe);
+  const models::FreeFreeModes modes = models::free_free_modes(fe).value();
   ASSERT_GT(modes.shapes.cols(), 202);
   RotorTruncationOptions options;
   options.speeds_rad_s = {0.0};

@@ -85,7 +85,7 @@ TEST(FiniteElementRotor, FreeFreeEulerBernoulliBeamFrequencies) {
     RotorGeometry g = uniform_beam(length, d, 0.0, elements);
     g.shear_deformation = false;
     g.rotary_inertia = false;
-    const FreeFreeModes modes = free_free_modes(build_finite_element_rotor(g));
+    const FreeFreeModes modes = free_free_modes(build_finite_element_rotor(g)).value();
     EXPECT_EQ(modes.frequencies_rad_s(0), 0.0);
     EXPECT_EQ(modes.frequencies_rad_s(1), 0.0);
     std::vector<double> e;
@@ -246,7 +246,7 @@ TEST(FiniteElementRotor, ModesAreMassNormalized) {
   RotorGeometry g = uniform_beam(0.8, 0.06, 0.02, 16);
   g.disks = {{"disk", 0.6, 5.0, 0.03, 0.02}};
   const FiniteElementRotor r = build_finite_element_rotor(g);
-  const FreeFreeModes modes = free_free_modes(r);
+  const FreeFreeModes modes = free_free_modes(r).value();
   const MatrixXd& phi = modes.shapes;
   const MatrixXd mm = phi.transpose() * r.mass * phi;
   EXPECT_LT((mm - MatrixXd::Identity(mm.rows(), mm.cols())).cwiseAbs().maxCoeff(), 1e-9);
@@ -268,7 +268,7 @@ TEST(FiniteElementRotor, ReductionGivesTheModalRotor) {
   g.bearing_positions_m = {0.1, 0.7};
   g.sensor_positions_m = {0.05, 0.75};
   const FiniteElementRotor r = build_finite_element_rotor(g);
-  const FreeFreeModes modes = free_free_modes(r);
+  const FreeFreeModes modes = free_free_modes(r).value();
   ModalReductionOptions options;
   options.bending_modes = 2;
   options.damping_ratios = {0.01};
@@ -442,7 +442,7 @@ TEST(FiniteElementRotor, BadGeometryIsRefusedByField) {
   ModalReductionOptions options;
   options.bending_modes = 40;  // the 10-element mesh has 18
   const FiniteElementRotor r = build_finite_element_rotor(g);
-  EXPECT_THROW(reduce_to_modal_rotor(r, free_free_modes(r), options), std::invalid_argument);
+  EXPECT_THROW(reduce_to_modal_rotor(r, free_free_modes(r).value(), options), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <Eigen/Dense>
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,13 @@ struct ModalPole {
 std::vector<ModalPole> closed_loop_modal_poles(const models::AmbMachine& machine,
                                                double speed_rad_s);
 
+/// Sets pole.whirl_ratio and pole.whirl from the x and y parts q_x, q_y of its dominant mode (the
+/// ratio r above; |r| > 0.5 forward or backward, else mixed), or kDegenerate where another of
+/// `eigenvalues` lies within 1e-6 relative of eigenvalues(self), the pole's own: an x–y pair
+/// of an isotropic rotor at standstill, whose eigenvectors may be any combination.
+void label_whirl(ModalPole& pole, std::complex<double> qx, std::complex<double> qy,
+                 const Eigen::VectorXcd& eigenvalues, Eigen::Index self);
+
 /// Campbell-like sweep of the closed-loop poles over speed.
 struct CampbellOptions {
   int speeds = 51;                   ///< equally spaced speeds from 0 to the top speed, ≥ 2
@@ -71,5 +80,13 @@ struct CampbellResult {
 };
 
 CampbellResult sweep_campbell(const models::AmbMachine& machine, const CampbellOptions& options);
+
+/// Appends the point at speed_rad_s to a sweep: `poles` are every pole at that speed (Im λ ≥ 0
+/// for pairs), `band` [rad/s] the half-width of the imaginary axis (a pole with Re λ ≥ −band is
+/// not stable); the listed poles, the verdict and the sweep's least damped pole as in
+/// sweep_campbell.
+void append_campbell_point(CampbellResult& result, double speed_rad_s,
+                           const std::vector<ModalPole>& poles, double band,
+                           double max_frequency_hz);
 
 }  // namespace ambra::analysis

@@ -24,6 +24,15 @@ struct NonCollocatedMode {
   double frequency_hz = 0.0;        ///< free-free
 };
 
+/// A free-free mode's deflection along the rotor, for its plot.
+struct RotorModeShape {
+  std::string name;           ///< "translation", "tilt", "bending 1", …
+  double frequency_hz = 0.0;  ///< free-free natural frequency
+  bool kept = false;          ///< in the machine's modal rotor
+  /// w at every node, scaled to a largest |w| of 1 with that entry positive [-].
+  std::vector<double> deflection;
+};
+
 struct RotorAnalysisOptions {
   int listed_modes = 10;  ///< free-free bending frequencies listed, in [1, 1000]
   RotorTruncationOptions truncation;
@@ -41,12 +50,18 @@ struct RotorAnalysis {
   std::vector<double> node_positions_m;
   std::vector<double> bending_frequencies_hz;  ///< the first listed_modes free-free ones
   int kept_bending_modes = 0;
+  /// The kept modes and the first bending mode beyond them (when the mesh has one).
+  std::vector<RotorModeShape> mode_shapes;
   std::vector<NonCollocatedMode> non_collocated;
   RotorTruncation truncation;
 };
 
+/// `rotor` and `modes` are the finite-element model of `geometry` and its free-free modes, from
+/// which `machine`'s modal rotor was reduced with `reduction`.
 RotorAnalysis analyze_rotor(const models::AmbMachine& machine,
                             const models::RotorGeometry& geometry,
+                            const models::FiniteElementRotor& rotor,
+                            const models::FreeFreeModes& modes,
                             const models::ModalReductionOptions& reduction,
                             const RotorAnalysisOptions& options);
 

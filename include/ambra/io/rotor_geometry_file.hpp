@@ -19,6 +19,10 @@ namespace ambra::io {
 struct RotorGeometryInput {
   models::RotorGeometry geometry;
   models::ModalReductionOptions reduction;
+  /// The finite-element rotor and its free-free modes, built once by the machine file's reader
+  /// (read_amb_machine_file) for the reduction and kept for `ambra rotor`'s analyses.
+  models::FiniteElementRotor finite_elements;
+  models::FreeFreeModes modes;
 };
 
 /// Reads `[[materials]]`, the beam keys of `[rotor]` with `[[rotor.shaft]]`, `[[rotor.disks]]`,

@@ -94,7 +94,9 @@ struct FreeFreeModes {
   Eigen::MatrixXd shapes;             ///< Φ, num_dofs × modes [1/√kg per unit]
 };
 
-FreeFreeModes free_free_modes(const FiniteElementRotor& rotor);
+/// None when the generalized eigensolver fails: masses and stiffnesses spanning so many decades
+/// that M is not positive definite to rounding, or a result that is not finite.
+std::optional<FreeFreeModes> free_free_modes(const FiniteElementRotor& rotor);
 
 /// How the finite-element rotor is reduced to the modal rotor of the machine model.
 struct ModalReductionOptions {
@@ -117,5 +119,17 @@ struct ModalReductionOptions {
 /// "translation", "tilt", "bending 1", ….
 ModalRotor reduce_to_modal_rotor(const FiniteElementRotor& rotor, const FreeFreeModes& modes,
                                  const ModalReductionOptions& options);
+
+/// The options that keep all `bending_modes` bending modes of a mesh: the full finite-element
+/// model in modal coordinates (an exact change of basis). The modes `reduction` keeps have its
+/// damping ratios; the others the smallest of them (none given: undamped), so that the full
+/// model is damped no more than the reduced one says.
+ModalReductionOptions keep_every_mode(const ModalReductionOptions& reduction, int bending_modes);
+
+/// The modal damping of `modal` (its D, in the coordinates of `modes`) in the finite-element
+/// coordinates of one plane: C = (MΦ) D (MΦ)ᵀ, which Φᵀ C Φ = D inverts because ΦᵀMΦ = I. Needs
+/// every mode (a square Φ).
+Eigen::MatrixXd physical_damping(const FiniteElementRotor& rotor, const FreeFreeModes& modes,
+                                 const ModalRotor& modal);
 
 }  // namespace ambra::models
