@@ -84,8 +84,10 @@ void BM_FullModelCampbell51SpeedsShiftInvert(benchmark::State& state) {
   options.max_frequency_hz = static_cast<double>(state.range(0));
   std::size_t listed = 0;
   for (auto _ : state) {
-    const ambra::analysis::CampbellResult c = ambra::analysis::sweep_supported_rotor_campbell(
-        r, modes, ambra::models::ModalReductionOptions{}, options, "bench");
+    const ambra::analysis::SupportedRotorEigenproblem problem(
+        r, modes, ambra::models::ModalReductionOptions{});
+    const ambra::analysis::CampbellResult c =
+        ambra::analysis::sweep_supported_rotor_campbell(problem, options, "bench");
     listed = c.points.back().poles.size();
     benchmark::DoNotOptimize(c.points.data());
   }

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
+#include "ambra/analysis/supported_rotor.hpp"
 #include "ambra/numerics/argument_checks.hpp"
 #include "ambra/numerics/constants.hpp"
 
@@ -12,6 +14,13 @@ namespace ambra::analysis {
 void RotorAnalysisOptions::validate() const {
   numerics::require_count(listed_modes, 1, 1000, "rotor.listed_modes");
   truncation.validate();
+  if (supported_speed_rad_s) {
+    numerics::require_in_closed(*supported_speed_rad_s, 0.0, models::rpm_to_rad_s(1e7),
+                                "rotor.supported_speed");
+  }
+  if (supported_campbell) supported_campbell->validate();
+  numerics::require_in_closed(supported_max_frequency_hz, 1e-3, 1e7,
+                              "rotor.supported_max_frequency_hz");
 }
 
 RotorAnalysis analyze_rotor(const models::AmbMachine& machine,
@@ -64,6 +73,33 @@ RotorAnalysis analyze_rotor(const models::AmbMachine& machine,
     }
   }
   r.truncation = check_rotor_truncation(machine, fe, modes, reduction, options.truncation);
+
+  if (options.supported_speed_rad_s || options.supported_campbell) {
+    if (fe.supports.empty()) {
+      throw std::invalid_argument(
+          "the rotor has no [[rotor.supports]]: its poles on passive supports need at least one");
+    }
+    const SupportedRotorEigenproblem problem(fe, modes, reduction);
+    const std::string& name = machine.name;
+    if (options.supported_speed_rad_s) {
+      double band = 0.0;
+      SupportedRotorMethod method = SupportedRotorMethod::kShiftInvert;
+      const std::vector<ModalPole> p = problem.poles(
+          *options.supported_speed_rad_s, options.supported_max_frequency_hz, band, method);
+      if (method == SupportedRotorMethod::kDense) ++r.dense_supported_points;
+      CampbellResult& one = r.supported_poles.emplace();
+      one.machine = name;
+      append_campbell_point(one, *options.supported_speed_rad_s, p, band,
+                            options.supported_max_frequency_hz);
+    }
+    if (options.supported_campbell) {
+      CampbellOptions c = *options.supported_campbell;
+      if (c.max_speed_rad_s == 0.0) c.max_speed_rad_s = machine.max_speed_rad_s;
+      int dense = 0;
+      r.supported_campbell = sweep_supported_rotor_campbell(problem, c, name, &dense);
+      r.dense_supported_points += dense;
+    }
+  }
   return r;
 }
 

@@ -8,9 +8,9 @@
 #include <random>
 #include <stdexcept>
 
+#include "ambra/numerics/argument_checks.hpp"
 #include "ambra/numerics/real_eigenvalue_crossings.hpp"
 #include "ambra/numerics/semidefinite_program.hpp"
-#include "ambra/numerics/argument_checks.hpp"
 
 namespace ambra::analysis {
 
@@ -678,7 +678,7 @@ MuBounds structured_singular_value(const Eigen::MatrixXcd& m_in, const BlockStru
   out.upper = std::max(hi * norm, certified_mu_upper_bound(m, out.d_scaling, out.g_scaling));
   out.bisection_floor = lo * norm;
   out.status = (hi - lo) > options.relative_tolerance * hi ? MuBounds::Status::kSolveLimit
-                                                            : MuBounds::Status::kConverged;
+                                                           : MuBounds::Status::kConverged;
   return out;
 }
 

@@ -132,7 +132,7 @@ std::optional<NearestPoles> nearest_poles(const SupportedRotorSecondOrderSystem&
 SupportedRotorEigenproblem::SupportedRotorEigenproblem(
     const models::FiniteElementRotor& rotor, const models::FreeFreeModes& modes,
     const models::ModalReductionOptions& reduction)
-    : plane_dofs_(rotor.num_dofs()) {
+    : plane_dofs_(rotor.num_dofs()), has_supports_(!rotor.supports.empty()) {
   AMBRA_DEMAND(modes.shapes.rows() == rotor.num_dofs() && modes.shapes.cols() == rotor.num_dofs());
   const Eigen::Index n = rotor.num_dofs();
   const models::ModalRotor all = models::reduce_to_modal_rotor(
@@ -300,13 +300,11 @@ std::vector<ModalPole> SupportedRotorEigenproblem::poles(double speed_rad_s,
   return dense_poles(speed_rad_s, band);
 }
 
-CampbellResult sweep_supported_rotor_campbell(const models::FiniteElementRotor& rotor,
-                                              const models::FreeFreeModes& modes,
-                                              const models::ModalReductionOptions& reduction,
+CampbellResult sweep_supported_rotor_campbell(const SupportedRotorEigenproblem& problem,
                                               const CampbellOptions& options,
-                                              const std::string& name) {
+                                              const std::string& name, int* dense_points) {
   options.validate();
-  if (rotor.supports.empty()) {
+  if (!problem.has_supports()) {
     throw std::invalid_argument(
         "the rotor has no [[rotor.supports]]: the Campbell diagram of the rotor on its own "
         "supports needs at least one (the machine's Campbell diagram with its AMBs is "
@@ -315,14 +313,15 @@ CampbellResult sweep_supported_rotor_campbell(const models::FiniteElementRotor& 
   if (!(options.max_speed_rad_s > 0.0)) {
     throw std::invalid_argument("campbell.max_speed_rad_s: the top speed must be > 0");
   }
-  const SupportedRotorEigenproblem problem(rotor, modes, reduction);
   CampbellResult result;
   result.machine = name;
+  if (dense_points != nullptr) *dense_points = 0;
   for (int i = 0; i < options.speeds; ++i) {
     const double speed = options.max_speed_rad_s * i / (options.speeds - 1);
     double band = 0.0;
     SupportedRotorMethod method = SupportedRotorMethod::kShiftInvert;
     const std::vector<ModalPole> p = problem.poles(speed, options.max_frequency_hz, band, method);
+    if (method == SupportedRotorMethod::kDense && dense_points != nullptr) ++*dense_points;
     append_campbell_point(result, speed, p, band, options.max_frequency_hz);
   }
   return result;

@@ -45,14 +45,14 @@ std::string pole_hover(const analysis::ModalPole& p) {
          ", " + p.mode_name + " " + whirl_name(p.whirl);
 }
 
-std::string pole_table(const std::vector<analysis::ModalPole>& poles) {
+}  // namespace
+
+std::string format_pole_table(const std::vector<analysis::ModalPole>& poles) {
   std::string s =
       "      Re [rad/s]   Im [rad/s]         f_n              damping     mode    whirl\n";
   for (const auto& p : poles) s += pole_line(p);
   return s;
 }
-
-}  // namespace
 
 std::string format_stability_summary(const analysis::MachineStability& r) {
   std::ostringstream s;
@@ -77,13 +77,14 @@ std::string format_stability_summary(const analysis::MachineStability& r) {
                                             " (" + r.least_damped.mode_name + ", " +
                                             whirl_name(r.least_damped.whirl) + ")");
   }
-  s << "\nClosed-loop poles (Im >= 0)\n" << pole_table(r.closed_loop_poles);
+  s << "\nClosed-loop poles (Im >= 0)\n" << format_pole_table(r.closed_loop_poles);
   return s.str();
 }
 
-std::string format_campbell_summary(const analysis::CampbellResult& r) {
+std::string format_campbell_summary(const analysis::CampbellResult& r,
+                                    const std::string& poles_of) {
   std::ostringstream s;
-  s << "Closed-loop poles over speed: " << r.machine << "\n\n";
+  s << poles_of << " over speed: " << r.machine << "\n\n";
   const auto& first = r.points.front();
   const auto& last = r.points.back();
   s << row("speeds", std::to_string(r.points.size()) + " from " + fixed(first.speed_rpm, 5) +
@@ -94,12 +95,13 @@ std::string format_campbell_summary(const analysis::CampbellResult& r) {
   s << row("least damped pole",
            "zeta " + fixed(r.min_damping) + " at " + fixed(r.min_damping_frequency_hz) + " Hz, " +
                fixed(r.min_damping_speed_rpm, 5) + " 1/min (" + r.min_damping_mode + ")");
-  s << "\nAt " << fixed(first.speed_rpm, 5) << " 1/min\n" << pole_table(first.poles);
-  s << "\nAt " << fixed(last.speed_rpm, 5) << " 1/min\n" << pole_table(last.poles);
+  s << "\nAt " << fixed(first.speed_rpm, 5) << " 1/min\n" << format_pole_table(first.poles);
+  s << "\nAt " << fixed(last.speed_rpm, 5) << " 1/min\n" << format_pole_table(last.poles);
   return s.str();
 }
 
-std::vector<ReportFile> render_campbell_figures(const analysis::CampbellResult& r) {
+std::vector<ReportFile> render_campbell_figures(const analysis::CampbellResult& r,
+                                                const std::string& loop, const std::string& stem) {
   // One series per (mode, whirl) and rank within it, so that lines join the same branch from
   // speed to speed; the degenerate pairs of standstill start both the forward and backward
   // branch of their mode.
@@ -140,17 +142,17 @@ std::vector<ReportFile> render_campbell_figures(const analysis::CampbellResult& 
     return out;
   };
   PlotOptions fo;
-  fo.title = "Campbell diagram (closed loop) - " + r.machine;
+  fo.title = "Campbell diagram (" + loop + ") - " + r.machine;
   fo.x_label = "speed [1/min]";
   fo.y_label = "natural frequency [Hz]";
   PlotOptions dopt;
-  dopt.title = "Damping of the closed-loop poles - " + r.machine;
+  dopt.title = "Damping of the poles (" + loop + ") - " + r.machine;
   dopt.x_label = "speed [1/min]";
   dopt.y_label = "damping ratio [-]";
   dopt.log_y = true;
-  return {{"campbell.svg", render_line_plot(values(frequency), fo)},
-          {"campbell_damping.svg", render_line_plot(values(damping), dopt)},
-          {"campbell.csv", csv.str()}};
+  return {{stem + ".svg", render_line_plot(values(frequency), fo)},
+          {stem + "_damping.svg", render_line_plot(values(damping), dopt)},
+          {stem + ".csv", csv.str()}};
 }
 
 std::vector<ReportFile> render_stability_figures(const analysis::MachineStability& r) {

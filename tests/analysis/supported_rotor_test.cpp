@@ -172,8 +172,10 @@ TEST(SupportedRotor, CampbellSplitsForwardAndBackwardWhirl) {
   options.speeds = 3;
   options.max_speed_rad_s = 5000.0;
   options.max_frequency_hz = 3000.0;
-  const CampbellResult c =
-      sweep_supported_rotor_campbell(b.rotor, b.modes, ModalReductionOptions{}, options, "test");
+  const SupportedRotorEigenproblem problem(b.rotor, b.modes, ModalReductionOptions{});
+  int dense = -1;
+  const CampbellResult c = sweep_supported_rotor_campbell(problem, options, "test", &dense);
+  EXPECT_EQ(dense, 0);
   ASSERT_EQ(c.points.size(), 3u);
   auto frequency = [&](std::size_t point, Whirl whirl) {
     for (const ModalPole& p : c.points[point].poles) {
@@ -194,15 +196,13 @@ TEST(SupportedRotor, CampbellNeedsSupportsAndATopSpeed) {
   CampbellOptions options;
   options.max_speed_rad_s = 0.0;
   const Built b = build(g);
-  EXPECT_THROW(
-      sweep_supported_rotor_campbell(b.rotor, b.modes, ModalReductionOptions{}, options, "x"),
-      std::invalid_argument);
+  const SupportedRotorEigenproblem supported(b.rotor, b.modes, ModalReductionOptions{});
+  EXPECT_THROW(sweep_supported_rotor_campbell(supported, options, "x"), std::invalid_argument);
   g.supports.clear();
   const Built free = build(g);
+  const SupportedRotorEigenproblem unsupported(free.rotor, free.modes, ModalReductionOptions{});
   options.max_speed_rad_s = 100.0;
-  EXPECT_THROW(
-      sweep_supported_rotor_campbell(free.rotor, free.modes, ModalReductionOptions{}, options, "x"),
-      std::invalid_argument);
+  EXPECT_THROW(sweep_supported_rotor_campbell(unsupported, options, "x"), std::invalid_argument);
 }
 
 }  // namespace

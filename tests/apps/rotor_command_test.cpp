@@ -2,6 +2,7 @@
 // same machine written in modal form by `ambra rotor --write-modal` gives the same analyses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -93,6 +94,87 @@ TEST(CliRotor, BadOptionsAreRefused) {
   EXPECT_TRUE(std::filesystem::is_directory(folder));
   const auto with_break = run_cli({"rotor", kBeamFile, "--break", "sensor-output"});
   EXPECT_EQ(with_break.exit_code, 2);  // the rotor's analyses have no loop break to choose
+}
+
+// The mode shapes: scaled to a largest |w| of 1; the translation is w = 1 everywhere, the tilt
+// is w ∝ z − z_cg, so its zero lies at the centre of gravity the JSON reports (linear
+// interpolation between the two nodes around it is exact for a straight line: 1e-12 m).
+// The figure marks the non-collocated mode with its warning.
+TEST(CliRotor, ModeShapesAndTheirFigure) {
+  const std::filesystem::path out = ambra::testing::scratch_dir() / "rotor-modes";
+  const auto run = run_cli({"rotor", kBeamFile, "--json", "--out", out.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  const auto& shapes = j["mode_shapes"];
+  ASSERT_EQ(shapes.size(), 5u);  // translation, tilt, 2 kept bending modes, 1 beyond
+  EXPECT_FALSE(shapes[4]["kept"].get<bool>());
+  const std::vector<double> z = j["node_positions_m"].get<std::vector<double>>();
+  for (const auto& m : shapes) {
+    const std::vector<double> w = m["deflection"].get<std::vector<double>>();
+    ASSERT_EQ(w.size(), z.size());
+    double largest = 0.0;
+    for (const double v : w) largest = std::max(largest, std::abs(v));
+    EXPECT_DOUBLE_EQ(largest, 1.0) << m["mode"];
+  }
+  for (const double v : shapes[0]["deflection"].get<std::vector<double>>()) {
+    EXPECT_NEAR(v, 1.0, 1e-12);
+  }
+  const std::vector<double> tilt = shapes[1]["deflection"].get<std::vector<double>>();
+  double zero = -1.0;
+  for (std::size_t i = 0; i + 1 < tilt.size(); ++i) {
+    if (tilt[i] * tilt[i + 1] <= 0.0) {
+      zero = z[i] + (z[i + 1] - z[i]) * tilt[i] / (tilt[i] - tilt[i + 1]);
+    }
+  }
+  EXPECT_NEAR(zero, j["center_of_gravity_m"].get<double>(), 1e-12);
+  const std::string svg = read_file((out / "rotor_modes.svg").string());
+  EXPECT_NE(svg.find("warning: a node between sensor 2 and bearing 2"), std::string::npos);
+  EXPECT_NE(svg.find("touchdown A"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(out / "rotor_modes.csv"));
+}
+
+// The Campbell diagram on the touchdown bearings and the poles at one speed: the speed's poles
+// are the sweep's at the same speed (one eigenproblem, two routes through the command), the
+// standstill poles come in x–y pairs (degenerate), and the figures are written.
+TEST(CliRotor, CampbellOnThePassiveSupports) {
+  const std::filesystem::path out = ambra::testing::scratch_dir() / "rotor-campbell";
+  const auto run = run_cli({"rotor", kBeamFile, "--campbell", "--speeds", "3", "--speed", "25000",
+                            "--max-frequency", "3000", "--json", "--out", out.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  const auto& points = j["supported_campbell"]["points"];
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(j["supported_dense_points"].get<int>(), 0);
+  for (const auto& p : points[0]["poles"]) EXPECT_EQ(p["whirl"], "degenerate") << p;
+  const auto& middle = points[1]["poles"];
+  const auto& one = j["supported_poles"]["points"][0]["poles"];
+  ASSERT_EQ(one.size(), middle.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i]["real_rad_s"], middle[i]["real_rad_s"]) << i;
+    EXPECT_EQ(one[i]["imag_rad_s"], middle[i]["imag_rad_s"]) << i;
+    EXPECT_LE(one[i]["natural_frequency_hz"].get<double>(), 3000.0);
+  }
+  for (const char* f : {"rotor_campbell.svg", "rotor_campbell_damping.svg", "rotor_campbell.csv"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  }
+}
+
+// A file without [[rotor.supports]]: --campbell and --speed are refused with the reason.
+TEST(CliRotor, SupportedAnalysesNeedSupports) {
+  std::string text = read_file(kBeamFile);
+  for (std::size_t at; (at = text.find("[[rotor.supports]]")) != std::string::npos;) {
+    text.erase(at, text.find("\n\n", at) - at);
+  }
+  const std::filesystem::path path = ambra::testing::scratch_dir() / "no-supports.toml";
+  std::ofstream(path) << text;
+  ASSERT_EQ(run_cli({"rotor", path.string()}).exit_code, 0);
+  for (const char* option : {"--campbell", "--speed"}) {
+    std::vector<std::string> args{"rotor", path.string(), option};
+    if (std::string(option) == "--speed") args.push_back("1000");
+    const auto run = run_cli(args);
+    EXPECT_EQ(run.exit_code, 2) << option;
+    EXPECT_NE(run.err.find("[[rotor.supports]]"), std::string::npos) << run.err;
+  }
 }
 
 TEST(CliRotor, AModalRotorFileIsRefused) {

@@ -1,8 +1,10 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "ambra/analysis/machine_poles.hpp"
 #include "ambra/analysis/rotor_truncation.hpp"
 #include "ambra/models/amb_machine.hpp"
 #include "ambra/models/finite_element_rotor.hpp"
@@ -36,6 +38,12 @@ struct RotorModeShape {
 struct RotorAnalysisOptions {
   int listed_modes = 10;  ///< free-free bending frequencies listed, in [1, 1000]
   RotorTruncationOptions truncation;
+  /// The poles of the full finite-element rotor on its passive supports at this spin speed
+  /// [rad/s] (SupportedRotorEigenproblem), up to supported_max_frequency_hz.
+  std::optional<double> supported_speed_rad_s;
+  /// Its Campbell diagram (sweep_supported_rotor_campbell); max_speed_rad_s 0: the machine's.
+  std::optional<CampbellOptions> supported_campbell;
+  double supported_max_frequency_hz = 5000.0;  ///< for supported_speed_rad_s, > 0
 
   /// Throws std::invalid_argument naming the field.
   void validate() const;
@@ -54,10 +62,16 @@ struct RotorAnalysis {
   std::vector<RotorModeShape> mode_shapes;
   std::vector<NonCollocatedMode> non_collocated;
   RotorTruncation truncation;
+  /// RotorAnalysisOptions::supported_speed_rad_s's poles, as a one-point sweep.
+  std::optional<CampbellResult> supported_poles;
+  std::optional<CampbellResult> supported_campbell;
+  int dense_supported_points =
+      0;  ///< speeds that needed the dense method (see SupportedRotorMethod)
 };
 
-/// `rotor` and `modes` are the finite-element model of `geometry` and its free-free modes, from
-/// which `machine`'s modal rotor was reduced with `reduction`.
+/// Throws std::invalid_argument when a supported-rotor analysis is asked of a rotor without
+/// supports. `rotor` and `modes` are the finite-element model of `geometry` and its free-free
+/// modes, from which `machine`'s modal rotor was reduced with `reduction`.
 RotorAnalysis analyze_rotor(const models::AmbMachine& machine,
                             const models::RotorGeometry& geometry,
                             const models::FiniteElementRotor& rotor,

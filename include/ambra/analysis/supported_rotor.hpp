@@ -60,6 +60,7 @@ class SupportedRotorEigenproblem {
                                SupportedRotorMethod& method) const;
 
   int num_dofs() const { return 2 * plane_dofs_; }  ///< both planes
+  bool has_supports() const { return has_supports_; }
 
  private:
   using SecondOrderSystem = SupportedRotorSecondOrderSystem;
@@ -72,6 +73,7 @@ class SupportedRotorEigenproblem {
                                double max_frequency_rad_s) const;
 
   int plane_dofs_ = 0;
+  bool has_supports_ = false;
   Eigen::SparseMatrix<double> polar_;           // [0 P; −P 0], per unit speed
   std::unique_ptr<SecondOrderSystem> coupled_;  // both planes; null: K singular
   // Each plane alone, for a rotor whose planes decouple at standstill (no cross-coupled
@@ -89,13 +91,12 @@ class SupportedRotorEigenproblem {
 /// The Campbell diagram of the full finite-element rotor on its passive supports: the poles
 /// (SupportedRotorEigenproblem::poles) at options.speeds equally spaced speeds from 0 to
 /// options.max_speed_rad_s (which must be given, > 0), with append_campbell_point's verdict and
-/// least damped pole. `name` is the result's machine name. Throws std::invalid_argument when the
-/// rotor has no supports (a free-free rotor has no Campbell diagram of its own: its rigid-body
-/// modes stay at s = 0), std::runtime_error when the eigensolvers fail.
-CampbellResult sweep_supported_rotor_campbell(const models::FiniteElementRotor& rotor,
-                                              const models::FreeFreeModes& modes,
-                                              const models::ModalReductionOptions& reduction,
+/// least damped pole. `name` is the result's machine name; `dense_points` (when given) receives
+/// how many speeds needed the dense method. Throws std::invalid_argument when the rotor has no
+/// supports (a free-free rotor has no Campbell diagram of its own: its rigid-body modes stay at
+/// s = 0) or no top speed is given, std::runtime_error when the eigensolvers fail.
+CampbellResult sweep_supported_rotor_campbell(const SupportedRotorEigenproblem& problem,
                                               const CampbellOptions& options,
-                                              const std::string& name);
+                                              const std::string& name, int* dense_points = nullptr);
 
 }  // namespace ambra::analysis

@@ -54,11 +54,21 @@ std::string format_stability_summary(const analysis::MachineStability& result);
 
 /// Summary of `ambra campbell`: stability over the speed range, the least damped pole, and the
 /// poles at standstill and top speed.
-std::string format_campbell_summary(const analysis::CampbellResult& result);
+/// `poles_of` names whose poles they are (the machine's closed loop, a rotor on its supports).
+std::string format_campbell_summary(const analysis::CampbellResult& result,
+                                    const std::string& poles_of = "Closed-loop poles");
 
 /// campbell.svg (natural frequency vs speed, per mode and whirl), campbell_damping.svg and
 /// campbell.csv.
-std::vector<ReportFile> render_campbell_figures(const analysis::CampbellResult& result);
+/// `loop` names the system in the titles, `stem` the files (STEM.svg, STEM_damping.svg,
+/// STEM.csv).
+std::vector<ReportFile> render_campbell_figures(const analysis::CampbellResult& result,
+                                                const std::string& loop = "closed loop",
+                                                const std::string& stem = "campbell");
+
+/// A table of poles, one per line: real and imaginary part, natural frequency, damping ratio,
+/// mode and whirl.
+std::string format_pole_table(const std::vector<analysis::ModalPole>& poles);
 
 /// poles.svg (closed-loop poles in the s-plane, Hz) and poles.csv.
 std::vector<ReportFile> render_stability_figures(const analysis::MachineStability& result);
