@@ -43,8 +43,8 @@ echo
 # A rotor described by its geometry (issue 20): the finite-element rotor reduced to its modes,
 # then the same machine analyses.
 beam=examples/beam-compressor.toml
-echo "=== ambra rotor $beam ==="
-"$ambra" rotor "$beam" --out "$out/beam-compressor-rotor"
+echo "=== ambra rotor $beam --campbell ==="
+"$ambra" rotor "$beam" --campbell --out "$out/beam-compressor-rotor"
 echo
 echo "=== ambra poles $beam --speed 50000 ==="
 "$ambra" poles "$beam" --speed 50000 --out "$out/beam-compressor-poles-50000rpm"

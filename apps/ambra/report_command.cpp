@@ -20,6 +20,7 @@
 #include "ambra/io/levitation_bearing_file.hpp"
 #include "ambra/io/overrides.hpp"
 #include "ambra/io/review_report.hpp"
+#include "ambra/io/rotor_geometry_file.hpp"
 #include "ambra/simulation/gain_study.hpp"
 #include "ambra/simulation/time_simulation.hpp"
 #include "commands.hpp"
@@ -152,6 +153,19 @@ int run_machine_report(const ReportArguments& a, const std::string& dir) {
               << " gain factors at standstill\n";
     in.hammer = simulation::run_gain_study(machine, "hammer", simulation::hammer_test_options(0.0),
                                            simulation::paper_gain_factors());
+  }
+  if (m.file.rotor_geometry) {
+    const io::RotorGeometryInput& g = *m.file.rotor_geometry;
+    analysis::RotorAnalysisOptions options;
+    if (!g.geometry.supports.empty() && machine.max_speed_rad_s > 0.0) {
+      std::cerr << "ambra report: the rotor by geometry and its Campbell diagram on its supports\n";
+      options.supported_campbell.emplace().speeds = a.campbell_speeds;
+    } else {
+      std::cerr << "ambra report: the rotor by geometry\n";
+    }
+    in.rotor = io::RotorReviewInputs{analysis::analyze_rotor(machine, g.geometry, g.finite_elements,
+                                                             g.modes, g.reduction, options),
+                                     g.geometry};
   }
   const io::ReportProvenance provenance{reproduce_command(a, dir), AMBRA_VERSION, m.file.source};
   return deliver(finish(io::render_machine_review(in, provenance), "ambra report: " + machine.name,

@@ -11,6 +11,7 @@
 #include "ambra/io/enum_names.hpp"
 #include "ambra/io/machine_report.hpp"
 #include "ambra/io/robustness_report.hpp"
+#include "ambra/io/rotor_report.hpp"
 #include "ambra/io/svg_plot.hpp"
 #include "plot_styles.hpp"
 #include "text_format.hpp"
@@ -278,6 +279,33 @@ std::vector<VerdictItem> machine_verdict(const MachineReviewInputs& in) {
                      " with the magnetic circuit's linearization",
                  failures.empty() ? Level::kPass : Level::kFail});
   }
+  if (in.rotor) {
+    const analysis::RotorAnalysis& r = in.rotor->analysis;
+    double poles = 0.0, plant = 0.0;
+    for (const analysis::RotorTruncationAtSpeed& t : r.truncation.speeds) {
+      poles = std::max(poles, t.pole_error);
+      plant = std::max(plant, t.response_error);
+    }
+    // 1 % on the poles is what a designer reads off a Campbell diagram; beyond it the kept modes
+    // do not represent the rotor the controller sees (docs/machine-files.md, the rotor by
+    // geometry): a warning, since the machine's verdicts rest on the reduced model.
+    v.push_back({"Does the reduced rotor (" + std::to_string(r.truncation.kept_modes) + " of " +
+                     std::to_string(r.truncation.full_modes) +
+                     " modes) represent the finite-element rotor in the loop?",
+                 "closed-loop poles within " + fixed(100.0 * poles) + " %, plant within " +
+                     fixed(100.0 * plant) + " % up to " + fixed(r.truncation.band_hz) +
+                     " Hz (standstill and top speed)",
+                 poles <= 0.01 ? Level::kPass : Level::kWarning});
+    std::string modes;
+    for (const analysis::NonCollocatedMode& m : r.non_collocated) {
+      modes += (modes.empty() ? "" : "; ") + m.mode_name + " (" + fixed(m.frequency_hz) +
+               " Hz) between sensor " + std::to_string(m.sensor + 1) + " and bearing " +
+               std::to_string(m.bearing + 1);
+    }
+    v.push_back({"Does a kept mode have a node between a sensor and its bearing?",
+                 modes.empty() ? "no" : "yes: " + modes + " (non-collocated; see the rotor page)",
+                 modes.empty() ? Level::kPass : Level::kWarning});
+  }
   return v;
 }
 
@@ -542,6 +570,34 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
     report.sections.push_back(std::move(large));
   }
 
+  if (in.rotor) {
+    const analysis::RotorAnalysis& r = in.rotor->analysis;
+    HtmlSection page{"rotor", "Rotor by geometry", {}};
+    page.blocks.push_back(paragraph(
+        "The rotor built from its geometry: Timoshenko beam elements with the disks and the "
+        "non-structural masses, its free-free modes, and the modal rotor of the machine model "
+        "(the kept modes), whose truncation error is measured against the full finite-element "
+        "model in the same loop (docs/machine-files.md)."));
+    const std::map<std::string, std::string> captions = {
+        {"rotor_modes.svg",
+         "The rotor's outline with its bearing (solid), sensor (dashed) and support (dotted) "
+         "planes, and the free-free mode shapes; a warning where a kept mode has a node between "
+         "a sensor and its bearing."},
+        {"rotor_campbell.svg",
+         "Campbell diagram of the full finite-element rotor on its passive supports (AMBs off)."},
+        {"rotor_campbell_damping.svg", "Damping of the rotor's poles on its passive supports."}};
+    for (ReportFile& f : render_rotor_figures(r, in.rotor->geometry, in.machine)) {
+      const auto caption = captions.find(f.name);
+      if (caption == captions.end()) {
+        w.add(std::move(f));
+      } else {
+        page.blocks.push_back(w.figure(f, caption->second));
+      }
+    }
+    page.blocks.push_back(preformatted(format_rotor_summary(r, in.machine.name)));
+    report.sections.push_back(std::move(page));
+  }
+
   nlohmann::json json;
   json["ambra_version"] = provenance.version;
   json["command"] = provenance.command;
@@ -559,6 +615,7 @@ std::vector<ReportFile> render_machine_review(const MachineReviewInputs& in,
   json["sensitivity"] = list(in.sensitivity);
   if (!in.robustness.empty()) json["robustness"] = list(in.robustness);
   if (in.hammer) json["hammer"] = to_json(*in.hammer);
+  if (in.rotor) json["rotor"] = to_json(in.rotor->analysis, in.machine.rotor);
 
   std::vector<ReportFile> files = w.take();
   files.push_back({"report.json", json.dump(2) + "\n"});

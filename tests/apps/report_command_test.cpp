@@ -61,6 +61,40 @@ TEST(CliReport, MachineReportWritesPageFiguresDataAndVerdict) {
   EXPECT_EQ(json.at("stability").size(), 1u);
 }
 
+// A rotor by geometry gets the rotor page: mode shapes with the planes, the Campbell diagram on
+// its passive supports, the rotor's JSON, and two verdict lines (the truncation error, the
+// non-collocated mode the beam compressor has by design: bending 1 between sensor 2 and
+// bearing 2).
+fs::path beam_report() {
+  static const fs::path dir = [] {
+    const fs::path d = scratch_dir() / "beam-report";
+    const CliRun run =
+        run_cli({"report", ambra::testing::kExamplesDir + "beam-compressor.toml", "--no-robustness",
+                 "--speed", "0", "--campbell-speeds", "3", "--out", d.string()});
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find("[WARNING] Does a kept mode have a node between a sensor and its "
+                           "bearing?"),
+              std::string::npos)
+        << run.out;
+    EXPECT_NE(run.out.find("Does the reduced rotor (4 of 74 modes) represent"), std::string::npos)
+        << run.out;
+    return d;
+  }();
+  return dir;
+}
+
+TEST(CliReport, RotorByGeometryGetsTheRotorPage) {
+  const fs::path d = beam_report();
+  for (const char* f : {"rotor_modes.svg", "rotor_modes.csv", "rotor_campbell.svg",
+                        "rotor_campbell_damping.svg", "rotor_campbell.csv"}) {
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  }
+  const auto json = nlohmann::json::parse(read_text(d / "report.json"));
+  EXPECT_EQ(json.at("rotor").at("mode_shapes").size(), 5u);
+  EXPECT_EQ(json.at("rotor").at("supported_campbell").at("points").size(), 3u);
+  EXPECT_NE(read_text(d / "report.html").find("id=\"page-rotor\""), std::string::npos);
+}
+
 TEST(CliReport, BearingReportWithPngFigures) {
   const fs::path d = mbc500_report();
   for (const char* f : {"figure5_S_CM.svg", "figure5_S_CM.png", "figure7_parameters.png"}) {
@@ -197,6 +231,10 @@ TEST(CliReportBrowser, CompressorReportLoadsWithEveryPlotDrawn) {
             0);
   ASSERT_TRUE(fs::exists(shot));
   EXPECT_GT(fs::file_size(shot), 50000u);  // a page with plots, not a blank window
+}
+
+TEST(CliReportBrowser, BeamCompressorReportLoadsWithEveryPlotDrawn) {
+  expect_page_clean(beam_report() / "report.html", "beam compressor report");
 }
 
 TEST(CliReportBrowser, Mbc500LimitsReportLoadsWithEveryPlotDrawn) {

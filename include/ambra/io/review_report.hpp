@@ -11,6 +11,7 @@
 #include "ambra/analysis/machine_poles.hpp"
 #include "ambra/analysis/machine_stability.hpp"
 #include "ambra/analysis/robustness.hpp"
+#include "ambra/analysis/rotor_analysis.hpp"
 #include "ambra/io/html_report.hpp"
 #include "ambra/io/limits_report.hpp"
 #include "ambra/io/simulation_report.hpp"
@@ -28,6 +29,12 @@ struct ReportProvenance {
 /// The analyses of a paper-000 machine that `ambra report` runs, per speed in the same order
 /// (stability, nyquist, loci and sensitivity each have one entry per speed; robustness one per
 /// speed or none when it was not run).
+/// The rotor of a machine file given by its geometry, for the report's rotor page.
+struct RotorReviewInputs {
+  analysis::RotorAnalysis analysis;
+  models::RotorGeometry geometry;
+};
+
 struct MachineReviewInputs {
   models::AmbMachine machine;
   std::vector<double> speeds_rpm;
@@ -40,6 +47,9 @@ struct MachineReviewInputs {
   /// Paper 000's hammer test at standstill over its gain factors (issue 9), when every bearing
   /// has a magnetic circuit; absent otherwise.
   std::optional<simulation::GainStudy> hammer;
+  /// When the file gives the rotor by its geometry: `ambra rotor`'s analyses (with the
+  /// Campbell diagram on the passive supports when the file has them).
+  std::optional<RotorReviewInputs> rotor;
 };
 
 /// The verdict a design review asks for, in this order: nominally stable at the analysed
@@ -48,7 +58,9 @@ struct MachineReviewInputs {
 /// phase, per speed; the performance circle at loop ×1; the ISO 14839-3 zone per bearing axis
 /// (worst over the speeds); and, when the comparison was run, robust stability of the file's
 /// whole set by the exact worst-case search; with the hammer test, every gain factor of the
-/// file's [gain_lower, gain_upper] large-signal stable. Throws std::invalid_argument when the
+/// file's [gain_lower, gain_upper] large-signal stable; with a rotor by geometry, the
+/// truncation error of its modal rotor and the kept modes a sensor sees in antiphase with its
+/// bearing. Throws std::invalid_argument when the
 /// per-speed vectors disagree in length.
 std::vector<VerdictItem> machine_verdict(const MachineReviewInputs& inputs);
 
