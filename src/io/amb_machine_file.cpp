@@ -336,10 +336,12 @@ AmbMachineFile build_machine_file(TomlDocument& document, std::span<const Overri
     try {
       m.rotor = models::reduce_to_modal_rotor(g.finite_elements, g.modes, g.reduction);
     } catch (const std::invalid_argument& e) {
-      // "rotor.modes.bending = N: the mesh has only ...": the field and value are the table's.
+      // "rotor.modes.bending = N: the mesh has only ..." or "rotor.modes.damping: 3 ratios for 2
+      // bending modes ...": the field and value are the table's.
       const std::string what = e.what();
       const auto colon = what.find(": ");
-      rotor.require_table("modes").fail("bending",
+      const bool damping = what.rfind("rotor.modes.damping", 0) == 0;
+      rotor.require_table("modes").fail(damping ? "damping_ratios" : "bending",
                                         colon == std::string::npos ? what : what.substr(colon + 2));
     }
   }

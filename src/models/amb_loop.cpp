@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "ambra/numerics/check.hpp"
 #include "ambra/lti/interconnect.hpp"
+#include "ambra/numerics/check.hpp"
 
 namespace ambra::models {
 
@@ -199,6 +199,19 @@ double solve_in_place(SquareMatrix& z, RhsMatrix& f) {
   return largest > 0.0 ? smallest_pivot / largest : 0.0;
 }
 
+// solve_in_place's answer for a large Z (a finite-element rotor keeps hundreds of modes): Eigen's
+// blocked LU with partial pivoting by modulus, whose inner loops run down the columns that
+// Eigen stores, where the elimination above walks along rows (stride n) and was 97 % of a
+// 264-mode rotor's truncation check. The same proxy: the smallest pivot over Z's largest entry.
+double solve_blocked(Eigen::MatrixXcd& z, Eigen::MatrixXcd& f) {
+  const double largest = z.cwiseAbs().maxCoeff();
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(z);
+  const double smallest_pivot = lu.matrixLU().diagonal().cwiseAbs().minCoeff();
+  if (!(smallest_pivot > 0.0) || !(largest > 0.0)) return 0.0;
+  f = lu.solve(f);
+  return smallest_pivot / largest;
+}
+
 // The halves of an isotropic loop in matrices of bounded size (stack storage, no allocation
 // per frequency) where the machine is small enough, Eigen::Dynamic otherwise.
 template <int MaxModes, int MaxChannels>
@@ -248,7 +261,13 @@ void evaluate_halves(const AmbMachine& m, const Eigen::MatrixXd& stiffness,
     Forcing q = forcing;
     // Z(s) is singular exactly at the rotor's poles: a pivot at rounding level of its largest
     // entry says s is (numerically) one of them.
-    if (!(solve_in_place(z, q) > 1e2 * std::numeric_limits<double>::epsilon())) return fail();
+    double pivot = 0.0;
+    if constexpr (MaxModes == Eigen::Dynamic) {
+      pivot = solve_blocked(z, q);
+    } else {
+      pivot = solve_in_place(z, q);
+    }
+    if (!(pivot > 1e2 * std::numeric_limits<double>::epsilon())) return fail();
     // Coefficient-wise products: these matrices are a few entries, where the blocked GEMM path
     // costs more than the arithmetic.
     Small p = r.sensor_output.cast<cd>().lazyProduct(q);

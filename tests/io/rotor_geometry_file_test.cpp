@@ -177,5 +177,56 @@ TEST(IoRotorGeometryFile, BadGeometryIsReportedAtItsLine) {
   }
 }
 
+// The supports, the stiffness diameter and the modal damping: each rule at its line.
+TEST(IoRotorGeometryFile, BadSupportsStiffnessDiameterAndDampingAreReportedAtTheirLine) {
+  {  // a support stiffness of 1e300 N/m
+    const InputError e = error_in(beam_with("k_xx = 2e7", "k_xx = 1e300"));
+    expect_located(e, "beam-compressor.toml", beam_line("k_xx = 2e7"), "rotor.supports[0].k_xx");
+  }
+  {  // a damping coefficient below the range's 1e-6 N*s/m (and not 0)
+    const InputError e = error_in(beam_with("c_yy = 2000.0", "c_yy = 1e-12", 2));
+    expect_located(e, "beam-compressor.toml", beam_line("c_yy = 2000.0", 2),
+                   "rotor.supports[1].c_yy");
+  }
+  {  // a support beyond the rotor's end
+    const InputError e = error_in(beam_with("position_m = 0.545", "position_m = 0.65"));
+    expect_located(e, "beam-compressor.toml", beam_line("position_m = 0.545"),
+                   "rotor.supports[1].position_m");
+  }
+  {  // a stiffness diameter on the cone
+    const InputError e = error_in(beam_with("outer_diameter_left_m = 0.06",
+                                            "outer_diameter_left_m = 0.06\n"
+                                            "stiffness_diameter_m = 0.05"));
+    expect_located(e, "beam-compressor.toml", beam_line("outer_diameter_left_m = 0.06") + 1,
+                   "rotor.shaft[6].stiffness_diameter_m");
+    expect_contains(e.what(), "cylindrical section only");
+  }
+  {  // a stiffness diameter inside the bore
+    const InputError e =
+        error_in(beam_with("length_m = 0.06\nouter_diameter_m = 0.06\n",
+                           "length_m = 0.06\nouter_diameter_m = 0.06\ninner_diameter_m = 0.03\n"
+                           "stiffness_diameter_m = 0.02\n"));
+    expect_located(e, "beam-compressor.toml", beam_line("outer_diameter_m = 0.06") + 2,
+                   "rotor.shaft[0].stiffness_diameter_m");
+    expect_contains(e.what(), "must exceed the bore 0.03 m");
+  }
+  {  // a damping ratio above 1
+    const InputError e = error_in(beam_with("damping_ratios = [0.003]", "damping_ratios = [1.5]"));
+    expect_located(e, "beam-compressor.toml", beam_line("damping_ratios"),
+                   "rotor.modes.damping_ratios[0]");
+  }
+  {  // three ratios for two kept bending modes
+    const InputError e =
+        error_in(beam_with("damping_ratios = [0.003]", "damping_ratios = [0.003, 0.004, 0.005]"));
+    expect_located(e, "beam-compressor.toml", beam_line("damping_ratios"),
+                   "rotor.modes.damping_ratios");
+    expect_contains(e.what(), "3 ratios for 2 bending modes");
+  }
+  {  // a Poisson ratio at -1
+    const InputError e = error_in(beam_with("nu = 0.3", "nu = -1.0"));
+    expect_located(e, "beam-compressor.toml", beam_line("nu = 0.3"), "materials[0].nu");
+  }
+}
+
 }  // namespace
 }  // namespace ambra::io
