@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "ambra/numerics/constants.hpp"
@@ -380,6 +381,84 @@ TEST(FiniteElementRotor, RossRotorExampleFrequencies) {
   for (int i = 0; i < 4; ++i) EXPECT_EQ(std::round(w[i]), ross[i]) << w[i];
 }
 
+// Friswell, Penny, Garvey and Lees, "Dynamics of Rotating Machines" (2010), examples 5.9.1
+// (isotropic bearings), 5.9.2 (anisotropic) and 5.9.9 (overhung disk), as ROSS rebuilds and
+// checks them (petrobras/ross, ross/tests/test_examples.py, rotor_example1..3, asserted there to
+// 1e-3 relative): the shaft of the ROSS peer test above (1.5 m, 50 mm, steel E = 211 GPa,
+// G = 81.2 GPa, ρ = 7810 kg/m³) in six Timoshenko elements of 0.25 m, the disks from their
+// geometry. The lowest six natural frequencies |λ| [rad/s] at 0 and 4000 1/min, printed with
+// two decimals; ambra's agree to the printed digits: 1e-4 relative covers the rounding of the
+// smallest (76.19: 6.6e-5). ROSS builds 5.9.2 with 48 elements; its printed values are those
+// of six (ambra's 48-element model gives 679.30 and 716.56 for the fifth and sixth, 3e-4 below
+// the printed 679.49 and 716.79, as a refined mesh converges from above; ROSS's 1e-3 passes
+// either), so six it is here.
+struct FriswellExample {
+  const char* name;
+  double element;
+  std::vector<std::pair<double, double>> disks;  // position [m], outer diameter [m]
+  std::vector<double> supports;                  // positions [m]
+  double kxx, kyy;
+  std::vector<double> standstill, at_4000_rpm;
+};
+
+TEST(FiniteElementRotor, FriswellExamplesAsRossChecksThem) {
+  const std::vector<FriswellExample> examples = {
+      {"5.9.1",
+       0.25,
+       {{0.5, 0.28}, {1.0, 0.35}},
+       {0.0, 1.5},
+       1e6,
+       1e6,
+       {86.66, 86.66, 274.31, 274.31, 716.78, 716.78},
+       {85.39, 87.80, 251.78, 294.71, 600.18, 827.08}},
+      {"5.9.2",
+       0.25,
+       {{0.5, 0.28}, {1.0, 0.35}},
+       {0.0, 1.5},
+       1e6,
+       8e5,
+       {82.65, 86.66, 254.52, 274.31, 679.49, 716.79},
+       {82.33, 86.86, 239.64, 287.25, 583.49, 806.89}},
+      {"5.9.9",
+       0.25,
+       {{1.5, 0.35}},
+       {0.0, 1.0},
+       1e7,
+       1e7,
+       {90.14, 90.14, 630.73, 630.73, 830.43, 830.43},
+       {76.19, 103.91, 565.99, 634.23, 647.75, 1174.2}},
+  };
+  for (const FriswellExample& x : examples) {
+    RotorGeometry g;
+    g.materials = {{"steel", 211e9, 81.2e9, 7810.0}};
+    g.shaft = {cylinder(1.5, 0.05)};
+    g.max_element_length_m = x.element;
+    for (const auto& [z, outer] : x.disks) {
+      const double m = 7810.0 * kPi * (outer * outer - 0.05 * 0.05) * 0.07 / 4.0;
+      const double ip = m * (outer * outer + 0.05 * 0.05) / 8.0;
+      g.disks.push_back({"disk", z, m, ip, ip / 2.0 + m * 0.07 * 0.07 / 12.0});
+    }
+    for (const double z : x.supports) g.supports.push_back({"bearing", z, x.kxx, 0.0, 0.0, x.kyy});
+    const FiniteElementRotor r = build_finite_element_rotor(g);
+    for (const bool spinning : {false, true}) {
+      const auto poles = supported_rotor_poles(r, spinning ? 4000.0 * kPi / 30.0 : 0.0);
+      ASSERT_TRUE(poles.has_value());
+      std::vector<double> w;
+      for (const std::complex<double>& z : *poles) {
+        if (z.imag() > 0.0) w.push_back(std::abs(z));
+      }
+      std::sort(w.begin(), w.end());
+      const std::vector<double>& expected = spinning ? x.at_4000_rpm : x.standstill;
+      ASSERT_GE(w.size(), expected.size());
+      for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_NEAR(w[i] / expected[i], 1.0, 1e-4)
+            << "example " << x.name << (spinning ? " at 4000 1/min" : " at standstill") << ", mode "
+            << i << ": " << w[i];
+      }
+    }
+  }
+}
+
 // Every plane gets its own node: a support, a disk, a bearing and a sensor between the uniform
 // mesh's nodes (every 50 mm) are nodes of the mesh, exactly where the file puts them.
 TEST(FiniteElementRotor, EveryPlaneIsANode) {
@@ -442,7 +521,8 @@ TEST(FiniteElementRotor, BadGeometryIsRefusedByField) {
   ModalReductionOptions options;
   options.bending_modes = 40;  // the 10-element mesh has 18
   const FiniteElementRotor r = build_finite_element_rotor(g);
-  EXPECT_THROW(reduce_to_modal_rotor(r, free_free_modes(r).value(), options), std::invalid_argument);
+  EXPECT_THROW(reduce_to_modal_rotor(r, free_free_modes(r).value(), options),
+               std::invalid_argument);
 }
 
 }  // namespace
