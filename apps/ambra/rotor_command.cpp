@@ -61,7 +61,7 @@ std::function<int()> add_rotor_command(CLI::App& app) {
                    "Poles of --campbell and --speed up to this natural frequency [Hz]")
       ->capture_default_str()
       ->type_name("HZ")
-      ->check(number_above(0.0, 1e7, "Hz"));
+      ->check(number_in(1e-3, 1e7, "Hz"));
   return [args, listed, write_modal, campbell, speeds, max_rpm, speed_rpm, max_hz] {
     return run_reporting_input_errors([&] {
       const LoadedMachine m = load_machine(*args);

@@ -92,6 +92,11 @@ TEST(CliRotor, BadOptionsAreRefused) {
   EXPECT_EQ(into_folder.exit_code, 2);
   EXPECT_NE(into_folder.err.find("not a regular file"), std::string::npos) << into_folder.err;
   EXPECT_TRUE(std::filesystem::is_directory(folder));
+  for (const char* f : {"1e-6", "0", "nan", "2e7"}) {  // [1e-3, 1e7] Hz, as the analysis takes
+    const auto frequency = run_cli({"rotor", kBeamFile, "--speed", "100", "--max-frequency", f});
+    EXPECT_EQ(frequency.exit_code, 2) << f << frequency.err;
+    EXPECT_NE(frequency.err.find("--max-frequency"), std::string::npos) << frequency.err;
+  }
   const auto with_break = run_cli({"rotor", kBeamFile, "--break", "sensor-output"});
   EXPECT_EQ(with_break.exit_code, 2);  // the rotor's analyses have no loop break to choose
 }
