@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "ambra/io/overrides.hpp"
 #include "ambra/lti/frequency_grid.hpp"
 #include "ambra/lti/frequency_response.hpp"
 #include "ambra/lti/poles_zeros.hpp"
@@ -60,6 +61,59 @@ void BM_ClosedLoopPoles200Speeds(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ClosedLoopPoles200Speeds)->Unit(benchmark::kMillisecond);
+
+// A large modal rotor: the beam compressor with every free-free mode of its mesh kept, the full
+// finite-element model of the truncation check, on meshes of 20, 10 and 6 mm (74, 130 and 216
+// modes). Its plant at top speed on 200 frequencies by the block path (the isotropic halves,
+// one complex LU of the modal size each) against the state-space path (one balanced Hessenberg
+// reduction of the plant, 4n + 4 states, then O(n²) per frequency), the same response.
+models::AmbMachine every_mode_rotor(long element_mm, long bending) {
+  const std::vector<std::string> set{
+      "rotor.mesh.max_element_length_m=" + std::to_string(static_cast<double>(element_mm) * 1e-3),
+      "rotor.modes.bending=" + std::to_string(bending)};
+  return io::read_amb_machine_file(std::string(AMBRA_SOURCE_DIR) + "/examples/beam-compressor.toml",
+                                   io::parse_overrides(set))
+      .machine;
+}
+
+const std::vector<double>& band_grid() {
+  static const std::vector<double> g =
+      lti::log_grid(2 * 3.14159265 * 1.0, 2 * 3.14159265 * 5000.0, 200);
+  return g;
+}
+
+void BM_EveryModeRotorPlantBlockPath(benchmark::State& state) {
+  const models::AmbMachine m = every_mode_rotor(state.range(0), state.range(1));
+  const models::MachineLoop loop(m, kSpeeds[1]);
+  for (auto _ : state) {
+    for (double w : band_grid()) {
+      Eigen::MatrixXcd plus, minus, controller;
+      loop.isotropic_plant_and_controller({0.0, w}, plus, minus, controller);
+      benchmark::DoNotOptimize(plus.data());
+    }
+  }
+  state.counters["modes"] = m.rotor.num_modes();
+}
+
+void BM_EveryModeRotorPlantStateSpacePath(benchmark::State& state) {
+  const models::AmbMachine m = every_mode_rotor(state.range(0), state.range(1));
+  for (auto _ : state) {
+    const lti::StateSpace ss = models::plant_state_space(m, kSpeeds[1]);
+    benchmark::DoNotOptimize(lti::frequency_response(ss, band_grid()));
+  }
+  state.counters["modes"] = m.rotor.num_modes();
+}
+
+BENCHMARK(BM_EveryModeRotorPlantBlockPath)
+    ->Args({20, 72})
+    ->Args({10, 128})
+    ->Args({6, 200})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EveryModeRotorPlantStateSpacePath)
+    ->Args({20, 72})
+    ->Args({10, 128})
+    ->Args({6, 200})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -181,11 +181,19 @@ double solve_in_place(SquareMatrix& z, RhsMatrix& f) {
       z.row(k).swap(z.row(p));
       f.row(k).swap(f.row(p));
     }
+    // Column by column (Eigen stores columns): the multipliers l_i go where z(i, k) was, then
+    // each later column j takes z(i, j) −= l_i z(k, j). Every entry sees the same operations in
+    // the same order as row by row, so the result is the same to the bit; walking rows with
+    // stride n ran into cache-set conflicts (256 modes: a 4 KiB stride, 7× slower).
     const cd inverse = std::conj(z(k, k)) / std::norm(z(k, k));
-    for (Eigen::Index i = k + 1; i < n; ++i) {
-      const cd l = z(i, k) * inverse;
-      for (Eigen::Index j = k + 1; j < n; ++j) z(i, j) -= l * z(k, j);
-      for (Eigen::Index j = 0; j < m; ++j) f(i, j) -= l * f(k, j);
+    for (Eigen::Index i = k + 1; i < n; ++i) z(i, k) *= inverse;
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      const cd pivot_row = z(k, j);
+      for (Eigen::Index i = k + 1; i < n; ++i) z(i, j) -= z(i, k) * pivot_row;
+    }
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const cd pivot_row = f(k, j);
+      for (Eigen::Index i = k + 1; i < n; ++i) f(i, j) -= z(i, k) * pivot_row;
     }
   }
   for (Eigen::Index k = n - 1; k >= 0; --k) {
@@ -197,19 +205,6 @@ double solve_in_place(SquareMatrix& z, RhsMatrix& f) {
     }
   }
   return largest > 0.0 ? smallest_pivot / largest : 0.0;
-}
-
-// solve_in_place's answer for a large Z (a finite-element rotor keeps hundreds of modes): Eigen's
-// blocked LU with partial pivoting by modulus, whose inner loops run down the columns that
-// Eigen stores, where the elimination above walks along rows (stride n) and was 97 % of a
-// 264-mode rotor's truncation check. The same proxy: the smallest pivot over Z's largest entry.
-double solve_blocked(Eigen::MatrixXcd& z, Eigen::MatrixXcd& f) {
-  const double largest = z.cwiseAbs().maxCoeff();
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(z);
-  const double smallest_pivot = lu.matrixLU().diagonal().cwiseAbs().minCoeff();
-  if (!(smallest_pivot > 0.0) || !(largest > 0.0)) return 0.0;
-  f = lu.solve(f);
-  return smallest_pivot / largest;
 }
 
 // The halves of an isotropic loop in matrices of bounded size (stack storage, no allocation
@@ -261,13 +256,7 @@ void evaluate_halves(const AmbMachine& m, const Eigen::MatrixXd& stiffness,
     Forcing q = forcing;
     // Z(s) is singular exactly at the rotor's poles: a pivot at rounding level of its largest
     // entry says s is (numerically) one of them.
-    double pivot = 0.0;
-    if constexpr (MaxModes == Eigen::Dynamic) {
-      pivot = solve_blocked(z, q);
-    } else {
-      pivot = solve_in_place(z, q);
-    }
-    if (!(pivot > 1e2 * std::numeric_limits<double>::epsilon())) return fail();
+    if (!(solve_in_place(z, q) > 1e2 * std::numeric_limits<double>::epsilon())) return fail();
     // Coefficient-wise products: these matrices are a few entries, where the blocked GEMM path
     // costs more than the arithmetic.
     Small p = r.sensor_output.cast<cd>().lazyProduct(q);
