@@ -228,6 +228,17 @@ RotorGeometryInput read_rotor_geometry(const TableReader& root, const TableReade
   r.damping_ratios =
       modes.optional_number_array("damping_ratios", "-", NumberRange::Closed(0.0, 1.0))
           .value_or(std::vector<double>{});
+  // Rayleigh damping of the shaft: α up to 1e6 1/s, β up to 1 s (ζ = βω/2 reaches 1 at
+  // 2 rad/s), each 0 or a magnitude a real shaft could have.
+  r.rayleigh_mass_per_s = modes.number_or("rayleigh_mass_per_s", 0.0, "1/s",
+                                          NumberRange::ZeroOrBetween(1e-9, 1e6));
+  r.rayleigh_stiffness_s =
+      modes.number_or("rayleigh_stiffness_s", 0.0, "s", NumberRange::ZeroOrBetween(1e-15, 1.0));
+  if (modes.has("damping_ratios") &&
+      (modes.has("rayleigh_mass_per_s") || modes.has("rayleigh_stiffness_s"))) {
+    modes.fail(modes.has("rayleigh_mass_per_s") ? "rayleigh_mass_per_s" : "rayleigh_stiffness_s",
+               "is Rayleigh damping, and damping_ratios is given too: give one of them");
+  }
   r.circulatory_damping = rotor.bool_or("circulatory_damping", true);
   try {
     g.validate();

@@ -280,6 +280,12 @@ void ModalReductionOptions::validate() const {
     numerics::require_in_closed(damping_ratios[i], 0.0, 1.0,
                                 "rotor.modes.damping[" + std::to_string(i) + "]");
   }
+  numerics::require_in_closed(rayleigh_mass_per_s, 0.0, 1e6, "rotor.modes.rayleigh_mass_per_s");
+  numerics::require_in_closed(rayleigh_stiffness_s, 0.0, 1.0, "rotor.modes.rayleigh_stiffness_s");
+  if (!damping_ratios.empty() && (rayleigh_mass_per_s > 0.0 || rayleigh_stiffness_s > 0.0)) {
+    throw std::invalid_argument(
+        "rotor.modes: damping_ratios and Rayleigh damping both given; give one of them");
+  }
 }
 
 ModalRotor reduce_to_modal_rotor(const FiniteElementRotor& r, const FreeFreeModes& modes,
@@ -317,7 +323,8 @@ ModalRotor reduce_to_modal_rotor(const FiniteElementRotor& r, const FreeFreeMode
                         : options.damping_ratios.size() == 1
                             ? options.damping_ratios.front()
                             : options.damping_ratios[static_cast<std::size_t>(k - 2)];
-    m.damping(k, k) = 2.0 * zeta * w;
+    m.damping(k, k) =
+        2.0 * zeta * w + options.rayleigh_mass_per_s + options.rayleigh_stiffness_s * w * w;
   }
   const MatrixXd g = phi.transpose() * r.polar * phi;
   m.gyroscopic = 0.5 * (g + g.transpose());

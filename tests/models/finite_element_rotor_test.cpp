@@ -459,6 +459,31 @@ TEST(FiniteElementRotor, FriswellExamplesAsRossChecksThem) {
   }
 }
 
+// Rayleigh damping of the shaft through the modal reduction: keeping every mode, the physical
+// damping C = MΦ diag(α + βω²) ΦᵀM is αM + βK less α on the rigid-body modes (which get none:
+// α(M − MΦ_rΦ_rᵀM)), because ΦᵀMΦ = I gives MΦΦᵀM = M and MΦΩ²ΦᵀM = K. The eigenvectors are
+// accurate to ~1e-12 relative on a 40-element mesh: 1e-9 of ‖αM + βK‖.
+TEST(FiniteElementRotor, RayleighDampingIsAlphaMPlusBetaK) {
+  const FiniteElementRotor r = build_finite_element_rotor(uniform_beam(0.8, 0.06, 0.02, 40));
+  const FreeFreeModes modes = free_free_modes(r).value();
+  ModalReductionOptions rayleigh;
+  rayleigh.rayleigh_mass_per_s = 3.0;
+  rayleigh.rayleigh_stiffness_s = 2e-5;
+  const ModalRotor all =
+      reduce_to_modal_rotor(r, modes, keep_every_mode(rayleigh, r.num_dofs() - 2));
+  const MatrixXd mr = r.mass * modes.shapes.leftCols(2);
+  const MatrixXd expected = 3.0 * (r.mass - mr * mr.transpose()) + 2e-5 * r.stiffness;
+  EXPECT_LT((physical_damping(r, modes, all) - expected).norm(),
+            1e-9 * (3.0 * r.mass + 2e-5 * r.stiffness).norm());
+  EXPECT_EQ(all.damping(0, 0), 0.0);
+  EXPECT_EQ(all.damping(1, 1), 0.0);
+  const double w = modes.frequencies_rad_s(2);
+  EXPECT_DOUBLE_EQ(all.damping(2, 2), 3.0 + 2e-5 * w * w);
+  ModalReductionOptions both = rayleigh;
+  both.damping_ratios = {0.01};
+  EXPECT_THROW(both.validate(), std::invalid_argument);
+}
+
 // Every plane gets its own node: a support, a disk, a bearing and a sensor between the uniform
 // mesh's nodes (every 50 mm) are nodes of the mesh, exactly where the file puts them.
 TEST(FiniteElementRotor, EveryPlaneIsANode) {

@@ -107,6 +107,12 @@ struct ModalReductionOptions {
   /// Modal damping ratio of each kept bending mode (D_kk = 2ζ_kω_k); one value applies to all,
   /// none: undamped. The rigid-body modes have no structural damping.
   std::vector<double> damping_ratios;
+  /// Rayleigh damping of the shaft instead, C = αM + βK on its bending modes:
+  /// D_kk = α + βω_k² (ζ_k = α/(2ω_k) + βω_k/2); α [1/s], β [s]. The rigid-body modes get none
+  /// (α on them would be damping against the ground, which a free rotor does not have). Not
+  /// with damping_ratios.
+  double rayleigh_mass_per_s = 0.0;
+  double rayleigh_stiffness_s = 0.0;
   bool circulatory_damping = true;  ///< ModalRotor::circulatory_damping
 
   /// Throws std::invalid_argument naming the field.
