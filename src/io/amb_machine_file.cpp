@@ -327,10 +327,11 @@ AmbMachineFile build_machine_file(TomlDocument& document, std::span<const Overri
     g.finite_elements = models::build_finite_element_rotor(g.geometry);
     std::optional<models::FreeFreeModes> modes = models::free_free_modes(g.finite_elements);
     if (!modes) {
-      rotor.fail("model", "the rotor's free-free modes cannot be computed: its masses and "
-                          "stiffnesses span too many decades for the mass matrix to be positive "
-                          "definite in double precision; check the units of the shaft, disks "
-                          "and added masses");
+      rotor.fail("model",
+                 "the rotor's free-free modes cannot be computed: its masses and "
+                 "stiffnesses span too many decades for the mass matrix to be positive "
+                 "definite in double precision; check the units of the shaft, disks "
+                 "and added masses");
     }
     g.modes = std::move(*modes);
     try {

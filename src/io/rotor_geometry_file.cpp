@@ -230,8 +230,8 @@ RotorGeometryInput read_rotor_geometry(const TableReader& root, const TableReade
           .value_or(std::vector<double>{});
   // Rayleigh damping of the shaft: α up to 1e6 1/s, β up to 1 s (ζ = βω/2 reaches 1 at
   // 2 rad/s), each 0 or a magnitude a real shaft could have.
-  r.rayleigh_mass_per_s = modes.number_or("rayleigh_mass_per_s", 0.0, "1/s",
-                                          NumberRange::ZeroOrBetween(1e-9, 1e6));
+  r.rayleigh_mass_per_s =
+      modes.number_or("rayleigh_mass_per_s", 0.0, "1/s", NumberRange::ZeroOrBetween(1e-9, 1e6));
   r.rayleigh_stiffness_s =
       modes.number_or("rayleigh_stiffness_s", 0.0, "s", NumberRange::ZeroOrBetween(1e-15, 1.0));
   if (modes.has("damping_ratios") &&

@@ -227,15 +227,15 @@ TEST(IoRotorGeometryFile, BadSupportsStiffnessDiameterAndDampingAreReportedAtThe
     expect_located(e, "beam-compressor.toml", beam_line("nu = 0.3"), "materials[0].nu");
   }
   {  // Rayleigh damping beside the modal ratios
-    const InputError e = error_in(beam_with("damping_ratios = [0.003]",
-                                            "damping_ratios = [0.003]\nrayleigh_stiffness_s = 1e-6"));
+    const InputError e = error_in(beam_with(
+        "damping_ratios = [0.003]", "damping_ratios = [0.003]\nrayleigh_stiffness_s = 1e-6"));
     expect_located(e, "beam-compressor.toml", beam_line("damping_ratios") + 1,
                    "rotor.modes.rayleigh_stiffness_s");
     expect_contains(e.what(), "give one of them");
   }
   {  // a negative Rayleigh coefficient
-    const InputError e = error_in(
-        beam_with("damping_ratios = [0.003]", "rayleigh_mass_per_s = -2.0"));
+    const InputError e =
+        error_in(beam_with("damping_ratios = [0.003]", "rayleigh_mass_per_s = -2.0"));
     expect_located(e, "beam-compressor.toml", beam_line("damping_ratios"),
                    "rotor.modes.rayleigh_mass_per_s");
   }
@@ -243,9 +243,10 @@ TEST(IoRotorGeometryFile, BadSupportsStiffnessDiameterAndDampingAreReportedAtThe
 
 // Rayleigh damping read from the file: D_kk = α + βω_k² on the kept bending modes.
 TEST(IoRotorGeometryFile, RayleighDampingOfTheShaft) {
-  const AmbMachineFile f = parse_amb_machine_text(
-      beam_with("damping_ratios = [0.003]", "rayleigh_mass_per_s = 2.0\nrayleigh_stiffness_s = 4e-7"),
-      "beam-compressor.toml");
+  const AmbMachineFile f =
+      parse_amb_machine_text(beam_with("damping_ratios = [0.003]",
+                                       "rayleigh_mass_per_s = 2.0\nrayleigh_stiffness_s = 4e-7"),
+                             "beam-compressor.toml");
   const models::ModalRotor& r = f.machine.rotor;
   ASSERT_EQ(r.num_modes(), 4);
   for (int k = 2; k < 4; ++k) {
