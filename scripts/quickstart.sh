@@ -68,8 +68,13 @@ done
 echo "=== ambra report $compressor ==="
 "$ambra" report "$compressor" --out "$out/compressor-report"
 echo
+# The rotor by geometry's report: the machine pages and the rotor page (mode shapes, the Campbell
+# diagram on the touchdown bearings, the truncation and non-collocation verdicts).
+echo "=== ambra report $beam ==="
+"$ambra" report "$beam" --out "$out/beam-compressor-report"
+echo
 echo "=== ambra report examples/mbc500.toml --wc 1000 --rho 0.5 --k 2 ==="
 "$ambra" report examples/mbc500.toml --wc 1000 --rho 0.5 --k 2 --out "$out/mbc500-report"
 echo
 echo "Summaries, JSON, SVG figures and CSV data of every analysis: $out/"
-echo "Open the reports: $out/compressor-report/report.html and $out/mbc500-report/report.html"
+echo "Open the reports: $out/compressor-report/report.html, $out/beam-compressor-report/report.html and $out/mbc500-report/report.html"
