@@ -41,28 +41,6 @@ constexpr double kRegularStiffness = 1e-12;
 
 Sparse sparse_of(const MatrixXd& dense) { return dense.sparseView(0.0, 0.0); }
 
-Sparse block_diagonal(const MatrixXd& a, const MatrixXd& b) {
-  MatrixXd both = MatrixXd::Zero(a.rows() + b.rows(), a.cols() + b.cols());
-  both.topLeftCorner(a.rows(), a.cols()) = a;
-  both.bottomRightCorner(b.rows(), b.cols()) = b;
-  return sparse_of(both);
-}
-
-// The supports' stiffness or damping in both planes' coordinates [w_x, θ_x, …; w_y, θ_y, …].
-MatrixXd support_matrix(const models::FiniteElementRotor& r, bool stiffness) {
-  const Eigen::Index n = r.num_dofs();
-  MatrixXd s = MatrixXd::Zero(2 * n, 2 * n);
-  for (std::size_t i = 0; i < r.supports.size(); ++i) {
-    const models::PassiveSupport& p = r.supports[i];
-    const Eigen::Index x = 2 * r.support_nodes[i], y = n + x;
-    s(x, x) += stiffness ? p.k_xx : p.c_xx;
-    s(x, y) += stiffness ? p.k_xy : p.c_xy;
-    s(y, x) += stiffness ? p.k_yx : p.c_yx;
-    s(y, y) += stiffness ? p.k_yy : p.c_yy;
-  }
-  return s;
-}
-
 // (A − 0·I)⁻¹ for the state matrix A = [0 I; −M⁻¹K −M⁻¹C] of M q̈ + C q̇ + K q = 0, state [q; q̇]:
 // A [u; v] = [a; b] gives v = a and K u = −(M b + C a), one solve with K's LU per product.
 class ShiftInvertOperator {
@@ -142,15 +120,15 @@ SupportedRotorEigenproblem::SupportedRotorEigenproblem(
   free_free_rad_s_ = modes.frequencies_rad_s;
   const MatrixXd shaft_damping = models::physical_damping(rotor, modes, all);
 
-  const MatrixXd support_k = support_matrix(rotor, true);
-  const MatrixXd support_c = support_matrix(rotor, false);
-  dense_mass_ = MatrixXd(block_diagonal(rotor.mass, rotor.mass));
-  dense_stiffness_ = MatrixXd(block_diagonal(rotor.stiffness, rotor.stiffness)) + support_k;
-  dense_damping_ = MatrixXd(block_diagonal(shaft_damping, shaft_damping)) + support_c;
-  MatrixXd gyroscopic = MatrixXd::Zero(2 * n, 2 * n);
-  gyroscopic.topRightCorner(n, n) = rotor.polar;
-  gyroscopic.bottomLeftCorner(n, n) = -rotor.polar;
-  polar_ = sparse_of(gyroscopic);
+  const models::SupportedRotorMatrices two_planes = models::supported_rotor_matrices(rotor);
+  const MatrixXd& support_k = two_planes.support_stiffness;
+  const MatrixXd& support_c = two_planes.support_damping;
+  dense_mass_ = two_planes.mass;
+  dense_stiffness_ = two_planes.stiffness + support_k;
+  dense_damping_ = support_c;
+  dense_damping_.topLeftCorner(n, n) += shaft_damping;
+  dense_damping_.bottomRightCorner(n, n) += shaft_damping;
+  polar_ = sparse_of(two_planes.gyroscopic);
 
   for (const models::PassiveSupport& p : rotor.supports) {
     if (p.k_xy != 0.0 || p.k_yx != 0.0 || p.c_xy != 0.0 || p.c_yx != 0.0) cross_coupled_ = true;

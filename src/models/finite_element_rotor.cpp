@@ -191,25 +191,36 @@ void rigid_motions(const FiniteElementRotor& r, VectorXd& translation, VectorXd&
 
 }  // namespace
 
-std::optional<std::vector<std::complex<double>>> supported_rotor_poles(const FiniteElementRotor& r,
-                                                                       double speed_rad_s) {
+SupportedRotorMatrices supported_rotor_matrices(const FiniteElementRotor& r) {
   const Eigen::Index n = r.num_dofs();
-  MatrixXd k = MatrixXd::Zero(2 * n, 2 * n), c = MatrixXd::Zero(2 * n, 2 * n);
-  k.topLeftCorner(n, n) = k.bottomRightCorner(n, n) = r.stiffness;
-  c.topRightCorner(n, n) = speed_rad_s * r.polar;
-  c.bottomLeftCorner(n, n) = -speed_rad_s * r.polar;
+  SupportedRotorMatrices m;
+  m.mass = m.stiffness = m.support_stiffness = m.support_damping = m.gyroscopic =
+      MatrixXd::Zero(2 * n, 2 * n);
+  m.mass.topLeftCorner(n, n) = m.mass.bottomRightCorner(n, n) = r.mass;
+  m.stiffness.topLeftCorner(n, n) = m.stiffness.bottomRightCorner(n, n) = r.stiffness;
+  m.gyroscopic.topRightCorner(n, n) = r.polar;
+  m.gyroscopic.bottomLeftCorner(n, n) = -r.polar;
   for (std::size_t i = 0; i < r.supports.size(); ++i) {
     const PassiveSupport& p = r.supports[i];
     const Eigen::Index x = 2 * r.support_nodes[i], y = n + x;
-    k(x, x) += p.k_xx;
-    k(x, y) += p.k_xy;
-    k(y, x) += p.k_yx;
-    k(y, y) += p.k_yy;
-    c(x, x) += p.c_xx;
-    c(x, y) += p.c_xy;
-    c(y, x) += p.c_yx;
-    c(y, y) += p.c_yy;
+    m.support_stiffness(x, x) += p.k_xx;
+    m.support_stiffness(x, y) += p.k_xy;
+    m.support_stiffness(y, x) += p.k_yx;
+    m.support_stiffness(y, y) += p.k_yy;
+    m.support_damping(x, x) += p.c_xx;
+    m.support_damping(x, y) += p.c_xy;
+    m.support_damping(y, x) += p.c_yx;
+    m.support_damping(y, y) += p.c_yy;
   }
+  return m;
+}
+
+std::optional<std::vector<std::complex<double>>> supported_rotor_poles(const FiniteElementRotor& r,
+                                                                       double speed_rad_s) {
+  const Eigen::Index n = r.num_dofs();
+  const SupportedRotorMatrices m = supported_rotor_matrices(r);
+  const MatrixXd k = m.stiffness + m.support_stiffness;
+  const MatrixXd c = speed_rad_s * m.gyroscopic + m.support_damping;
   // M⁻¹ through its Cholesky factor, once for both planes.
   const Eigen::LLT<MatrixXd> mass(r.mass);
   MatrixXd a = MatrixXd::Zero(4 * n, 4 * n);

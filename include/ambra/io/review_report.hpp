@@ -26,15 +26,15 @@ struct ReportProvenance {
   std::string source;   ///< the input file's text
 };
 
-/// The analyses of a paper-000 machine that `ambra report` runs, per speed in the same order
-/// (stability, nyquist, loci and sensitivity each have one entry per speed; robustness one per
-/// speed or none when it was not run).
 /// The rotor of a machine file given by its geometry, for the report's rotor page.
 struct RotorReviewInputs {
   analysis::RotorAnalysis analysis;
   models::RotorGeometry geometry;
 };
 
+/// The analyses of a paper-000 machine that `ambra report` runs, per speed in the same order
+/// (stability, nyquist, loci and sensitivity each have one entry per speed; robustness one per
+/// speed or none when it was not run).
 struct MachineReviewInputs {
   models::AmbMachine machine;
   std::vector<double> speeds_rpm;

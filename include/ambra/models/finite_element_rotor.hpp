@@ -63,6 +63,21 @@ struct FiniteElementRotor {
 /// its error falls as the square of the element length). Validates the geometry first.
 FiniteElementRotor build_finite_element_rotor(const RotorGeometry& geometry);
 
+/// The full finite-element rotor on its passive supports in both planes,
+/// q = [w_x, θ_x, …; w_y, θ_y, …] (2 × num_dofs):
+///   M₂ q̈ + (Ω G₂ + C_s) q̇ + (K₂ + K_s) q = 0,
+/// M₂ = [M 0; 0 M], K₂ = [K 0; 0 K], G₂ = [0 P; −P 0], and the supports' K_s and C_s
+/// (PassiveSupport's coefficients at their nodes' deflections) [kg, N/m, N·s/m, kg·m²].
+struct SupportedRotorMatrices {
+  Eigen::MatrixXd mass;               ///< M₂
+  Eigen::MatrixXd stiffness;          ///< K₂, the shaft's alone
+  Eigen::MatrixXd support_stiffness;  ///< K_s
+  Eigen::MatrixXd support_damping;    ///< C_s
+  Eigen::MatrixXd gyroscopic;         ///< G₂, per unit speed
+};
+
+SupportedRotorMatrices supported_rotor_matrices(const FiniteElementRotor& rotor);
+
 /// The poles of the full finite-element rotor on its passive supports at spin speed Ω [rad/s]:
 /// the eigenvalues of the two-plane model
 ///   [M 0; 0 M][ẍ; ÿ] + (Ω[0 P; −P 0] + C_s)[ẋ; ẏ] + ([K 0; 0 K] + K_s)[x; y] = 0,
