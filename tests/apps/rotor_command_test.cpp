@@ -97,6 +97,23 @@ TEST(CliRotor, BadOptionsAreRefused) {
     EXPECT_EQ(frequency.exit_code, 2) << f << frequency.err;
     EXPECT_NE(frequency.err.find("--max-frequency"), std::string::npos) << frequency.err;
   }
+  // The supported rotor's other options: a top speed in (0, 1e7] 1/min, at least 2 speeds, a
+  // speed in [0, 1e7] 1/min; each refused with the option named.
+  const std::vector<std::vector<std::string>> bad = {{"--campbell", "--max-speed", "0"},
+                                                     {"--campbell", "--max-speed", "-100"},
+                                                     {"--campbell", "--max-speed", "nan"},
+                                                     {"--campbell", "--max-speed", "1e8"},
+                                                     {"--campbell", "--speeds", "1"},
+                                                     {"--speed", "-5"},
+                                                     {"--speed", "inf"}};
+  for (const std::vector<std::string>& options : bad) {
+    std::vector<std::string> args{"rotor", kBeamFile};
+    args.insert(args.end(), options.begin(), options.end());
+    const auto run = run_cli(args);
+    EXPECT_EQ(run.exit_code, 2) << options[1] << " " << options.back();
+    const std::string named = options.size() == 3 ? options[1] : options[0];
+    EXPECT_NE(run.err.find(named), std::string::npos) << run.err;
+  }
   const auto with_break = run_cli({"rotor", kBeamFile, "--break", "sensor-output"});
   EXPECT_EQ(with_break.exit_code, 2);  // the rotor's analyses have no loop break to choose
 }
